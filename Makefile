@@ -1,0 +1,33 @@
+# pipeCfdDem: the only entry points.  `make run` and `make test` do all set-up.
+SHELL := /bin/bash
+VENV  := .venv
+PY    := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+
+.PHONY: deps build test run bench clean
+
+deps: $(STAMP)
+	@bash openfoam/deps.sh
+
+# The venv is rebuilt when the package's dependencies change.
+$(STAMP): pyproject.toml
+	@bash openfoam/deps.sh
+	@test -x $(PY) || python3 -m venv $(VENV)
+	@$(PY) -m pip install -q --upgrade pip
+	@$(PY) -m pip install -q -e '.[test]'
+	@touch $@
+
+build: deps
+	@bash openfoam/Allwmake
+
+test: build
+	@$(PY) -m pytest -ra $(PYTEST_ARGS)
+
+run: build
+	@$(VENV)/bin/run-case run --preset quick $(RUN_ARGS)
+
+bench: build
+	@echo "make bench: the stock-DPMFoam comparison benchmark is issue 8; not built yet." >&2; exit 1
+
+clean:
+	rm -rf openfoam/platforms openfoam/src/*/Make/linux64* openfoam/src/*/lnInclude runs

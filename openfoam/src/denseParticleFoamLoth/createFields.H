@@ -1,0 +1,164 @@
+// Carrier-phase fields, the cloud and the carrier turbulence model.
+// Every carrier field carries the phase name (U.water, alpha.water, ...).
+
+#include "readGravitationalAcceleration.H"
+
+const word carrierName
+(
+    IOdictionary
+    (
+        IOobject
+        (
+            "transportProperties",
+            runTime.constant(),
+            mesh,
+            IOobject::MUST_READ
+        )
+    ).get<word>("continuousPhase")
+);
+
+Info<< "Reading field " << IOobject::groupName("U", carrierName) << nl << endl;
+volVectorField Uc
+(
+    IOobject
+    (
+        IOobject::groupName("U", carrierName),
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+Info<< "Reading field p (kinematic, hydrostatic head included)\n" << endl;
+volScalarField p
+(
+    IOobject
+    (
+        "p",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+surfaceScalarField phic
+(
+    IOobject
+    (
+        IOobject::groupName("phi", carrierName),
+        runTime.timeName(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        IOobject::AUTO_WRITE
+    ),
+    linearInterpolate(Uc) & mesh.Sf()
+);
+
+label pRefCell = 0;
+scalar pRefValue = 0.0;
+setRefCell(p, pimple.dict(), pRefCell, pRefValue);
+mesh.setFluxRequired(p.name());
+
+singlePhaseTransportModel carrierTransport(Uc, phic);
+
+const dimensionedScalar rhocValue
+(
+    IOobject::groupName("rho", carrierName),
+    dimDensity,
+    carrierTransport
+);
+
+volScalarField rhoc
+(
+    IOobject
+    (
+        rhocValue.name(),
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE
+    ),
+    mesh,
+    rhocValue
+);
+
+volScalarField muc
+(
+    IOobject
+    (
+        IOobject::groupName("mu", carrierName),
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE
+    ),
+    rhoc*carrierTransport.nu()
+);
+
+// The fluid fraction exists before the cloud: drag models look it up by name.
+volScalarField alphac
+(
+    IOobject
+    (
+        IOobject::groupName("alpha", carrierName),
+        runTime.timeName(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        IOobject::AUTO_WRITE
+    ),
+    mesh,
+    dimensionedScalar(dimless, Zero)
+);
+
+const word cloudName(args.get<word>("cloud", "kinematicCloud"));
+Info<< "Constructing particle cloud " << cloudName << endl;
+Foam::pipeCloud cloud(cloudName, rhoc, Uc, muc, g);
+
+// Lower bound of the fluid fraction, from the cloud's packing limit.
+const scalar alphacMin
+(
+    1.0
+  - cloud.particleProperties().subDict("constantProperties")
+       .get<scalar>("alphaMax")
+);
+
+#include "updateFluidFraction.H"
+
+surfaceScalarField alphacf("alphacf", fvc::interpolate(alphac));
+surfaceScalarField alphaPhic
+(
+    IOobject::groupName("alphaPhi", carrierName),
+    alphacf*phic
+);
+
+autoPtr<PhaseIncompressibleTurbulenceModel<singlePhaseTransportModel>>
+carrierTurbulence
+(
+    PhaseIncompressibleTurbulenceModel<singlePhaseTransportModel>::New
+    (
+        alphac,
+        Uc,
+        alphaPhic,
+        phic,
+        carrierTransport
+    )
+);
+
+// Explicit part of the particle momentum source per unit volume (filled each
+// step by cloudMomentumSource.H).
+volVectorField cloudSUExplicit
+(
+    IOobject
+    (
+        "cloudSUExplicit",
+        runTime.timeName(),
+        mesh
+    ),
+    mesh,
+    dimensionedVector(dimForce/dimVolume, Zero),
+    zeroGradientFvPatchVectorField::typeName
+);

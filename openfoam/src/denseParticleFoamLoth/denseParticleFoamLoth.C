@@ -1,0 +1,106 @@
+/*---------------------------------------------------------------------------*\
+    denseParticleFoamLoth: four-way coupled CFD-DEM of solid-liquid pipe flow
+    Copyright (C) 2026 The pipeCfdDem authors
+    License: GPL-3.0-or-later (links OpenFOAM, GPL-3.0-or-later)
+
+Application
+    denseParticleFoamLoth
+
+Description
+    Transient solver for an incompressible carrier phase with a fluid volume
+    fraction and one colliding particle cloud (Zhang, Zhou, Zhao, Shi,
+    Trans. CSAM 53(12) 2022, Eqs. 1-4 and 10-11):
+
+      - volume-averaged continuity and momentum, PIMPLE pressure-velocity
+        coupling, RAS (k-epsilon) for the carrier phase;
+      - the cloud is evolved once per CFD step; inside it the collision model
+        sub-cycles the DEM step;
+      - momentum coupling: the particle source is split into its implicit
+        (drag-coefficient) part, kept in the momentum matrix and hence in
+        1/A of the pressure equation, and an explicit part that enters the
+        face flux together with gravity (semi-implicit drag, PHYSICS.md 1).
+
+    The pressure p is kinematic and contains the hydrostatic head: gravity
+    enters through the face flux, so the outlet carries a fixed value and the
+    inlet and wall fixedFluxPressure.
+
+    No physics formulas live here: forces, contacts, dispersion and the fluid
+    fraction are the cloud's models (libpipeCfdDem and OpenFOAM's lagrangian
+    library), selected in constant/<cloud>Properties.
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "singlePhaseTransportModel.H"
+#include "PhaseIncompressibleTurbulenceModel.H"
+#include "pimpleControl.H"
+#include "pipeCloud.H"
+#include "pipeCfdDemInfo.H"
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Four-way coupled CFD-DEM of a particle cloud in an incompressible"
+        " carrier phase with fluid volume fraction (pipeCfdDem project)."
+    );
+    argList::addOption
+    (
+        "cloud",
+        "name",
+        "Name of the particle cloud (default: kinematicCloud)"
+    );
+
+    #include "postProcess.H"
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createControl.H"
+    #include "createTimeControls.H"
+    #include "createFields.H"
+    #include "initContinuityErrs.H"
+
+    Info<< "pipeCfdDem library: " << Foam::pipeCfdDem::buildInfo() << nl
+        << "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        #include "readTimeControls.H"
+        #include "carrierCourantNo.H"
+        #include "setDeltaT.H"
+
+        ++runTime;
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        carrierTransport.correct();
+        muc = rhoc*carrierTransport.nu();
+
+        Info<< "Evolving " << cloud.name() << endl;
+        cloud.evolve();
+
+        #include "updateFluidFraction.H"
+        #include "cloudMomentumSource.H"
+
+        // --- Pressure-velocity PIMPLE corrector loop
+        while (pimple.loop())
+        {
+            #include "UcEqn.H"
+
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+
+            if (pimple.turbCorr())
+            {
+                carrierTurbulence->correct();
+            }
+        }
+
+        runTime.write();
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+    return 0;
+}

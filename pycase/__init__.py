@@ -1,0 +1,1 @@
+"""pycase: build, run and post-process denseParticleFoamLoth pipe cases."""

@@ -1,0 +1,105 @@
+"""Generate a run directory from the template case and a CaseConfig.
+
+The template (cases/verticalPipe) holds every dictionary; this module only
+copies it and writes the parameters: system/caseParameters (the case's inputs)
+and system/blockGeometry (the O-grid from pycase.mesh), plus case.json.  The
+directory is built beside its destination and renamed into place, so a run
+directory is either complete or absent.
+"""
+from __future__ import annotations
+
+import json
+import math
+import shutil
+import subprocess
+from pathlib import Path
+
+from foamlib import FoamFile
+
+from . import foamenv
+from .config import CaseConfig
+from .mesh import cell_centre_z, ogrid
+
+
+def spring_dashpot_damping(restitution: float) -> float:
+    """Damping coefficient alpha of OpenFOAM's spring-slider-dashpot model that
+    gives restitution e (Tsuji et al. 1992 with a Hertzian spring:
+    alpha = -sqrt(5) ln e / sqrt(pi^2 + ln^2 e); e = 0.85 -> 0.1155).  Used only
+    until the Hertz-Mindlin model, which takes e itself, replaces the stock one."""
+    ln_e = math.log(restitution)
+    return -math.sqrt(5.0) * ln_e / math.sqrt(math.pi**2 + ln_e**2)
+
+
+def case_parameters(cfg: CaseConfig) -> dict:
+    """The entries of system/caseParameters (SI)."""
+    m, t, s, mat = cfg.mesh, cfg.timing, cfg.sampling, cfg.material
+    return {
+        "pipeLength": m.length,
+        "Uf": cfg.uf,
+        "rhoWater": cfg.rho_f,
+        "nuWater": cfg.nu_f,
+        "inletTurbulentIntensity": 0.05,
+        "inletMixingLength": 0.07 * m.diameter,
+        "cloudActive": cfg.cv > 0,
+        "dp": cfg.dp,
+        "rhoParticle": mat.rho_p,
+        "youngsModulus": mat.youngs_modulus,
+        "poissonsRatio": mat.poissons_ratio,
+        "parcelsPerSecond": cfg.injection_rate,
+        "contactDamping": spring_dashpot_damping(mat.restitution),
+        "frictionPP": mat.friction_pp,
+        "frictionPW": mat.friction_pw,
+        "collisionResolutionSteps": t.collision_resolution_steps,
+        "deltaT": t.dt_cfd,
+        "endTime": t.end_time,
+        "writeInterval": t.write_interval,
+        "zProfile": cell_centre_z(s.z_profile, m),
+        "zPressureLow": cell_centre_z(s.z_pressure_low, m),
+        "zPressureHigh": cell_centre_z(s.z_pressure_high, m),
+    }
+
+
+def git_commit() -> str:
+    try:
+        return subprocess.run(["git", "-C", str(foamenv.ROOT), "rev-parse", "HEAD"], capture_output=True,
+                              text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def case_record(cfg: CaseConfig) -> dict:
+    return {"config": cfg.to_dict(), "build_id": foamenv.build_id(), "git_commit": git_commit(),
+            "openfoam": "v1912 (Debian 1912.200626)", "solver": foamenv.SOLVER}
+
+
+def write_parameters(case_dir: Path, cfg: CaseConfig) -> None:
+    with FoamFile(case_dir / "system" / "caseParameters") as f:
+        for key, value in case_parameters(cfg).items():
+            f[key] = value
+    with FoamFile(case_dir / "system" / "blockGeometry") as f:
+        for key, value in ogrid(cfg.mesh).parameters().items():
+            f[key] = value
+    n = cfg.n_procs
+    with FoamFile(case_dir / "system" / "decomposeParDict") as f:
+        f["numberOfSubdomains"] = n
+        f["simpleCoeffs"]["n"] = [1, 1, n]
+
+
+def generate(cfg: CaseConfig, run_dir: Path) -> Path:
+    """Create run_dir from the template.  run_dir must not exist yet."""
+    cfg.validate()
+    run_dir = Path(run_dir)
+    if run_dir.exists():
+        raise FileExistsError(f"{run_dir} exists already")
+    run_dir.parent.mkdir(parents=True, exist_ok=True)
+    staging = run_dir.with_name(run_dir.name + ".partial")
+    shutil.rmtree(staging, ignore_errors=True)
+    shutil.copytree(foamenv.TEMPLATE, staging)
+    write_parameters(staging, cfg)
+    (staging / "case.json").write_text(json.dumps(case_record(cfg), indent=2, sort_keys=True) + "\n")
+    staging.rename(run_dir)
+    return run_dir
+
+
+def read_config(run_dir: Path) -> CaseConfig:
+    return CaseConfig.from_dict(json.loads((Path(run_dir) / "case.json").read_text())["config"])

@@ -1,0 +1,101 @@
+"""`run-case`: build, run and post-process denseParticleFoamLoth pipe cases.
+
+Units on the command line are the paper's Table 2 units (C_v in %, U_f in
+m/s, d in mm); case.json and every result file are SI.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from . import casegen, foamenv, runner
+from .config import PRESETS, TABLE2, ConfigError, make_config
+from .post import post_process
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="run-case", description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="command", required=True)
+
+    run = sub.add_parser("run", help="generate, run and post-process one case")
+    which = run.add_argument_group("the case (a Table 2 row, or C_v/U_f/d; unset values come from the preset)")
+    which.add_argument("--case", type=int, metavar="N", help=f"paper Table 2 row ({min(TABLE2)}-{max(TABLE2)})")
+    which.add_argument("--cv", type=float, metavar="PERCENT", help="inlet solids volume fraction in %% (0 = water alone)")
+    which.add_argument("--uf", type=float, metavar="M_S", help="inlet water velocity in m/s")
+    which.add_argument("--dp", type=float, metavar="MM", help="particle diameter in mm")
+    run.add_argument("--preset", default="quick", help=f"one of {', '.join(PRESETS)} (default quick)")
+    run.add_argument("--np", type=int, dest="n_procs", help="MPI processes, axial decomposition (default: the preset's)")
+    run.add_argument("--end-time", type=float, metavar="S", help="simulated time in s (the averaging window keeps its length and ends here)")
+    run.add_argument("--out", type=Path, help="run directory (default runs/<preset>-<case>)")
+    run.add_argument("--quiet", action="store_true", help="no progress bar")
+
+    post = sub.add_parser("post", help="post-process a run directory again")
+    post.add_argument("run_dir", type=Path)
+    return p
+
+
+def _config_from_args(args):
+    if args.case is not None and any(v is not None for v in (args.cv, args.uf, args.dp)):
+        raise ConfigError("case", args.case, "a Table 2 row sets C_v, U_f and d itself",
+                          "either --case N or --cv/--uf/--dp")
+    return make_config(
+        args.preset, table2_row=args.case,
+        cv=None if args.cv is None else args.cv / 100.0,
+        uf=args.uf,
+        dp=None if args.dp is None else args.dp / 1000.0,
+        end_time=args.end_time, n_procs=args.n_procs)
+
+
+def _default_out(cfg) -> Path:
+    name = f"row{cfg.table2_row}" if cfg.table2_row else f"cv{cfg.cv * 100:g}_uf{cfg.uf:g}_dp{cfg.dp * 1000:g}"
+    return Path("runs") / f"{cfg.preset}-{name}"
+
+
+def cmd_run(args) -> int:
+    cfg = _config_from_args(args)
+    out = args.out or _default_out(cfg)
+    if out.exists():
+        existing = casegen.read_config(out) if (out / "case.json").exists() else None
+        if existing is None or existing.to_dict() != cfg.to_dict():
+            raise ConfigError("out", str(out), "directory exists and holds another case",
+                              "a new directory, or the same inputs to resume this one")
+        print(f"run-case: resuming {out} from t = {runner.latest_time(out):g} s")
+    else:
+        foamenv.check_built()
+        casegen.generate(cfg, out)
+        print(f"run-case: {out}: C_v {cfg.cv * 100:g} %, U_f {cfg.uf:g} m/s, d {cfg.dp * 1000:g} mm, "
+              f"preset {cfg.preset}, {cfg.injection_rate:.1f} particles/s")
+    timings = runner.run_case(out, quiet=args.quiet)
+    summary = post_process(out, timings)
+    p = summary["pressure"]
+    print(f"run-case: done in {timings['solver_s']:.0f} s: dp = {p['dp_Pa']:.0f} +- {p['dp_Pa_stderr']:.0f} Pa, "
+          f"I_total = {p['I_total']:.3f}, particles in pipe {summary['particles']['in_pipe']}; "
+          f"results in {out / 'results'}")
+    return 0
+
+
+def cmd_post(args) -> int:
+    if not (args.run_dir / "case.json").exists():
+        raise ConfigError("run_dir", str(args.run_dir), "not a run directory (no case.json)", "a directory made by run-case run")
+    summary = post_process(args.run_dir)
+    print(json.dumps({k: summary[k] for k in ("dp_Pa", "I_total", "I_excess")}, indent=2))
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    try:
+        return {"run": cmd_run, "post": cmd_post}[args.command](args)
+    except ConfigError as e:
+        print(f"run-case: error: {e}", file=sys.stderr)
+        return 2
+    except (foamenv.FoamNotBuilt, runner.RunError) as e:
+        print(f"run-case: error: {e}", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,276 @@
+"""The single source of every input of a run: `CaseConfig`.
+
+Everything is SI inside (`case.json` too); the CLI takes the paper's Table 2
+units (C_v in %, U_f in m/s, d in mm) and converts once, here.  A config is
+validated as a whole before anything is written or run: `validate()` raises a
+`ConfigError` naming the field, the value, the reason and what is allowed.
+"""
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+from dataclasses import dataclass, field, fields
+
+WATER_DENSITY = 998.2  # kg/m^3 (PHYSICS.md 7)
+WATER_VISCOSITY = 1.0e-3  # Pa s
+
+
+class ConfigError(ValueError):
+    """A bad input: which field, which value, why, and what is allowed."""
+
+    def __init__(self, field_name: str, value, reason: str, allowed: str):
+        self.field_name, self.value, self.reason, self.allowed = field_name, value, reason, allowed
+        super().__init__(f"{field_name} = {value!r}: {reason}; allowed: {allowed}")
+
+
+@dataclass
+class Material:
+    """Particle and wall material (paper Table 1)."""
+
+    rho_p: float = 2450.0  # kg/m^3
+    youngs_modulus: float = 1.0e7  # Pa
+    poissons_ratio: float = 0.3
+    restitution: float = 0.85
+    friction_pp: float = 0.1
+    friction_pw: float = 0.2
+
+
+@dataclass
+class Mesh:
+    """O-grid pipe mesh (see pycase.mesh)."""
+
+    diameter: float = 0.0304  # m
+    length: float = 2.5  # m
+    n_core: int = 8  # cells across the core square
+    n_radial: int = 12  # cells from the core square to the wall
+    n_axial: int = 200
+    wall_cell: float = 0.26e-3  # m, first wall-cell thickness
+    core_fraction: float = 0.44  # core square half-width / R
+
+
+@dataclass
+class Timing:
+    dt_cfd: float = 2.0e-4  # s
+    end_time: float = 4.0  # s
+    write_interval: float = 0.05  # s: fields and sampling
+    average_start: float = 2.0  # s
+    average_end: float = 4.0  # s
+    # OpenFOAM's stock collision model sub-cycles so that the fastest parcel's
+    # estimated contact time spans this many steps; 4 gives 10-12 sub-cycles per
+    # CFD step for 2 mm beads at 4.5 m/s, i.e. the paper's 2e-5 s DEM step
+    # (until the configured DEM step of the contact-model issue replaces it).
+    collision_resolution_steps: int = 4
+
+
+@dataclass
+class Sampling:
+    z_profile: float = 2.2  # m
+    z_pressure_low: float = 1.7  # m
+    z_pressure_high: float = 2.2  # m
+    n_bins: int = 10  # equal-area radial bins
+    slab_half_width: float = 0.01  # m, particles within z_profile +- this
+
+
+@dataclass
+class CaseConfig:
+    cv: float = 0.025  # inlet solids volume fraction
+    uf: float = 4.5  # m/s
+    dp: float = 2.0e-3  # m
+    preset: str = "quick"
+    table2_row: int | None = None
+    n_procs: int = 1
+    material: Material = field(default_factory=Material)
+    mesh: Mesh = field(default_factory=Mesh)
+    timing: Timing = field(default_factory=Timing)
+    sampling: Sampling = field(default_factory=Sampling)
+    rho_f: float = WATER_DENSITY
+    mu_f: float = WATER_VISCOSITY
+
+    # ---- derived quantities (one place for each formula) ----
+    @property
+    def pipe_area(self) -> float:
+        return math.pi * self.mesh.diameter**2 / 4.0
+
+    @property
+    def particle_volume(self) -> float:
+        return math.pi * self.dp**3 / 6.0
+
+    @property
+    def injection_rate(self) -> float:
+        """Particles per second, N = C_v U_f A / V_p (PHYSICS.md 7)."""
+        return self.cv * self.uf * self.pipe_area / self.particle_volume
+
+    @property
+    def nu_f(self) -> float:
+        return self.mu_f / self.rho_f
+
+    def to_dict(self) -> dict:
+        return dataclasses.asdict(self)
+
+    def to_json(self) -> str:
+        return json.dumps(self.to_dict(), indent=2, sort_keys=True)
+
+    @classmethod
+    def from_dict(cls, data: dict) -> "CaseConfig":
+        data = dict(data)
+        groups = {"material": Material, "mesh": Mesh, "timing": Timing, "sampling": Sampling}
+        kwargs = {}
+        known = {f.name for f in fields(cls)}
+        for key, value in data.items():
+            if key not in known:
+                raise ConfigError(key, value, "unknown key", ", ".join(sorted(known)))
+            if key in groups:
+                sub_known = {f.name for f in fields(groups[key])}
+                for sub in value:
+                    if sub not in sub_known:
+                        raise ConfigError(f"{key}.{sub}", value[sub], "unknown key", ", ".join(sorted(sub_known)))
+                kwargs[key] = groups[key](**value)
+            else:
+                kwargs[key] = value
+        return cls(**kwargs)
+
+    # ---- validation ----
+    def validate(self) -> "CaseConfig":
+        def need(ok: bool, name: str, value, reason: str, allowed: str):
+            if not ok:
+                raise ConfigError(name, value, reason, allowed)
+
+        def positive(name: str, value):
+            need(isinstance(value, (int, float)) and math.isfinite(value) and value > 0,
+                 name, value, "must be a positive number", "> 0")
+
+        need(self.preset in PRESETS, "preset", self.preset, "unknown preset", ", ".join(PRESETS))
+        if self.table2_row is not None:
+            need(self.table2_row in TABLE2, "table2_row", self.table2_row, "no such Table 2 row", "1-9")
+        need(isinstance(self.cv, (int, float)) and math.isfinite(self.cv) and 0 <= self.cv < 0.60,
+             "cv", self.cv, "solids volume fraction out of range", "0 <= C_v < 60 %")
+        positive("uf", self.uf)
+        positive("dp", self.dp)
+        need(isinstance(self.n_procs, int) and 1 <= self.n_procs <= 64, "n_procs", self.n_procs,
+             "number of MPI processes out of range", "integer 1-64")
+        m = self.mesh
+        for name in ("diameter", "length", "wall_cell"):
+            positive(f"mesh.{name}", getattr(m, name))
+        for name in ("n_core", "n_radial", "n_axial"):
+            value = getattr(m, name)
+            need(isinstance(value, int) and value >= 2, f"mesh.{name}", value,
+                 "cell count must be an integer of at least 2", "integer >= 2")
+        need(0.2 <= m.core_fraction <= 0.6, "mesh.core_fraction", m.core_fraction,
+             "core square half-width out of range", "0.2-0.6 of R")
+        outer = (1 - m.core_fraction) * m.diameter / 2
+        need(m.wall_cell * m.n_radial < outer, "mesh.wall_cell", m.wall_cell,
+             f"{m.n_radial} wall cells of this thickness do not fit in the {outer * 1e3:.2f} mm outer ring",
+             f"< {outer / m.n_radial * 1e3:.3f} mm")
+        need(self.dp < m.diameter, "dp", self.dp, "particle is wider than the pipe",
+             f"< {m.diameter * 1e3:g} mm (pipe diameter)")
+        for name in ("rho_p", "youngs_modulus"):
+            positive(f"material.{name}", getattr(self.material, name))
+        need(0 <= self.material.poissons_ratio < 0.5, "material.poissons_ratio", self.material.poissons_ratio,
+             "Poisson's ratio out of range", "0 <= nu < 0.5")
+        need(0 < self.material.restitution <= 1, "material.restitution", self.material.restitution,
+             "restitution coefficient out of range", "0 < e <= 1")
+        for name in ("friction_pp", "friction_pw"):
+            value = getattr(self.material, name)
+            need(value >= 0, f"material.{name}", value, "friction coefficient is negative", ">= 0")
+        positive("rho_f", self.rho_f)
+        positive("mu_f", self.mu_f)
+        t = self.timing
+        for name in ("dt_cfd", "end_time", "write_interval"):
+            positive(f"timing.{name}", getattr(t, name))
+        need(t.dt_cfd < t.end_time, "timing.dt_cfd", t.dt_cfd, "CFD step longer than the run", f"< end time {t.end_time} s")
+        steps = t.write_interval / t.dt_cfd
+        need(abs(steps - round(steps)) < 1e-6 * steps, "timing.write_interval", t.write_interval,
+             "must be a whole multiple of the CFD step", f"k x {t.dt_cfd} s")
+        need(0 <= t.average_start < t.average_end <= t.end_time + 1e-12, "timing.average_start",
+             (t.average_start, t.average_end), "averaging window outside the simulated time",
+             f"0 <= start < end <= end time ({t.end_time} s)")
+        s = self.sampling
+        for name in ("z_profile", "z_pressure_low", "z_pressure_high"):
+            value = getattr(s, name)
+            need(0 < value < m.length, f"sampling.{name}", value, "sampling plane outside the pipe",
+                 f"0 < z < pipe length {m.length} m")
+        need(s.z_pressure_low < s.z_pressure_high, "sampling.z_pressure_low", s.z_pressure_low,
+             "pressure planes in the wrong order", f"< z_pressure_high ({s.z_pressure_high} m)")
+        need(isinstance(s.n_bins, int) and 1 <= s.n_bins <= 100, "sampling.n_bins", s.n_bins,
+             "radial bin count out of range", "integer 1-100")
+        positive("sampling.slab_half_width", s.slab_half_width)
+        need(isinstance(t.collision_resolution_steps, int) and 1 <= t.collision_resolution_steps <= 100,
+             "timing.collision_resolution_steps", t.collision_resolution_steps,
+             "steps per contact out of range", "integer 1-100")
+        return self
+
+
+# Paper Table 2: row -> (C_v, U_f m/s, d m).  Rows 2, 6 and 9 are the same case.
+TABLE2 = {
+    1: (0.010, 4.5, 2.0e-3),
+    2: (0.025, 4.5, 2.0e-3),
+    3: (0.050, 4.5, 2.0e-3),
+    4: (0.025, 1.5, 2.0e-3),
+    5: (0.025, 3.0, 2.0e-3),
+    6: (0.025, 4.5, 2.0e-3),
+    7: (0.025, 4.5, 1.0e-3),
+    8: (0.025, 4.5, 1.5e-3),
+    9: (0.025, 4.5, 2.0e-3),
+}
+
+# Presets: what each trades against `paper` is in the README.
+PRESETS = {
+    # A short pipe and coarse mesh, a few hundred particles, for tests and CI.
+    "smoke": dict(
+        cv=0.005, n_procs=1,
+        mesh=dict(length=0.6, n_core=8, n_radial=6, n_axial=60),
+        timing=dict(end_time=0.2, average_start=0.1, average_end=0.2),
+        sampling=dict(z_profile=0.5, z_pressure_low=0.3, z_pressure_high=0.5, n_bins=5),
+    ),
+    # The real pipe and physics on a coarse mesh, short simulated time.
+    "quick": dict(
+        n_procs=2,
+        mesh=dict(length=2.5, n_core=8, n_radial=6, n_axial=125),
+        timing=dict(end_time=0.6, average_start=0.5, average_end=0.6),
+        sampling=dict(n_bins=8),
+    ),
+    # The paper's mesh (89,600 cells), steps, 4 s with 2-4 s averaging.
+    "paper": dict(
+        n_procs=2,
+        mesh=dict(length=2.5, n_core=8, n_radial=12, n_axial=200),
+        timing=dict(end_time=4.0, average_start=2.0, average_end=4.0),
+    ),
+}
+
+
+def _merge(base: dict, over: dict) -> dict:
+    out = dict(base)
+    for key, value in over.items():
+        out[key] = _merge(out.get(key, {}), value) if isinstance(value, dict) else value
+    return out
+
+
+def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: float | None = None,
+                uf: float | None = None, dp: float | None = None, end_time: float | None = None,
+                n_procs: int | None = None) -> CaseConfig:
+    """A validated config from a preset, optionally a Table 2 row, and overrides (SI)."""
+    if preset not in PRESETS:
+        raise ConfigError("preset", preset, "unknown preset", ", ".join(PRESETS))
+    data = _merge({"preset": preset}, PRESETS[preset])
+    if n_procs is not None:
+        data["n_procs"] = n_procs
+    if table2_row is not None:
+        if table2_row not in TABLE2:
+            raise ConfigError("case", table2_row, "no such Table 2 row", "1-9")
+        data["cv"], data["uf"], data["dp"] = TABLE2[table2_row]
+        data["table2_row"] = table2_row
+    for name, value in (("cv", cv), ("uf", uf), ("dp", dp)):
+        if value is not None:
+            data[name] = value
+    if end_time is not None:
+        timing = data.setdefault("timing", {})
+        base = _merge(dataclasses.asdict(Timing()), timing)
+        if not (isinstance(end_time, (int, float)) and end_time > 0):
+            raise ConfigError("end_time", end_time, "must be a positive number", "> 0 s")
+        # Keep the averaging window's length, ending at the new end time.
+        window = base["average_end"] - base["average_start"]
+        timing["end_time"] = end_time
+        timing["average_end"] = end_time
+        timing["average_start"] = max(0.0, end_time - window)
+    return CaseConfig.from_dict(data).validate()

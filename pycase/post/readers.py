@@ -1,0 +1,113 @@
+"""Readers of what OpenFOAM writes: function-object output, the solver log
+(through PyFoam's log analyser) and the particle cloud (through pyvista)."""
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import numpy as np
+
+from ..runner import solver_analyzer
+
+_VECTOR = re.compile(r"\(([^()]*)\)")
+
+
+def surface_field_value(run_dir: Path, name: str) -> dict[str, np.ndarray]:
+    """Time series of a surfaceFieldValue function object: {'t': ..., column: ...}.
+    Restarts write further files (surfaceFieldValue_<t>.dat, or new start-time
+    folders); they are merged, a later file winning for a repeated time."""
+    rows: dict[float, list[float]] = {}
+    header: list[str] = []
+    files = sorted((run_dir / "postProcessing" / name).glob("*/surfaceFieldValue*.dat"),
+                   key=lambda p: (float(p.parent.name), p.stat().st_mtime))
+    for path in files:
+        for line in path.read_text().splitlines():
+            if line.startswith("# Time"):
+                header = [h.strip() for h in line[1:].split("\t") if h.strip()]
+            elif line and not line.startswith("#"):
+                line = _VECTOR.sub(lambda m: m.group(1), line)
+                values = [float(v) for v in line.split()]
+                rows[values[0]] = values[1:]
+    if not rows:
+        raise FileNotFoundError(f"no output of function object {name!r} under {run_dir / 'postProcessing'}")
+    times = np.array(sorted(rows))
+    data = np.array([rows[t] for t in times])
+    out = {"t": times}
+    col = 0
+    for head in header[1:]:
+        width = 3 if "(U" in head else 1
+        out[head] = data[:, col] if width == 1 else data[:, col:col + width]
+        col += width
+    return out
+
+
+def plane_samples(run_dir: Path, name: str = "profilePlane", surface: str = "zProfile") -> dict[float, dict]:
+    """Raw plane samples per write time: {t: {'xy': (n,2), field: values}}."""
+    out = {}
+    for tdir in (run_dir / "postProcessing" / name).iterdir():
+        try:
+            t = float(tdir.name)
+        except ValueError:
+            continue
+        sample = {}
+        for path in tdir.glob(f"*_{surface}.raw"):
+            field = path.name[: -len(f"_{surface}.raw")]
+            data = np.loadtxt(path, comments="#", ndmin=2)
+            sample["xy"] = data[:, :2]
+            sample[field] = data[:, 3:] if data.shape[1] > 4 else data[:, 3]
+        if sample:
+            out[t] = sample
+    return dict(sorted(out.items()))
+
+
+def solver_log(run_dir: Path, solver: str) -> dict:
+    """Particle bookkeeping from the solver log: the last cloud report."""
+    log = run_dir / f"log.{solver}"
+    analyzer = solver_analyzer()
+    injected = in_pipe = None
+    escaped: dict[str, int] = {}
+    patch = None
+    wall_clock = 0.0
+    with open(log, errors="replace") as f:
+        for line in f:
+            analyzer.analyzeLine(line.rstrip("\n"))
+            s = line.strip()
+            if s.startswith("Current number of parcels"):
+                in_pipe = int(s.split("=")[1])
+                escaped = {}
+            elif s.startswith("- parcels added"):
+                injected = int(s.split("=")[1])
+            elif s.startswith("Parcel fate: patch"):
+                patch = s.split()[3]
+            elif s.startswith("- escape") and patch is not None:
+                escaped[patch] = int(s.split("=")[1].split(",")[0])
+                patch = None
+            elif s.startswith("ExecutionTime"):
+                wall_clock = float(s.split("=")[1].split()[0])
+    return {"time": float(analyzer.getTime() or 0.0), "particles_in_pipe": in_pipe or 0,
+            "particles_injected": injected or 0, "particles_escaped": escaped,
+            "execution_time_s": wall_clock}
+
+
+def cloud_at_times(run_dir: Path, times: list[float], cloud: str = "kinematicCloud") -> dict[float, dict]:
+    """Particle positions, velocities and diameters at written times (pyvista)."""
+    import pyvista as pv
+
+    foam = run_dir / "case.foam"
+    foam.touch()
+    reader = pv.OpenFOAMReader(str(foam))
+    reader.reader.EnableAllLagrangianArrays()
+    out = {}
+    for t in times:
+        reader.set_active_time_value(t)
+        data = reader.read()
+        try:
+            c = data["lagrangian"][cloud]
+        except (KeyError, TypeError):
+            c = None
+        if c is None or c.n_points == 0:
+            out[t] = {"points": np.zeros((0, 3)), "U": np.zeros((0, 3)), "d": np.zeros(0)}
+        else:
+            out[t] = {"points": np.asarray(c.points), "U": np.asarray(c.point_data["U"]),
+                      "d": np.asarray(c.point_data["d"])}
+    return out

@@ -1,0 +1,170 @@
+"""Radial profiles, pressure drop and run summary (ARCHITECTURE.md, run-directory contract).
+
+Averages are over the config's window [average_start, average_end]; each
+quantity's standard error comes from batch means: the window's samples are cut
+into `N_BATCHES` consecutive batches, whose means are treated as independent.
+"""
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from .. import foamenv
+from ..casegen import case_parameters, read_config
+from .readers import cloud_at_times, plane_samples, solver_log, surface_field_value
+
+G = 9.81  # m/s^2, as constant/g
+N_BATCHES = 5
+
+
+def atomic_write(path: Path, text: str) -> None:
+    """Write text to path through a temporary file and a rename."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
+    with os.fdopen(fd, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
+def batch_mean(samples: np.ndarray, n_batches: int = N_BATCHES) -> tuple[float, float]:
+    """Mean and its standard error from batch means (NaN error if too few samples)."""
+    samples = np.asarray(samples, dtype=float)
+    samples = samples[np.isfinite(samples)]
+    if samples.size == 0:
+        return math.nan, math.nan
+    if samples.size < 2 * n_batches:
+        err = samples.std(ddof=1) / math.sqrt(samples.size) if samples.size > 1 else math.nan
+        return float(samples.mean()), float(err)
+    batches = np.array([b.mean() for b in np.array_split(samples, n_batches)])
+    return float(batches.mean()), float(batches.std(ddof=1) / math.sqrt(n_batches))
+
+
+def equal_area_edges(n_bins: int) -> np.ndarray:
+    """r/R bin edges of n rings of equal area."""
+    return np.sqrt(np.arange(n_bins + 1) / n_bins)
+
+
+def _bin_means(r_over_r: np.ndarray, values: np.ndarray, edges: np.ndarray) -> np.ndarray:
+    idx = np.clip(np.digitize(r_over_r, edges) - 1, 0, len(edges) - 2)
+    out = np.full(len(edges) - 1, np.nan)
+    for i in range(len(edges) - 1):
+        sel = idx == i
+        if sel.any():
+            out[i] = values[sel].mean()
+    return out
+
+
+def radial_profiles(run_dir: Path, cfg) -> tuple[list[str], list[list[float]]]:
+    """Profiles over r/R at the profile plane: header and rows (SI)."""
+    t_lo, t_hi = cfg.timing.average_start, cfg.timing.average_end
+    radius = cfg.mesh.diameter / 2.0
+    edges = equal_area_edges(cfg.sampling.n_bins)
+    centres = np.sqrt(0.5 * (edges[1:] ** 2 + edges[:-1] ** 2))  # area-median radius of each ring
+    samples = {t: s for t, s in plane_samples(run_dir).items() if t_lo - 1e-9 <= t <= t_hi + 1e-9}
+    per_time = {"alpha_p": [], "Uz_fluid_m_s": [], "u_rms_m_s": [], "Uz_particle_m_s": []}
+    for t, s in samples.items():
+        r = np.hypot(s["xy"][:, 0], s["xy"][:, 1]) / radius
+        per_time["alpha_p"].append(_bin_means(r, 1.0 - s["alpha.water"], edges))
+        per_time["Uz_fluid_m_s"].append(_bin_means(r, s["U.water"][:, 2], edges))
+        per_time["u_rms_m_s"].append(_bin_means(r, np.sqrt(2.0 * np.maximum(s["k.water"], 0) / 3.0), edges))
+    z_plane = case_parameters(cfg)["zProfile"]
+    if cfg.cv > 0 and samples:
+        clouds = cloud_at_times(run_dir, list(samples))
+        for c in clouds.values():
+            sel = np.abs(c["points"][:, 2] - z_plane) <= cfg.sampling.slab_half_width
+            r = np.hypot(c["points"][sel, 0], c["points"][sel, 1]) / radius
+            per_time["Uz_particle_m_s"].append(_bin_means(r, c["U"][sel, 2], edges))
+    header = ["r_over_R"]
+    columns = [centres]
+    for name, series in per_time.items():
+        arr = np.array(series) if series else np.full((1, len(centres)), np.nan)
+        stats = [batch_mean(arr[:, i]) for i in range(len(centres))]
+        header += [name, f"{name}_stderr"]
+        columns += [np.array([m for m, _ in stats]), np.array([e for _, e in stats])]
+    return header, [list(map(float, row)) for row in zip(*columns)]
+
+
+def pressure_drop(run_dir: Path, cfg) -> dict:
+    """Static pressure drop between the two pressure planes, in Pa, and I."""
+    low = surface_field_value(run_dir, "pressurePlaneLow")
+    high = surface_field_value(run_dir, "pressurePlaneHigh")
+    t = low["t"]
+    window = (t >= cfg.timing.average_start - 1e-9) & (t <= cfg.timing.average_end + 1e-9)
+    params = case_parameters(cfg)
+    dz = params["zPressureHigh"] - params["zPressureLow"]
+    # p is kinematic (p/rho_f): multiply by rho_f for Pa.
+    dp = (low["areaAverage(p)"] - high["areaAverage(p)"]) * cfg.rho_f
+    dp_mean, dp_err = batch_mean(dp[window])
+    u_mean, u_err = batch_mean(high["areaAverage(U.water)"][window, 2])
+    column = cfg.rho_f * G * dz
+    return {
+        "z_low_m": params["zPressureLow"], "z_high_m": params["zPressureHigh"],
+        "dp_Pa": dp_mean, "dp_Pa_stderr": dp_err,
+        "water_column_Pa": column,
+        "I_total": dp_mean / column, "I_total_stderr": dp_err / column,
+        "I_excess": (dp_mean - column) / column, "I_excess_stderr": dp_err / column,
+        "Uz_fluid_mean_plane_m_s": u_mean, "Uz_fluid_mean_plane_m_s_stderr": u_err,
+        "n_samples": int(window.sum()),
+    }
+
+
+def post_process(run_dir: Path, timings: dict | None = None) -> dict:
+    """Write results/summary.json and results/profiles.csv; return the summary."""
+    run_dir = Path(run_dir)
+    cfg = read_config(run_dir)
+    record = json.loads((run_dir / "case.json").read_text())
+    log = solver_log(run_dir, foamenv.SOLVER)
+    header, rows = radial_profiles(run_dir, cfg)
+    pressure = pressure_drop(run_dir, cfg)
+    prof = {name: [row[i] for row in rows] for i, name in enumerate(header)}
+    escaped = sum(log["particles_escaped"].values())
+    summary = {
+        "inputs": {"cv": cfg.cv, "uf_m_s": cfg.uf, "dp_m": cfg.dp, "preset": cfg.preset,
+                   "table2_row": cfg.table2_row, "n_procs": cfg.n_procs},
+        "build_id": record.get("build_id"), "git_commit": record.get("git_commit"),
+        "simulated_time_s": log["time"],
+        "averaging_window_s": [cfg.timing.average_start, cfg.timing.average_end],
+        "pressure": pressure,
+        "dp_Pa": pressure["dp_Pa"], "I_total": pressure["I_total"], "I_excess": pressure["I_excess"],
+        "particles": {
+            "injected": log["particles_injected"], "in_pipe": log["particles_in_pipe"],
+            "escaped_by_patch": log["particles_escaped"], "escaped": escaped,
+            "balance_error": log["particles_injected"] - log["particles_in_pipe"] - escaped,
+            "injection_rate_per_s": cfg.injection_rate,
+        },
+        "in_situ_solids_fraction_profile_plane": _area_mean(prof["alpha_p"]),
+        "mean_slip_velocity_m_s": _area_mean(np.array(prof["Uz_fluid_m_s"]) - np.array(prof["Uz_particle_m_s"])),
+        "collision_rates": None,  # collision counting arrives with the contact models (issue 4)
+        "wall_time_s": dict(timings or {}, solver_execution_time_s=log["execution_time_s"]),
+    }
+    buf = io.StringIO()
+    writer = csv.writer(buf)
+    writer.writerow(header)
+    writer.writerows([[f"{v:.8g}" for v in row] for row in rows])
+    atomic_write(run_dir / "results" / "profiles.csv", buf.getvalue())
+    atomic_write(run_dir / "results" / "summary.json", json.dumps(_clean(summary), indent=2) + "\n")
+    return summary
+
+
+def _area_mean(values) -> float:
+    """Mean over equal-area rings (= area average), ignoring empty rings."""
+    values = np.asarray(values, dtype=float)
+    return float(np.nanmean(values)) if np.isfinite(values).any() else math.nan
+
+
+def _clean(obj):
+    """JSON has no NaN: write null for a quantity that could not be computed."""
+    if isinstance(obj, dict):
+        return {k: _clean(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_clean(v) for v in obj]
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return None
+    return obj

@@ -1,0 +1,126 @@
+"""End to end: real `smoke` runs of the solver through the CLI, checked for
+conservation and physical sanity.  These are the CI's OpenFOAM runs."""
+import csv
+import json
+import math
+
+import numpy as np
+import pytest
+from scipy.optimize import brentq
+
+from pycase import cli
+from pycase.config import WATER_DENSITY, WATER_VISCOSITY
+
+pytestmark = pytest.mark.solver
+G = 9.81
+
+
+def run(tmp_path_factory, name, *argv):
+    out = tmp_path_factory.mktemp(name) / "run"
+    assert cli.main(["run", "--preset", "smoke", "--quiet", "--out", str(out), *argv]) == 0
+    summary = json.loads((out / "results" / "summary.json").read_text())
+    with open(out / "results" / "profiles.csv") as f:
+        rows = list(csv.DictReader(f))
+    profiles = {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+    return out, summary, profiles
+
+
+@pytest.fixture(scope="module")
+def particles(tmp_path_factory, built):
+    return run(tmp_path_factory, "smoke")
+
+
+@pytest.fixture(scope="module")
+def water(tmp_path_factory, built):
+    return run(tmp_path_factory, "water", "--cv", "0", "--end-time", "0.1")
+
+
+def test_contract_files(particles):
+    out, summary, profiles = particles
+    record = json.loads((out / "case.json").read_text())
+    assert record["config"]["preset"] == "smoke" and record["build_id"]
+    for key in ("dp_Pa", "I_total", "I_excess", "particles", "in_situ_solids_fraction_profile_plane",
+                "mean_slip_velocity_m_s", "wall_time_s"):
+        assert key in summary
+    assert list(profiles)[:3] == ["r_over_R", "alpha_p", "alpha_p_stderr"]
+    assert (out / "Allrun").exists() and (out / "log.checkMesh").exists()
+
+
+def test_particles_are_conserved_exactly(particles):
+    _, summary, _ = particles
+    p = summary["particles"]
+    assert p["injected"] > 300 and p["in_pipe"] > 100 and p["escaped_by_patch"]["outlet"] > 0
+    assert p["injected"] == p["in_pipe"] + p["escaped"]
+    assert p["balance_error"] == 0
+
+
+def test_injection_rate(particles):
+    # N = C_v U_f A / V_p over the simulated time.  OpenFOAM's patchInjection
+    # rounds each step's count at random (and drops fractions below one parcel
+    # a step), so the count is only kept on average: within 5 % here.  The
+    # project's own injection (contact-model issue) keeps it exactly.
+    _, summary, _ = particles
+    p = summary["particles"]
+    expected = p["injection_rate_per_s"] * summary["simulated_time_s"]
+    assert p["injected"] == pytest.approx(expected, rel=0.05)
+
+
+def test_mean_fluid_velocity_equals_inlet_velocity(particles, water):
+    for _, summary, _ in (particles, water):
+        u = summary["pressure"]["Uz_fluid_mean_plane_m_s"]
+        assert u == pytest.approx(summary["inputs"]["uf_m_s"], rel=0.01)
+
+
+def test_pressure_drop_exceeds_water_column(particles, water):
+    for _, summary, _ in (particles, water):
+        p = summary["pressure"]
+        assert p["water_column_Pa"] == pytest.approx(WATER_DENSITY * G * (p["z_high_m"] - p["z_low_m"]))
+        # The mean exceeds the column by at least two standard errors.
+        assert p["dp_Pa"] - p["water_column_Pa"] > 2 * p["dp_Pa_stderr"]
+        assert p["I_excess"] > 0
+
+
+def colebrook_friction_factor(re: float) -> float:
+    """Smooth pipe: 1/sqrt(f) = -2 log10(2.51/(Re sqrt(f)))."""
+    return brentq(lambda f: 1 / math.sqrt(f) + 2 * math.log10(2.51 / (re * math.sqrt(f))), 1e-3, 0.1)
+
+
+def test_single_phase_friction_near_colebrook(water):
+    # PHYSICS.md 7: 4.5 m/s in D = 30.4 mm, Re = 1.37e5, f = 0.0169, ~5.6 kPa/m.
+    _, summary, _ = water
+    d, u = 0.0304, summary["inputs"]["uf_m_s"]
+    re = WATER_DENSITY * u * d / WATER_VISCOSITY
+    f = colebrook_friction_factor(re)
+    assert f == pytest.approx(0.0169, abs=3e-4)
+    expected = f / d * WATER_DENSITY * u**2 / 2
+    p = summary["pressure"]
+    measured = (p["dp_Pa"] - p["water_column_Pa"]) / (p["z_high_m"] - p["z_low_m"])
+    # 20 %: the smoke pipe is 0.6 m long (the planes sit 10-16 D from the
+    # inlet, in the developing region) and its mesh is coarse; the single-phase
+    # validation against 10 % on the paper mesh is the verification issue's.
+    assert measured == pytest.approx(expected, rel=0.20)
+
+
+def test_profiles_directions(particles, water):
+    for _, summary, prof in (particles, water):
+        u, k = prof["Uz_fluid_m_s"], prof["u_rms_m_s"]
+        assert np.all(np.isfinite(u)) and np.all(np.isfinite(k))
+        # Turbulent pipe flow: fastest in the core, slowest in the wall ring;
+        # fluctuations strongest near the wall.
+        assert u[0] > u[-1] and u.max() < 1.3 * summary["inputs"]["uf_m_s"]
+        assert k[-1] > k[0] > 0
+    _, summary, prof = particles
+    assert np.all(prof["alpha_p"] >= 0) and np.all(prof["alpha_p"] < 0.1)
+    # Particles reach the profile plane and move up.  (Their slip is not
+    # asserted: injected at U_f, 0.5 m is within their relaxation length.)
+    assert np.isfinite(prof["Uz_particle_m_s"]).sum() >= 3
+    assert np.nanmin(prof["Uz_particle_m_s"]) > 0
+    assert math.isfinite(summary["mean_slip_velocity_m_s"])
+
+
+def test_parallel_run_conserves_particles(tmp_path_factory, built):
+    out, summary, prof = run(tmp_path_factory, "smoke_np2", "--np", "2", "--end-time", "0.15")
+    assert (out / "processor1").exists() and (out / "log.reconstructPar").exists()
+    p = summary["particles"]
+    assert p["injected"] > 200 and p["balance_error"] == 0
+    assert summary["pressure"]["Uz_fluid_mean_plane_m_s"] == pytest.approx(4.5, rel=0.01)
