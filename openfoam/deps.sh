@@ -46,7 +46,7 @@ if [ ! -f "$FOAM_SOURCE_TREE/.unpacked" ]; then
     touch "$FOAM_SOURCE_TREE/.unpacked"
 fi
 
-if [ ! -x "$WM_DIR/platforms/linux64Gcc/wmkdepend" ]; then
+if [ ! -x "$WM_PROJECT_DIR/platforms/tools/${WM_ARCH}${WM_COMPILER}/wmkdepend" ]; then
     echo "deps: building wmake"
     make -s -C "$WM_DIR/src" > /dev/null
 fi

@@ -24,6 +24,18 @@ class ConfigError(ValueError):
         super().__init__(f"{field_name} = {value!r}: {reason}; allowed: {allowed}")
 
 
+class _SIValue(float):
+    """An SI value that prints with the CLI's unit too: 0.04 (= 40 mm)."""
+
+    def __new__(cls, si: float, shown: float, unit: str):
+        obj = super().__new__(cls, si)
+        obj.text = f"{si:g} (= {shown:g} {unit})"
+        return obj
+
+    def __repr__(self) -> str:
+        return self.text
+
+
 @dataclass
 class Material:
     """Particle and wall material (paper Table 1)."""
@@ -144,9 +156,10 @@ class CaseConfig:
         if self.table2_row is not None:
             need(self.table2_row in TABLE2, "table2_row", self.table2_row, "no such Table 2 row", "1-9")
         need(isinstance(self.cv, (int, float)) and math.isfinite(self.cv) and 0 <= self.cv < 0.60,
-             "cv", self.cv, "solids volume fraction out of range", "0 <= C_v < 60 %")
+             "cv", _SIValue(self.cv, self.cv * 100, "%"), "solids volume fraction out of range", "0 <= C_v < 60 %")
         positive("uf", self.uf)
-        positive("dp", self.dp)
+        need(isinstance(self.dp, (int, float)) and math.isfinite(self.dp) and self.dp > 0,
+             "dp", _SIValue(self.dp, self.dp * 1e3, "mm"), "must be a positive number", "> 0 mm")
         need(isinstance(self.n_procs, int) and 1 <= self.n_procs <= 64, "n_procs", self.n_procs,
              "number of MPI processes out of range", "integer 1-64")
         m = self.mesh
@@ -162,7 +175,7 @@ class CaseConfig:
         need(m.wall_cell * m.n_radial < outer, "mesh.wall_cell", m.wall_cell,
              f"{m.n_radial} wall cells of this thickness do not fit in the {outer * 1e3:.2f} mm outer ring",
              f"< {outer / m.n_radial * 1e3:.3f} mm")
-        need(self.dp < m.diameter, "dp", self.dp, "particle is wider than the pipe",
+        need(self.dp < m.diameter, "dp", _SIValue(self.dp, self.dp * 1e3, "mm"), "particle is wider than the pipe",
              f"< {m.diameter * 1e3:g} mm (pipe diameter)")
         for name in ("rho_p", "youngs_modulus"):
             positive(f"material.{name}", getattr(self.material, name))
@@ -185,6 +198,10 @@ class CaseConfig:
         need(0 <= t.average_start < t.average_end <= t.end_time + 1e-12, "timing.average_start",
              (t.average_start, t.average_end), "averaging window outside the simulated time",
              f"0 <= start < end <= end time ({t.end_time} s)")
+        last_write = math.floor(t.average_end / t.write_interval + 1e-9) * t.write_interval
+        need(last_write >= max(t.average_start, t.write_interval) - 1e-12, "timing.average_end", t.average_end,
+             "the averaging window holds no written time (fields are sampled every write interval)",
+             f"a window containing a multiple of {t.write_interval} s")
         s = self.sampling
         for name in ("z_profile", "z_pressure_low", "z_pressure_high"):
             value = getattr(s, name)

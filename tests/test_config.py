@@ -70,6 +70,7 @@ BAD_INPUTS = [
     (["--end-time", "0"], "end_time"),
     (["--end-time", "-1"], "end_time"),
     (["--np", "0"], "n_procs"),
+    (["--end-time", "0.02"], "timing.average_end"),  # shorter than the 0.05 s write interval
 ]
 
 

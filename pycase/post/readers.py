@@ -44,7 +44,8 @@ def surface_field_value(run_dir: Path, name: str) -> dict[str, np.ndarray]:
 def plane_samples(run_dir: Path, name: str = "profilePlane", surface: str = "zProfile") -> dict[float, dict]:
     """Raw plane samples per write time: {t: {'xy': (n,2), field: values}}."""
     out = {}
-    for tdir in (run_dir / "postProcessing" / name).iterdir():
+    folder = run_dir / "postProcessing" / name
+    for tdir in folder.iterdir() if folder.exists() else []:
         try:
             t = float(tdir.name)
         except ValueError:

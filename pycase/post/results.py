@@ -15,12 +15,12 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
+from foamlib import FoamFile
 
 from .. import foamenv
 from ..casegen import case_parameters, read_config
 from .readers import cloud_at_times, plane_samples, solver_log, surface_field_value
 
-G = 9.81  # m/s^2, as constant/g
 N_BATCHES = 5
 
 
@@ -103,7 +103,8 @@ def pressure_drop(run_dir: Path, cfg) -> dict:
     dp = (low["areaAverage(p)"] - high["areaAverage(p)"]) * cfg.rho_f
     dp_mean, dp_err = batch_mean(dp[window])
     u_mean, u_err = batch_mean(high["areaAverage(U.water)"][window, 2])
-    column = cfg.rho_f * G * dz
+    g = float(np.linalg.norm(FoamFile(run_dir / "constant" / "g")["value"]))  # the case's own gravity
+    column = cfg.rho_f * g * dz
     return {
         "z_low_m": params["zPressureLow"], "z_high_m": params["zPressureHigh"],
         "dp_Pa": dp_mean, "dp_Pa_stderr": dp_err,
