@@ -240,9 +240,10 @@ PRESETS = {
         timing=dict(end_time=0.2, average_start=0.1, average_end=0.2),
         sampling=dict(z_profile=0.5, z_pressure_low=0.3, z_pressure_high=0.5, n_bins=5),
     ),
-    # The real pipe and physics on a coarse mesh, short simulated time.
+    # The real pipe and physics on a coarse mesh, short simulated time;
+    # Table 2 row 1's loading (C_v 1 %) unless told otherwise, to fit in minutes.
     "quick": dict(
-        n_procs=2,
+        cv=0.010, n_procs=2,
         mesh=dict(length=2.5, n_core=8, n_radial=6, n_axial=125),
         timing=dict(end_time=0.6, average_start=0.5, average_end=0.6),
         sampling=dict(n_bins=8),
