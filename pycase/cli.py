@@ -10,8 +10,9 @@ import json
 import sys
 from pathlib import Path
 
-from . import casegen, foamenv, runner
+from . import casegen, foamenv, models, runner
 from .config import PRESETS, TABLE2, ConfigError, make_config
+from .models import MODELS
 from .post import post_process
 
 
@@ -34,6 +35,19 @@ def _parser() -> argparse.ArgumentParser:
 
     post = sub.add_parser("post", help="post-process a run directory again")
     post.add_argument("run_dir", type=Path)
+
+    models = sub.add_parser("models", help="the compiled force/torque/turbulence correlations")
+    msub = models.add_subparsers(dest="models_command", required=True)
+    ev = msub.add_parser("eval", help="print one model's coefficients as JSON")
+    ev.add_argument("model", choices=list(MODELS))
+    for name, text in (("re", "particle Reynolds number Re_p (Di Felice: eps d |u_r|/nu)"),
+                       ("omega-star", "dimensionless shear omega* = |omega_f| d/|u_r|"),
+                       ("spin-star", "dimensionless spin Omega* = |Omega_p| d/|u_r|"),
+                       ("beta", "Saffman-Mei beta = d |omega_f|/(2 |u_r|)"),
+                       ("re-r", "rotational Reynolds number Re_r = |Omega_rel| d^2/nu")):
+        ev.add_argument(f"--{name}", type=float, metavar="X", help=text)
+    pl = msub.add_parser("plot", help="draw the lift coefficient curves to a PNG")
+    pl.add_argument("--out", type=Path, default=Path("lift_coefficients.png"))
     return p
 
 
@@ -85,11 +99,22 @@ def cmd_post(args) -> int:
     return 0
 
 
+def cmd_models(args) -> int:
+    if args.models_command == "plot":
+        models.plot(args.out)
+        print(f"run-case: wrote {args.out}")
+        return 0
+    inputs = {name: getattr(args, name) for name in ("re", "omega_star", "spin_star", "beta", "re_r")
+              if getattr(args, name) is not None}
+    print(json.dumps(models.evaluate(args.model, **inputs)))
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
-        return {"run": cmd_run, "post": cmd_post}[args.command](args)
-    except ConfigError as e:
+        return {"run": cmd_run, "post": cmd_post, "models": cmd_models}[args.command](args)
+    except (ConfigError, models.ModelInputError) as e:
         print(f"run-case: error: {e}", file=sys.stderr)
         return 2
     except (foamenv.FoamNotBuilt, runner.RunError) as e:
