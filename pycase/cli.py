@@ -11,7 +11,7 @@ import sys
 from pathlib import Path
 
 from . import casegen, foamenv, models, runner
-from .config import PRESETS, TABLE2, ConfigError, make_config
+from .config import LIFT_MODELS, PRESETS, TABLE2, ConfigError, make_config
 from .models import MODELS
 from .post import post_process
 
@@ -28,6 +28,8 @@ def _parser() -> argparse.ArgumentParser:
     which.add_argument("--uf", type=float, metavar="M_S", help="inlet water velocity in m/s")
     which.add_argument("--dp", type=float, metavar="MM", help="particle diameter in mm")
     run.add_argument("--preset", default="quick", help=f"one of {', '.join(PRESETS)} (default quick)")
+    run.add_argument("--lift", choices=LIFT_MODELS, default="loth",
+                     help="lift set: Loth shear+spin (default), Saffman-Mei + Magnus, or none")
     run.add_argument("--np", type=int, dest="n_procs", help="MPI processes, axial decomposition (default: the preset's)")
     run.add_argument("--end-time", type=float, metavar="S", help="simulated time in s (the averaging window keeps its length and ends here)")
     run.add_argument("--out", type=Path, help="run directory (default runs/<preset>-<case>)")
@@ -60,12 +62,13 @@ def _config_from_args(args):
         cv=None if args.cv is None else args.cv / 100.0,
         uf=args.uf,
         dp=None if args.dp is None else args.dp / 1000.0,
-        end_time=args.end_time, n_procs=args.n_procs)
+        end_time=args.end_time, n_procs=args.n_procs, lift=args.lift)
 
 
 def _default_out(cfg) -> Path:
     name = f"row{cfg.table2_row}" if cfg.table2_row else f"cv{cfg.cv * 100:g}_uf{cfg.uf:g}_dp{cfg.dp * 1000:g}"
-    return Path("runs") / f"{cfg.preset}-{name}"
+    lift = "" if cfg.lift == "loth" else f"_lift-{cfg.lift}"
+    return Path("runs") / f"{cfg.preset}-{name}{lift}"
 
 
 def cmd_run(args) -> int:

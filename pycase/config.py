@@ -89,6 +89,7 @@ class CaseConfig:
     cv: float = 0.025  # inlet solids volume fraction
     uf: float = 4.5  # m/s
     dp: float = 2.0e-3  # m
+    lift: str = "loth"  # lift set: see LIFT_MODELS
     preset: str = "quick"
     table2_row: int | None = None
     n_procs: int = 1
@@ -153,6 +154,7 @@ class CaseConfig:
                  name, value, "must be a positive number", "> 0")
 
         need(self.preset in PRESETS, "preset", self.preset, "unknown preset", ", ".join(PRESETS))
+        need(self.lift in LIFT_MODELS, "lift", self.lift, "unknown lift set", ", ".join(LIFT_MODELS))
         if self.table2_row is not None:
             need(self.table2_row in TABLE2, "table2_row", self.table2_row, "no such Table 2 row", "1-9")
         need(isinstance(self.cv, (int, float)) and math.isfinite(self.cv) and 0 <= self.cv < 0.60,
@@ -218,6 +220,9 @@ class CaseConfig:
         return self
 
 
+# Lift sets (cases/verticalPipe/constant/liftModels/<name>)
+LIFT_MODELS = ("loth", "saffman-magnus", "none")
+
 # Paper Table 2: row -> (C_v, U_f m/s, d m).  Rows 2, 6 and 9 are the same case.
 TABLE2 = {
     1: (0.010, 4.5, 2.0e-3),
@@ -266,6 +271,7 @@ def _merge(base: dict, over: dict) -> dict:
 
 def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: float | None = None,
                 uf: float | None = None, dp: float | None = None, end_time: float | None = None,
+                lift: str | None = None,
                 n_procs: int | None = None) -> CaseConfig:
     """A validated config from a preset, optionally a Table 2 row, and overrides (SI)."""
     if preset not in PRESETS:
@@ -278,7 +284,7 @@ def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: flo
             raise ConfigError("case", table2_row, "no such Table 2 row", "1-9")
         data["cv"], data["uf"], data["dp"] = TABLE2[table2_row]
         data["table2_row"] = table2_row
-    for name, value in (("cv", cv), ("uf", uf), ("dp", dp)):
+    for name, value in (("cv", cv), ("uf", uf), ("dp", dp), ("lift", lift)):
         if value is not None:
             data[name] = value
     if end_time is not None:

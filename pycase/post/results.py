@@ -99,12 +99,13 @@ def pressure_drop(run_dir: Path, cfg) -> dict:
     window = (t >= cfg.timing.average_start - 1e-9) & (t <= cfg.timing.average_end + 1e-9)
     params = case_parameters(cfg)
     dz = params["zPressureHigh"] - params["zPressureLow"]
-    # p is kinematic (p/rho_f): multiply by rho_f for Pa.
-    dp = (low["areaAverage(p)"] - high["areaAverage(p)"]) * cfg.rho_f
+    # The solver's p is the kinematic dynamic pressure (p_static - rho_f g.x)/rho_f;
+    # the static drop adds the water column back: rho_f g.(x_low - x_high).
+    g = np.asarray(FoamFile(run_dir / "constant" / "g")["value"], dtype=float)  # the case's own gravity
+    column = cfg.rho_f * float(np.dot(g, [0.0, 0.0, -dz]))
+    dp = (low["areaAverage(p)"] - high["areaAverage(p)"]) * cfg.rho_f + column
     dp_mean, dp_err = batch_mean(dp[window])
     u_mean, u_err = batch_mean(high["areaAverage(U.water)"][window, 2])
-    g = float(np.linalg.norm(FoamFile(run_dir / "constant" / "g")["value"]))  # the case's own gravity
-    column = cfg.rho_f * g * dz
     return {
         "z_low_m": params["zPressureLow"], "z_high_m": params["zPressureHigh"],
         "dp_Pa": dp_mean, "dp_Pa_stderr": dp_err,

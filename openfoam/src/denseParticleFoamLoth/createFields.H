@@ -31,7 +31,7 @@ volVectorField Uc
     mesh
 );
 
-Info<< "Reading field p (kinematic, hydrostatic head included)\n" << endl;
+Info<< "Reading field p (kinematic dynamic pressure)\n" << endl;
 volScalarField p
 (
     IOobject

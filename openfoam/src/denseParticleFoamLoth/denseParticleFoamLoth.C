@@ -20,9 +20,11 @@ Description
         1/A of the pressure equation, and an explicit part that enters the
         face flux together with gravity (semi-implicit drag, PHYSICS.md 1).
 
-    The pressure p is kinematic and contains the hydrostatic head: gravity
-    enters through the face flux, so the outlet carries a fixed value and the
-    inlet and wall fixedFluxPressure.
+    The pressure p is the kinematic dynamic pressure, (p_static - rho_c g.x)/
+    rho_c: the water's own weight is balanced exactly by the hydrostatic head
+    and is left out of both (see UcEqn.H); gravity acts on the particles
+    (with their buoyancy) and through them on the water.  The outlet carries a
+    fixed value, the inlet and wall fixedFluxPressure.
 
     No physics formulas live here: forces, contacts, dispersion and the fluid
     fraction are the cloud's models (libpipeCfdDem and OpenFOAM's lagrangian

@@ -1,0 +1,77 @@
+"""Single particles in real solver runs (PHYSICS.md 2): a bead settling in
+still water reaches the Di Felice (Dallavalle) terminal velocity; a neutrally
+buoyant one stays at rest (buoyancy counted exactly once)."""
+import math
+
+import numpy as np
+import pytest
+from foamlib import FoamFile
+from scipy.optimize import brentq
+
+from pycase import casegen, runner
+from pycase.config import WATER_DENSITY, WATER_VISCOSITY, make_config
+from pycase.post.readers import cloud_at_times
+
+pytestmark = pytest.mark.solver
+G = 9.81
+
+
+def still_water_case(tmp_path, rho_p, z0=0.45, end_time=0.5):
+    """One particle at rest on the axis of a coarse, short pipe of still,
+    laminar water; one-way coupled and without turbulent dispersion, so that
+    only the particle forces act."""
+    cfg = make_config("smoke", end_time=end_time)
+    cfg.mesh.n_core, cfg.mesh.n_radial, cfg.mesh.n_axial = 4, 3, 30
+    cfg.material.rho_p = rho_p
+    cfg.validate()
+    case = casegen.generate(cfg, tmp_path / f"rho{rho_p:g}")
+    with FoamFile(case / "system" / "caseParameters") as f:
+        f["Uf"] = 0.0
+        f["injectionModel"] = "manual"
+        f["cloudCoupled"] = False
+        f["dispersionModel"] = "none"
+    # Still water is laminar (k-epsilon has nothing to live on at U = 0).
+    with FoamFile(case / "constant" / "turbulenceProperties.water") as f:
+        f["simulationType"] = "laminar"
+    positions = FoamFile(case / "constant" / "kinematicCloudPositions")
+    positions[None] = [[0.0, 0.0, z0]]
+    positions.class_ = "vectorField"
+    runner.run_case(case, quiet=True)
+    return case, cfg
+
+
+def test_terminal_settling_velocity(tmp_path, built):
+    # Terminal velocity of a 2 mm bead (rho 2450) in water with Di Felice's
+    # C_d0 = (0.63 + 4.8/sqrt(Re))^2 (Dallavalle) at eps = 1:
+    #   (rho_p - rho_f) g pi d^3/6 = (pi/8) C_d0 rho_f d^2 v^2
+    # solved here for v (about 0.23 m/s, Re ~ 460).
+    d, rho_p = 2e-3, 2450.0
+    nu = WATER_VISCOSITY / WATER_DENSITY
+
+    def balance(v):
+        re = v * d / nu
+        cd = (0.63 + 4.8 / math.sqrt(re)) ** 2
+        return (rho_p - WATER_DENSITY) * G * d / 6 - cd * WATER_DENSITY * v**2 / 8
+
+    v_terminal = brentq(balance, 0.01, 1.0)
+    assert v_terminal == pytest.approx(0.23, abs=0.01)
+
+    case, cfg = still_water_case(tmp_path, rho_p)
+    clouds = cloud_at_times(case, [0.4, 0.45, 0.5])
+    for t, c in clouds.items():
+        assert c["U"].shape == (1, 3), f"one particle expected at t = {t}"
+        # Falls straight down (still water, on the axis); within 2 % of terminal:
+        # the fluid fraction at the particle (eps ~ 0.99 in its cell) changes
+        # the drag by under 1 %.
+        assert abs(c["U"][0, 0]) < 1e-3 and abs(c["U"][0, 1]) < 1e-3
+        assert -c["U"][0, 2] == pytest.approx(v_terminal, rel=0.02)
+
+
+def test_neutrally_buoyant_particle_stays_at_rest(tmp_path, built):
+    # rho_p = rho_f: gravity (with its buoyancy factor 1 - rho_f/rho_p) and the
+    # pressure-gradient force (rho_f DU_c/Dt = 0 in still water) cancel.
+    case, _ = still_water_case(tmp_path, WATER_DENSITY, end_time=1.0)
+    c = cloud_at_times(case, [1.0])[1.0]
+    assert c["U"].shape == (1, 3)
+    assert np.linalg.norm(c["U"][0]) < 1e-4
+    assert c["points"][0, 2] == pytest.approx(0.45, abs=1e-4)
