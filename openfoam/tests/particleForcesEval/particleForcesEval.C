@@ -1,0 +1,132 @@
+/*---------------------------------------------------------------------------*\
+    pipeCfdDem -- License: GPL-3.0-or-later
+
+Application
+    particleForcesEval
+
+Description
+    Evaluates every force of the case's particleForces on one particle in a
+    prescribed carrier flow, U_c = (Uc0 + shear x) e_z (uniform shear, hence
+    uniform vorticity -shear e_y), with water properties and alpha = 1, and
+    prints one JSON object: the carrier velocity and vorticity seen at the
+    particle, Re_p, and for each force its explicit part Su and implicit
+    coefficient Sp (F = Su + Sp (U_c - U_p)), and its non-coupled part
+    (gravity is one: it does not act on the carrier).  tests/test_forces.py compares
+    them with hand formulas, in magnitude and direction.
+
+Usage
+    particleForcesEval -case DIR [-position "(x y z)"] [-Up "(u v w)"]
+        [-spin "(wx wy wz)"] [-Uc0 U] [-shear S] [-d D] [-rhoP RHO]
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "pipeCloud.H"
+
+int main(int argc, char *argv[])
+{
+    argList::addNote("Particle forces on one particle in a uniform shear flow");
+    argList::noParallel();
+    argList::noFunctionObjects();
+    argList::addOption("position", "point", "particle centre");
+    argList::addOption("Up", "vector", "particle velocity");
+    argList::addOption("spin", "vector", "particle angular velocity");
+    argList::addOption("Uc0", "scalar", "carrier axial velocity at x = 0");
+    argList::addOption("shear", "scalar", "carrier dU_z/dx");
+    argList::addOption("d", "scalar", "particle diameter");
+    argList::addOption("rhoP", "scalar", "particle density");
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "readGravitationalAcceleration.H"
+
+    const point position(args.getOrDefault<point>("position", point(0, 0, 0.3)));
+    const vector Up(args.getOrDefault<vector>("Up", Zero));
+    const vector spin(args.getOrDefault<vector>("spin", Zero));
+    const scalar Uc0(args.getOrDefault<scalar>("Uc0", 0));
+    const scalar shear(args.getOrDefault<scalar>("shear", 0));
+    const scalar d(args.getOrDefault<scalar>("d", 2e-3));
+    const scalar rhoP(args.getOrDefault<scalar>("rhoP", 2450));
+
+    auto carrierField = [&](const word& name, const dimensionSet& dims, const scalar value)
+    {
+        return volScalarField
+        (
+            IOobject(name, runTime.timeName(), mesh),
+            mesh,
+            dimensionedScalar(name, dims, value)
+        );
+    };
+    volScalarField rhoc(carrierField("rho.water", dimDensity, 998.2));
+    volScalarField muc(carrierField("mu.water", dimDynamicViscosity, 1e-3));
+    volScalarField alphac(carrierField("alpha.water", dimless, 1));
+
+    volVectorField Uc
+    (
+        IOobject("U.water", runTime.timeName(), mesh),
+        mesh,
+        dimensionedVector(dimVelocity, Zero)
+    );
+    const volVectorField& C = mesh.C();
+    forAll(Uc, celli)
+    {
+        Uc[celli] = vector(0, 0, Uc0 + shear*C[celli].x());
+    }
+    forAll(Uc.boundaryField(), patchi)
+    {
+        fvPatchVectorField& Up = Uc.boundaryFieldRef()[patchi];
+        const fvPatchVectorField& Cp = C.boundaryField()[patchi];
+        forAll(Up, facei)
+        {
+            Up[facei] = vector(0, 0, Uc0 + shear*Cp[facei].x());
+        }
+    }
+
+    pipeCloud cloud("kinematicCloud", rhoc, Uc, muc, g);
+
+    const label celli = mesh.findCell(position);
+    if (celli < 0)
+    {
+        FatalErrorInFunction
+            << "position " << position << " is outside the mesh" << exit(FatalError);
+    }
+    pipeCloud::parcelType p(mesh, position, celli);
+    p.d() = d;
+    p.rho() = rhoP;
+    p.nParticle() = 1;
+    p.U() = Up;
+    p.angularMomentum() = p.momentOfInertia()*spin;
+
+    pipeCloud::parcelType::trackingData td(cloud);
+    cloud.forces().cacheFields(true);
+    p.setCellValues(cloud, td);
+
+    const scalar mass = p.mass();
+    const scalar Re = p.Re(td);
+    const vector omega
+    (
+        fvc::curl(Uc)()[celli]
+    );
+
+    Sout.precision(12);
+    Sout<< "{\"Uc\": [" << td.Uc().x() << ", " << td.Uc().y() << ", " << td.Uc().z()
+        << "], \"omega_cell\": [" << omega.x() << ", " << omega.y() << ", " << omega.z()
+        << "], \"Re\": " << Re << ", \"mass\": " << mass << ", \"forces\": {";
+    const char* sep = "";
+    forAll(cloud.forces(), i)
+    {
+        const auto& force = cloud.forces()[i];
+        const scalar dt = runTime.deltaTValue();
+        const forceSuSp f = force.calcCoupled(p, td, dt, mass, Re, td.muc());
+        const forceSuSp nc = force.calcNonCoupled(p, td, dt, mass, Re, td.muc());
+        Sout<< sep << "\"" << force.type() << "\": {\"Su\": [" << f.Su().x() << ", "
+            << f.Su().y() << ", " << f.Su().z() << "], \"Sp\": " << f.Sp()
+            << ", \"Su_noncoupled\": [" << nc.Su().x() << ", " << nc.Su().y() << ", "
+            << nc.Su().z() << "]}";
+        sep = ", ";
+    }
+    Sout<< "}}" << endl;
+
+    cloud.forces().cacheFields(false);
+    return 0;
+}

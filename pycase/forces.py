@@ -1,0 +1,30 @@
+"""The compiled particle-force classes on one particle in a prescribed shear
+flow (openfoam/tests/particleForcesEval), for tests and for users comparing
+force models in a generated case."""
+from __future__ import annotations
+
+import json
+import subprocess
+from pathlib import Path
+
+from . import foamenv
+
+EVAL_APP = foamenv.PLATFORMS / "bin" / "particleForcesEval"
+
+
+def _vec(v) -> str:
+    return "(" + " ".join(repr(float(x)) for x in v) + ")"
+
+
+def evaluate(case: Path, *, position=(0.0, 0.0, 0.3), up=(0.0, 0.0, 0.0), spin=(0.0, 0.0, 0.0),
+             uc0: float = 0.0, shear: float = 0.0, d: float = 2e-3, rho_p: float = 2450.0) -> dict:
+    """Forces of the case's particleForces on one particle, the carrier
+    velocity being (uc0 + shear x) e_z.  Needs the case's mesh."""
+    args = [str(EVAL_APP), "-case", str(case), "-position", _vec(position), "-Up", _vec(up),
+            "-spin", _vec(spin), "-Uc0", repr(float(uc0)), "-shear", repr(float(shear)),
+            "-d", repr(float(d)), "-rhoP", repr(float(rho_p))]
+    out = subprocess.run(args, capture_output=True, text=True, env=foamenv.environment())
+    if out.returncode != 0:
+        raise RuntimeError(f"particleForcesEval failed:\n{out.stdout[-3000:]}\n{out.stderr[-3000:]}")
+    line = next(line for line in reversed(out.stdout.splitlines()) if line.startswith("{"))
+    return json.loads(line)

@@ -1,0 +1,136 @@
+"""The compiled force classes on one particle in a prescribed flow
+(particleForcesEval): magnitudes against the force formulas of PHYSICS.md 2
+written out here, and directions.  Coefficients come from the C++
+correlations, which test_correlations.py pins to hand values; what is tested
+here is how each class assembles its force: prefactors, vectors, signs."""
+import math
+import subprocess
+
+import numpy as np
+import pytest
+from foamlib import FoamFile
+
+from pycase import casegen, foamenv, forces
+from pycase.config import WATER_DENSITY as RHO, WATER_VISCOSITY as MU, make_config
+from pycase.models import evaluate as coeff
+
+pytestmark = pytest.mark.solver
+D = 2e-3
+# The carrier velocity at the particle is interpolated on a real mesh; the
+# forces are compared with the formulas evaluated at the values the
+# application reports, to 1e-6.  Shear lifts to 1e-4: the classes interpolate
+# the vorticity (cellPoint) where the application reports its cell value
+# (a uniform shear makes them agree to about 1e-5).
+REL = 1e-6
+
+
+def case_with_lift(tmp_path_factory, lift):
+    cfg = make_config("smoke", lift=lift)
+    case = casegen.generate(cfg, tmp_path_factory.mktemp(lift) / "case")
+    with FoamFile(case / "system" / "caseParameters") as f:
+        f["injectionModel"] = "manual"
+        f["dispersionModel"] = "none"
+    positions = FoamFile(case / "constant" / "kinematicCloudPositions")
+    positions[None] = [[0.0, 0.0, 0.3]]
+    positions.class_ = "vectorField"
+    subprocess.run(["blockMesh"], cwd=case, env=foamenv.environment(), capture_output=True, check=True)
+    return case
+
+
+@pytest.fixture(scope="module")
+def loth(tmp_path_factory, built):
+    return case_with_lift(tmp_path_factory, "loth")
+
+
+@pytest.fixture(scope="module")
+def saffman_magnus(tmp_path_factory, built):
+    return case_with_lift(tmp_path_factory, "saffman-magnus")
+
+
+def slip(out, up):
+    return np.array(out["Uc"]) - np.array(up)
+
+
+def test_di_felice_drag(loth):
+    # Dilute limit (alpha = 1): F = (pi/8) C_d0 rho d^2 |u_r| u_r, as Sp u_r.
+    up = (0.0, 0.0, 4.0)
+    out = forces.evaluate(loth, up=up, uc0=4.5)
+    ur = slip(out, up)
+    re = RHO * np.linalg.norm(ur) * D / MU
+    assert out["Re"] == pytest.approx(re, rel=REL)
+    cd0 = coeff("difelice", re=re)["Cd0"]
+    drag = out["forces"]["DiFeliceDrag"]
+    assert drag["Su"] == [0, 0, 0]
+    assert drag["Sp"] * ur == pytest.approx(math.pi / 8 * cd0 * RHO * D**2 * np.linalg.norm(ur) * ur, rel=REL)
+    # Hand value: u_r = 0.5 m/s, Re = 998.2, C_d0 = (0.63 + 4.8/31.594)^2 = 0.611415,
+    # F = 0.392699 * 0.611415 * 998.2 * 4e-6 * 0.25 = 2.3967e-4 N, upwards (drag on a lagging bead).
+    assert drag["Sp"] * ur[2] == pytest.approx(2.3967e-4, rel=2e-3)
+
+
+def test_buoyancy_counted_once(loth):
+    # gravity acts with (1 - rho_c/rho_p): m g (1 - rho_c/rho_p) = (rho_p - rho_c) V g, downwards.
+    out = forces.evaluate(loth)
+    weight = np.array(out["forces"]["gravity"]["Su_noncoupled"])
+    volume = math.pi * D**3 / 6
+    assert weight == pytest.approx([0, 0, -(2450.0 - RHO) * volume * 9.81], rel=REL)
+    # No fluid acceleration: no pressure-gradient or added-mass force.
+    for name in ("pressureGradient", "virtualMass"):
+        f = out["forces"][name]
+        assert np.allclose(f["Su"], 0) and np.allclose(f["Su_noncoupled"], 0)
+
+
+def test_loth_shear_lift_direction_and_sign_change(loth):
+    # Carrier (4.5 - 100 x) e_z: faster towards -x; vorticity +100 e_y.
+    position = (0.002, 0.001, 0.305)
+    for lag, towards_faster in ((0.01, True), (0.3, False)):  # Re_p ~ 20, then ~ 600 (> 59: negative C_L)
+        probe = forces.evaluate(loth, position=position, uc0=4.5, shear=-100)
+        up = (0.0, 0.0, probe["Uc"][2] - lag)
+        out = forces.evaluate(loth, position=position, up=up, uc0=4.5, shear=-100)
+        ur, omega = slip(out, up), np.array(out["omega_cell"])
+        assert omega[1] == pytest.approx(100, rel=1e-3)
+        magur, magw = np.linalg.norm(ur), np.linalg.norm(omega)
+        cl = coeff("loth", re=out["Re"], omega_star=magw * D / magur)["C_L_shear"]
+        expected = math.pi / 8 * RHO * D**2 * magur * cl * np.cross(ur, omega) / magw
+        lift = np.array(out["forces"]["LothLift"]["Su"])
+        assert lift == pytest.approx(expected, rel=1e-4, abs=1e-12)
+        assert (lift[0] < 0) == towards_faster and abs(lift[0]) > 100 * abs(lift[1])
+
+
+def test_spin_lift_direction(loth, saffman_magnus):
+    # Spinning about +z, moving along +x through still water: pushed along
+    # u_r x Omega_p = (-0.1, 0, 0) x (0, 0, 100) = (0, +10, 0): +y.
+    up, spin = (0.1, 0.0, 0.0), (0.0, 0.0, 100.0)
+    out = forces.evaluate(loth, up=up, spin=spin)
+    ur, w = slip(out, up), np.array(spin)
+    magur = np.linalg.norm(ur)
+    cl = coeff("loth", re=out["Re"], spin_star=np.linalg.norm(w) * D / magur)["C_L_spin"]
+    expected = math.pi / 8 * RHO * D**2 * magur * cl * np.cross(ur, w) / np.linalg.norm(w)
+    lift = np.array(out["forces"]["LothLift"]["Su"])
+    assert lift == pytest.approx(expected, rel=REL, abs=1e-15)
+    assert lift[1] > 0
+    # Magnus (Oesterle & Bui Dinh): Omega_rel = -Omega_p in still water;
+    # F = (pi/8) rho d^3 (Re_p/Re_r) C_lm (Omega_rel x u_r), also along +y.
+    out = forces.evaluate(saffman_magnus, up=up, spin=spin)
+    w_rel = -w
+    re_r = RHO * np.linalg.norm(w_rel) * D**2 / MU
+    c_lm = coeff("magnus", re=out["Re"], re_r=re_r)["C_lm"]
+    expected = math.pi / 8 * RHO * D**3 * out["Re"] / re_r * c_lm * np.cross(w_rel, ur)
+    magnus = np.array(out["forces"]["MagnusLift"]["Su"])
+    assert magnus == pytest.approx(expected, rel=REL, abs=1e-15)
+    assert magnus[1] > 0
+    # Without shear there is no Saffman-Mei force.
+    assert np.allclose(out["forces"]["SaffmanMeiLift"]["Su"], 0)
+
+
+def test_saffman_mei_pushes_lagging_particle_to_faster_fluid(saffman_magnus):
+    position = (0.002, 0.001, 0.305)
+    probe = forces.evaluate(saffman_magnus, position=position, uc0=4.5, shear=-100)
+    up = (0.0, 0.0, probe["Uc"][2] - 0.05)
+    out = forces.evaluate(saffman_magnus, position=position, up=up, uc0=4.5, shear=-100)
+    ur, omega = slip(out, up), np.array(out["omega_cell"])
+    magur, magw = np.linalg.norm(ur), np.linalg.norm(omega)
+    c_ls = coeff("saffman-mei", re=out["Re"], beta=D * magw / (2 * magur))["C_ls"]
+    expected = 1.615 * D**2 * math.sqrt(RHO * MU / magw) * c_ls * np.cross(ur, omega)
+    lift = np.array(out["forces"]["SaffmanMeiLift"]["Su"])
+    assert lift == pytest.approx(expected, rel=1e-4, abs=1e-12)
+    assert lift[0] < 0  # towards -x, where the water is faster
