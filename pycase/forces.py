@@ -17,12 +17,14 @@ def _vec(v) -> str:
 
 
 def evaluate(case: Path, *, position=(0.0, 0.0, 0.3), up=(0.0, 0.0, 0.0), spin=(0.0, 0.0, 0.0),
-             uc0: float = 0.0, shear: float = 0.0, d: float = 2e-3, rho_p: float = 2450.0) -> dict:
+             uc0: float = 0.0, shear: float = 0.0, d: float = 2e-3, rho_p: float = 2450.0,
+             steps: int = 0, dt: float = 1e-4) -> dict:
     """Forces of the case's particleForces on one particle, the carrier
-    velocity being (uc0 + shear x) e_z.  Needs the case's mesh."""
+    velocity being (uc0 + shear x) e_z; then, for `steps` steps of `dt`, the
+    spin under the cloud functions (fluid torque).  Needs the case's mesh."""
     args = [str(EVAL_APP), "-case", str(case), "-position", _vec(position), "-Up", _vec(up),
             "-spin", _vec(spin), "-Uc0", repr(float(uc0)), "-shear", repr(float(shear)),
-            "-d", repr(float(d)), "-rhoP", repr(float(rho_p))]
+            "-d", repr(float(d)), "-rhoP", repr(float(rho_p)), "-steps", str(int(steps)), "-dt", repr(float(dt))]
     out = subprocess.run(args, capture_output=True, text=True, env=foamenv.environment())
     if out.returncode != 0:
         raise RuntimeError(f"particleForcesEval failed:\n{out.stdout[-3000:]}\n{out.stderr[-3000:]}")

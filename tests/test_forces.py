@@ -134,3 +134,32 @@ def test_saffman_mei_pushes_lagging_particle_to_faster_fluid(saffman_magnus):
     lift = np.array(out["forces"]["SaffmanMeiLift"]["Su"])
     assert lift == pytest.approx(expected, rel=1e-4, abs=1e-12)
     assert lift[0] < 0  # towards -x, where the water is faster
+
+
+def test_spin_decays_under_dennis_torque(loth):
+    # A 2 mm bead spinning at 200 rad/s about +z in still water.  The test
+    # integrates I dOmega/dt = -(rho/2)(d/2)^5 C_R Omega^2 itself, with
+    # Dennis et al.'s C_R = 64 pi/Re_r (Re_r <= 32), 12.9/sqrt(Re_r) + 128.4/Re_r
+    # above, Re_r = Omega d^2/nu, and I = m d^2/10.
+    from scipy.integrate import solve_ivp
+
+    rho_p, omega0, dt, steps = 2450.0, 200.0, 2e-4, 1500
+    out = forces.evaluate(loth, spin=(0, 0, omega0), steps=steps, dt=dt)
+    history = np.array(out["spin_history"])
+    t, w = history[:, 0], history[:, 3]
+    assert np.allclose(history[:, 1:3], 0)  # the axis stays +z
+
+    inertia = 0.1 * rho_p * math.pi * D**3 / 6 * D**2
+
+    def rate(_, y):
+        re_r = RHO * abs(y[0]) * D**2 / MU
+        c_r = 64 * math.pi / re_r if re_r <= 32 else 12.9 / math.sqrt(re_r) + 128.4 / re_r
+        return [-RHO / 2 * (D / 2) ** 5 * c_r * abs(y[0]) * y[0] / inertia]
+
+    ode = solve_ivp(rate, (0, t[-1]), [omega0], t_eval=t, rtol=1e-10, atol=1e-10)
+    # 0.3 s: from Re_r ~ 800 through the Re_r = 32 switch into the Stokes range.
+    assert w[-1] < 0.1 * omega0 and w[-1] > 0
+    # The step integrates exactly for the torque coefficient frozen over a
+    # step; with 2e-4 s steps (time constant ~0.07 s) the spin follows the ODE
+    # to 5.4e-4 (measured): 2e-3 here.
+    assert w == pytest.approx(ode.y[0], rel=2e-3)

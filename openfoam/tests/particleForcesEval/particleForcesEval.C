@@ -11,7 +11,9 @@ Description
     prints one JSON object: the carrier velocity and vorticity seen at the
     particle, Re_p, and for each force its explicit part Su and implicit
     coefficient Sp (F = Su + Sp (U_c - U_p)), and its non-coupled part
-    (gravity is one: it does not act on the carrier).  tests/test_forces.py compares
+    (gravity is one: it does not act on the carrier).  With -steps N it then
+    applies the cloud functions' per-step action N times (fluidTorque: the
+    spin under the fluid torque) and prints the spin history.  tests/test_forces.py compares
     them with hand formulas, in magnitude and direction.
 
 Usage
@@ -34,6 +36,8 @@ int main(int argc, char *argv[])
     argList::addOption("shear", "scalar", "carrier dU_z/dx");
     argList::addOption("d", "scalar", "particle diameter");
     argList::addOption("rhoP", "scalar", "particle density");
+    argList::addOption("steps", "label", "then apply the cloud functions' postMove this many times");
+    argList::addOption("dt", "scalar", "step of those postMove calls");
 
     #include "setRootCase.H"
     #include "createTime.H"
@@ -125,7 +129,26 @@ int main(int argc, char *argv[])
             << nc.Su().z() << "]}";
         sep = ", ";
     }
-    Sout<< "}}" << endl;
+    Sout<< "}";
+
+    // The cloud functions' per-step action on the particle (fluidTorque:
+    // the spin under the fluid torque), as the tracking applies it.
+    const label nSteps(args.getOrDefault<label>("steps", 0));
+    const scalar stepDt(args.getOrDefault<scalar>("dt", 1e-4));
+    Sout<< ", \"spin_history\": [";
+    cloud.functions().preEvolve();
+    for (label stepi = 0; stepi <= nSteps; ++stepi)
+    {
+        const vector w(p.omega());
+        Sout<< (stepi ? ", " : "") << "[" << stepi*stepDt << ", " << w.x() << ", "
+            << w.y() << ", " << w.z() << "]";
+        bool keep = true;
+        if (stepi < nSteps)
+        {
+            cloud.functions().postMove(p, stepDt, p.position(), keep);
+        }
+    }
+    Sout<< "]}" << endl;
 
     cloud.forces().cacheFields(false);
     return 0;

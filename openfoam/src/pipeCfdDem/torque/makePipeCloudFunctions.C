@@ -1,0 +1,15 @@
+/*---------------------------------------------------------------------------*\
+    pipeCfdDem -- License: GPL-3.0-or-later
+
+Description
+    Registers the project's cloud function objects for the solver's cloud
+    (clouds/pipeCloud.H), selectable by type in <cloud>Properties'
+    cloudFunctions.
+\*---------------------------------------------------------------------------*/
+
+#include "pipeCloud.H"
+#include "CloudFunctionObject.H"
+
+#include "FluidTorque.H"
+
+makeCloudFunctionObjectType(FluidTorque, pipeCloud);
