@@ -6,8 +6,9 @@ Application
 
 Description
     Evaluates every force of the case's particleForces on one particle in a
-    prescribed carrier flow, U_c = (Uc0 + shear x) e_z (uniform shear, hence
-    uniform vorticity -shear e_y), with water properties and alpha = 1, and
+    prescribed carrier flow, U_c = (Uc0 + shear x + strain z) e_z (uniform
+    shear gives the uniform vorticity -shear e_y, strain a convective
+    acceleration U_z strain e_z), with water properties and alpha = 1, and
     prints one JSON object: the carrier velocity and vorticity seen at the
     particle, Re_p, and for each force its explicit part Su and implicit
     coefficient Sp (F = Su + Sp (U_c - U_p)), and its non-coupled part
@@ -18,7 +19,8 @@ Description
 
 Usage
     particleForcesEval -case DIR [-position "(x y z)"] [-Up "(u v w)"]
-        [-spin "(wx wy wz)"] [-Uc0 U] [-shear S] [-d D] [-rhoP RHO]
+        [-spin "(wx wy wz)"] [-Uc0 U] [-shear S] [-strain A] [-d D] [-rhoP RHO]
+        [-steps N -dt DT]
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
@@ -34,6 +36,7 @@ int main(int argc, char *argv[])
     argList::addOption("spin", "vector", "particle angular velocity");
     argList::addOption("Uc0", "scalar", "carrier axial velocity at x = 0");
     argList::addOption("shear", "scalar", "carrier dU_z/dx");
+    argList::addOption("strain", "scalar", "carrier dU_z/dz (convective acceleration)");
     argList::addOption("d", "scalar", "particle diameter");
     argList::addOption("rhoP", "scalar", "particle density");
     argList::addOption("steps", "label", "then apply the cloud functions' postMove this many times");
@@ -49,6 +52,11 @@ int main(int argc, char *argv[])
     const vector spin(args.getOrDefault<vector>("spin", Zero));
     const scalar Uc0(args.getOrDefault<scalar>("Uc0", 0));
     const scalar shear(args.getOrDefault<scalar>("shear", 0));
+    const scalar strain(args.getOrDefault<scalar>("strain", 0));
+    auto carrierU = [&](const point& x)
+    {
+        return vector(0, 0, Uc0 + shear*x.x() + strain*x.z());
+    };
     const scalar d(args.getOrDefault<scalar>("d", 2e-3));
     const scalar rhoP(args.getOrDefault<scalar>("rhoP", 2450));
 
@@ -74,7 +82,7 @@ int main(int argc, char *argv[])
     const volVectorField& C = mesh.C();
     forAll(Uc, celli)
     {
-        Uc[celli] = vector(0, 0, Uc0 + shear*C[celli].x());
+        Uc[celli] = carrierU(C[celli]);
     }
     forAll(Uc.boundaryField(), patchi)
     {
@@ -82,7 +90,7 @@ int main(int argc, char *argv[])
         const fvPatchVectorField& Cp = C.boundaryField()[patchi];
         forAll(Up, facei)
         {
-            Up[facei] = vector(0, 0, Uc0 + shear*Cp[facei].x());
+            Up[facei] = carrierU(Cp[facei]);
         }
     }
 
