@@ -74,7 +74,7 @@ def test_buoyancy_counted_once(loth):
     volume = math.pi * D**3 / 6
     assert weight == pytest.approx([0, 0, -(2450.0 - RHO) * volume * 9.81], rel=REL)
     # No fluid acceleration: no pressure-gradient or added-mass force.
-    for name in ("pressureGradient", "virtualMass"):
+    for name in ("carrierPressureGradient", "virtualMass"):
         f = out["forces"][name]
         assert np.allclose(f["Su"], 0) and np.allclose(f["Su_noncoupled"], 0)
 
@@ -167,17 +167,20 @@ def test_spin_decays_under_dennis_torque(loth):
 
 def test_pressure_gradient_and_added_mass_in_accelerating_water(loth):
     # U_c = (1 + 10 z) e_z: DU_c/Dt = U_z dU_z/dz = 10 U_z at the particle.
-    # OpenFOAM's pressureGradient is rho_c V DU_c/Dt (with gravity's buoyancy
+    # carrierPressureGradient is rho_c V DU_c/Dt (with gravity's buoyancy
     # factor this is the paper's -V grad p_static for inviscid water:
-    # rho DU/Dt = -grad p + rho g); virtualMass is C_vm rho_c V DU_c/Dt with
-    # C_vm = 0.5 explicitly, its -C_vm rho_c V dv/dt part implicit in the mass.
+    # rho DU/Dt = -grad p + rho g), on the particle only: not returned to the
+    # water, whose momentum has -alpha grad p already (PHYSICS.md 1).
+    # virtualMass is C_vm rho_c V DU_c/Dt with C_vm = 0.5 explicitly (its
+    # -C_vm rho_c V dv/dt part implicit in the mass), returned to the water.
     position = (0.001, 0.001, 0.305)
     out = forces.evaluate(loth, position=position, uc0=1.0, strain=10.0, up=(0.0, 0.0, 4.0))
     uz = out["Uc"][2]
     assert uz == pytest.approx(1 + 10 * 0.305, rel=1e-3)
     volume = math.pi * D**3 / 6
     dudt = np.array([0.0, 0.0, 10.0 * uz])
-    pg = np.array(out["forces"]["pressureGradient"]["Su"])
+    assert np.allclose(out["forces"]["carrierPressureGradient"]["Su"], 0)
+    pg = np.array(out["forces"]["carrierPressureGradient"]["Su_noncoupled"])
     vm = np.array(out["forces"]["virtualMass"]["Su"])
     assert pg == pytest.approx(RHO * volume * dudt, rel=1e-3, abs=1e-12)
     assert vm == pytest.approx(0.5 * RHO * volume * dudt, rel=1e-3, abs=1e-12)

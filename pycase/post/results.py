@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 from foamlib import FoamFile
 
-from .. import foamenv
+from .. import foamenv, plots
 from ..casegen import case_parameters, read_config
 from .readers import cloud_at_times, plane_samples, solver_log, surface_field_value
 
@@ -107,6 +107,7 @@ def pressure_drop(run_dir: Path, cfg) -> dict:
     dp_mean, dp_err = batch_mean(dp[window])
     u_mean, u_err = batch_mean(high["areaAverage(U.water)"][window, 2])
     return {
+        "series": {"t": t, "dp_series_Pa": dp},
         "z_low_m": params["zPressureLow"], "z_high_m": params["zPressureHigh"],
         "dp_Pa": dp_mean, "dp_Pa_stderr": dp_err,
         "water_column_Pa": column,
@@ -125,6 +126,7 @@ def post_process(run_dir: Path, timings: dict | None = None) -> dict:
     log = solver_log(run_dir, foamenv.SOLVER)
     header, rows = radial_profiles(run_dir, cfg)
     pressure = pressure_drop(run_dir, cfg)
+    series = pressure.pop("series")
     prof = {name: [row[i] for row in rows] for i, name in enumerate(header)}
     escaped = sum(log["particles_escaped"].values())
     summary = {
@@ -152,7 +154,19 @@ def post_process(run_dir: Path, timings: dict | None = None) -> dict:
     writer.writerows([[f"{v:.8g}" for v in row] for row in rows])
     atomic_write(run_dir / "results" / "profiles.csv", buf.getvalue())
     atomic_write(run_dir / "results" / "summary.json", json.dumps(_clean(summary), indent=2) + "\n")
+    figures(run_dir, cfg, dict(series, **pressure))
     return summary
+
+
+def figures(run_dir: Path, cfg, pressure_series: dict) -> list[Path]:
+    """results/figures/*.png of this run."""
+    out = [plots.profiles_figure(run_dir, cfg), plots.pressure_figure(run_dir, cfg, pressure_series)]
+    if cfg.cv > 0:
+        written = [t for t in plane_samples(run_dir)]
+        if written:
+            t = written[-1]
+            out.append(plots.particles_figure(run_dir, cfg, cloud_at_times(run_dir, [t])[t], t))
+    return out
 
 
 def _area_mean(values) -> float:

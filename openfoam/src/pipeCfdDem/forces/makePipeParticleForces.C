@@ -13,8 +13,10 @@ Description
 #include "LothLiftForce.H"
 #include "SaffmanMeiLiftForcePaper.H"
 #include "MagnusLiftForce.H"
+#include "CarrierPressureGradientForce.H"
 
 makeParticleForceModelType(DiFeliceDragForce, pipeCloud);
 makeParticleForceModelType(LothLiftForce, pipeCloud);
 makeParticleForceModelType(SaffmanMeiLiftForcePaper, pipeCloud);
 makeParticleForceModelType(MagnusLiftForce, pipeCloud);
+makeParticleForceModelType(CarrierPressureGradientForce, pipeCloud);

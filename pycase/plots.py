@@ -1,0 +1,107 @@
+"""Figures of one run (results/figures/*.png), from the contract files and
+OpenFOAM's output: radial profiles (paper Figs. 5, 9, 13 type), the pressure
+drop's time series, and where the particles are (Figs. 3, 7, 11 type: a side
+view of the pipe and the cross-section slab at the profile plane)."""
+from __future__ import annotations
+
+import csv
+import os
+import tempfile
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from scipy.ndimage import uniform_filter1d  # noqa: E402
+
+
+def _save(fig, path: Path) -> None:
+    """Atomic PNG write: temporary file in the same folder, then rename."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=".png")
+    os.close(fd)
+    fig.savefig(tmp, dpi=110)
+    plt.close(fig)
+    os.replace(tmp, path)
+
+
+def _label(cfg) -> str:
+    return (f"C_v {cfg.cv * 100:g} %, U_f {cfg.uf:g} m/s, d {cfg.dp * 1e3:g} mm, lift {cfg.lift}, "
+            f"preset {cfg.preset}; averaged {cfg.timing.average_start:g}–{cfg.timing.average_end:g} s")
+
+
+def profiles_figure(run_dir: Path, cfg) -> Path:
+    with open(run_dir / "results" / "profiles.csv") as f:
+        rows = list(csv.DictReader(f))
+    col = {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+    r = col["r_over_R"]
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4))
+    panels = [
+        (axes[0], [("alpha_p", "solids", "C3")], "solids volume fraction α_p (–)"),
+        (axes[1], [("Uz_fluid_m_s", "water", "C0"), ("Uz_particle_m_s", "particles", "C1")],
+         "axial velocity (m/s)"),
+        (axes[2], [("u_rms_m_s", "water", "C0")], "u_RMS = √(2k/3) (m/s)"),
+    ]
+    for ax, series, ylabel in panels:
+        for name, label, colour in series:
+            ax.errorbar(r, col[name], yerr=col[f"{name}_stderr"], marker="o", ms=4, capsize=3,
+                        color=colour, label=label)
+        ax.set(xlabel="r/R (–)", ylabel=ylabel, xlim=(0, 1))
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle(f"Radial profiles at z = {cfg.sampling.z_profile:g} m (±1 standard error): {_label(cfg)}",
+                 fontsize=9)
+    fig.tight_layout()
+    path = run_dir / "results" / "figures" / "profiles.png"
+    _save(fig, path)
+    return path
+
+
+def pressure_figure(run_dir: Path, cfg, pressure_series: dict) -> Path:
+    t, dp = pressure_series["t"], pressure_series["dp_series_Pa"]
+    fig, ax = plt.subplots(figsize=(8, 3.6))
+    ax.plot(t, dp / 1e3, lw=0.5, color="0.75", label="every CFD step")
+    steps = max(1, int(round(0.01 / cfg.timing.dt_cfd)))
+    ax.plot(t, uniform_filter1d(dp, steps) / 1e3, lw=1, color="k", label=f"running mean over {steps} steps")
+    window = (t >= cfg.timing.average_start) & (t <= cfg.timing.average_end)
+    if window.any():
+        ax.axhline(dp[window].mean() / 1e3, color="C3", label="mean over the averaging window")
+        ax.axvspan(cfg.timing.average_start, cfg.timing.average_end, color="C3", alpha=0.08)
+    ax.axhline(pressure_series["water_column_Pa"] / 1e3, color="C0", ls="--", label="water column ρ g ΔL")
+    ax.set(xlabel="time t (s)", ylabel="static pressure drop Δp (kPa)",
+           title=f"Δp between z = {pressure_series['z_low_m']:g} and {pressure_series['z_high_m']:g} m: {_label(cfg)}")
+    ax.title.set_fontsize(8)
+    lo, hi = np.percentile(dp / 1e3, [2, 98])
+    ax.set_ylim(min(lo, pressure_series["water_column_Pa"] / 1e3) - 0.5, hi + 0.5)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    path = run_dir / "results" / "figures" / "pressure_drop.png"
+    _save(fig, path)
+    return path
+
+
+def particles_figure(run_dir: Path, cfg, cloud: dict, t: float) -> Path:
+    """Side view (x-z) of every particle and the cross-section slab at the profile plane."""
+    pts = cloud["points"]
+    radius = cfg.mesh.diameter / 2
+    fig, (side, cross) = plt.subplots(1, 2, figsize=(11, 5), gridspec_kw={"width_ratios": [1, 1.3]})
+    side.scatter(pts[:, 0] * 1e3, pts[:, 2], s=1, color="C1")
+    side.axvline(-radius * 1e3, color="k")
+    side.axvline(radius * 1e3, color="k")
+    for z in (cfg.sampling.z_pressure_low, cfg.sampling.z_profile):
+        side.axhline(z, color="C0", ls=":", lw=0.8)
+    side.set(xlabel="x (mm)", ylabel="z (m)", title=f"all {len(pts)} particles at t = {t:g} s",
+             xlim=(-radius * 1.1e3, radius * 1.1e3), ylim=(0, cfg.mesh.length))
+    sel = np.abs(pts[:, 2] - cfg.sampling.z_profile) <= cfg.sampling.slab_half_width
+    cross.add_patch(plt.Circle((0, 0), radius * 1e3, fill=False, color="k"))
+    cross.scatter(pts[sel, 0] * 1e3, pts[sel, 1] * 1e3, s=(cfg.dp * 1e3) ** 2 * 12, color="C1", alpha=0.7)
+    cross.set(xlabel="x (mm)", ylabel="y (mm)", aspect="equal",
+              xlim=(-radius * 1.1e3, radius * 1.1e3), ylim=(-radius * 1.1e3, radius * 1.1e3),
+              title=f"{sel.sum()} particles within ±{cfg.sampling.slab_half_width * 1e3:g} mm of z = {cfg.sampling.z_profile:g} m")
+    fig.suptitle(_label(cfg), fontsize=9)
+    fig.tight_layout()
+    path = run_dir / "results" / "figures" / "particles.png"
+    _save(fig, path)
+    return path
