@@ -127,3 +127,19 @@ def test_parallel_run_conserves_particles(tmp_path_factory, built):
     p = summary["particles"]
     assert p["injected"] > 200 and p["balance_error"] == 0
     assert summary["pressure"]["Uz_fluid_mean_plane_m_s"] == pytest.approx(4.5, rel=0.01)
+
+
+def test_rerun_resumes_without_recomputing(water, capsys):
+    # The same command on a finished run directory resumes it from its latest
+    # time (here the end time): nothing is recomputed, results are rewritten the same.
+    out, summary, _ = water
+    log = out / "log.denseParticleFoamLoth"
+    steps_before = log.read_text().count("\nTime = ")
+    argv = ["run", "--preset", "smoke", "--quiet", "--out", str(out), "--cv", "0", "--end-time", "0.1"]
+    assert cli.main(argv) == 0
+    assert "resuming" in capsys.readouterr().out
+    assert log.read_text().count("\nTime = ") == steps_before
+    again = json.loads((out / "results" / "summary.json").read_text())
+    assert again["dp_Pa"] == summary["dp_Pa"] and again["particles"] == summary["particles"]
+    # A different case in the same directory is refused before anything runs.
+    assert cli.main(argv[:-4] + ["--cv", "1", "--end-time", "0.1"]) == 2
