@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 from pycase.post.readers import surface_field_value
-from pycase.post.results import _bin_means, atomic_write, batch_mean, equal_area_edges
+from pycase.atomic import atomic_write
+from pycase.post.results import _bin_means, batch_mean, equal_area_edges
 
 
 def test_equal_area_rings():
@@ -62,3 +63,4 @@ def test_atomic_write_leaves_no_temporary(tmp_path):
     atomic_write(target, '{"a": 1}\n')
     assert target.read_text() == '{"a": 1}\n'
     assert [p.name for p in target.parent.iterdir()] == ["summary.json"]
+    assert target.stat().st_mode & 0o777 == 0o644

@@ -10,27 +10,18 @@ import csv
 import io
 import json
 import math
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 from foamlib import FoamFile
 
 from .. import foamenv, plots
+from ..atomic import atomic_write
 from ..casegen import case_parameters, read_config
+from ..runner import latest_time
 from .readers import cloud_at_times, plane_samples, solver_log, surface_field_value
 
 N_BATCHES = 5
-
-
-def atomic_write(path: Path, text: str) -> None:
-    """Write text to path through a temporary file and a rename."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
-    with os.fdopen(fd, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
 
 
 def batch_mean(samples: np.ndarray, n_batches: int = N_BATCHES) -> tuple[float, float]:
@@ -161,11 +152,9 @@ def post_process(run_dir: Path, timings: dict | None = None) -> dict:
 def figures(run_dir: Path, cfg, pressure_series: dict) -> list[Path]:
     """results/figures/*.png of this run."""
     out = [plots.profiles_figure(run_dir, cfg), plots.pressure_figure(run_dir, cfg, pressure_series)]
-    if cfg.cv > 0:
-        written = [t for t in plane_samples(run_dir)]
-        if written:
-            t = written[-1]
-            out.append(plots.particles_figure(run_dir, cfg, cloud_at_times(run_dir, [t])[t], t))
+    t = latest_time(run_dir)
+    if cfg.cv > 0 and t > 0:
+        out.append(plots.particles_figure(run_dir, cfg, cloud_at_times(run_dir, [t])[t], t))
     return out
 
 
