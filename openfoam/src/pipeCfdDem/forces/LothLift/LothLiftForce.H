@@ -32,34 +32,31 @@ protected:
 
     virtual vector lift
     (
-        const vector& Ur,
-        const vector& omega,
-        const vector& spin,
-        const scalar d,
-        const scalar rhoc,
-        const scalar muc,
-        const scalar Re
+        const typename VorticityLiftForce<CloudType>::particleState& s
     ) const
     {
         using namespace pipeCfdDem::correlations;
-        const scalar magUr = mag(Ur);
+        const scalar magUr = mag(s.Ur);
         if (magUr < VSMALL)
         {
             return Zero;
         }
-        const scalar magOmega = mag(omega);
-        const scalar magSpin = mag(spin);
+        const scalar magOmega = mag(s.omega);
+        const scalar magSpin = mag(s.spin);
 
         vector coeffs(Zero);
         if (magOmega > VSMALL)
         {
-            coeffs += lothShearLift(Re, magOmega*d/magUr)*(Ur ^ omega)/magOmega;
+            coeffs +=
+                lothShearLift(s.Re, magOmega*s.d/magUr)
+               *(s.Ur ^ s.omega)/magOmega;
         }
         if (magSpin > VSMALL)
         {
-            coeffs += lothSpinLift(Re, magSpin*d/magUr)*(Ur ^ spin)/magSpin;
+            coeffs +=
+                lothSpinLift(s.Re, magSpin*s.d/magUr)*(s.Ur ^ s.spin)/magSpin;
         }
-        return constant::mathematical::pi/8*rhoc*sqr(d)*magUr*coeffs;
+        return constant::mathematical::pi/8*s.rhoc*sqr(s.d)*magUr*coeffs;
     }
 
 public:

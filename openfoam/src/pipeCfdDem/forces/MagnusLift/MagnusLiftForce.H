@@ -31,21 +31,15 @@ protected:
 
     virtual vector lift
     (
-        const vector& Ur,
-        const vector& omega,
-        const vector& spin,
-        const scalar d,
-        const scalar rhoc,
-        const scalar muc,
-        const scalar Re
+        const typename VorticityLiftForce<CloudType>::particleState& s
     ) const
     {
         using namespace pipeCfdDem::correlations;
-        const vector OmegaRel(0.5*omega - spin);
-        const scalar Rer = rhoc*mag(OmegaRel)*sqr(d)/muc;
+        const vector OmegaRel(0.5*s.omega - s.spin);
+        const scalar Rer = s.rhoc*mag(OmegaRel)*sqr(s.d)/s.muc;
         return
-            constant::mathematical::pi/8*rhoc*pow3(d)
-           *magnusFactor(Re, Rer)*(OmegaRel ^ Ur);
+            constant::mathematical::pi/8*s.rhoc*pow3(s.d)
+           *magnusFactor(s.Re, Rer)*(OmegaRel ^ s.Ur);
     }
 
 public:

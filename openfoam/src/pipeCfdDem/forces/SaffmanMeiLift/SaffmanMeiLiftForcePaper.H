@@ -31,25 +31,19 @@ protected:
 
     virtual vector lift
     (
-        const vector& Ur,
-        const vector& omega,
-        const vector& spin,
-        const scalar d,
-        const scalar rhoc,
-        const scalar muc,
-        const scalar Re
+        const typename VorticityLiftForce<CloudType>::particleState& s
     ) const
     {
         using namespace pipeCfdDem::correlations;
-        const scalar magUr = mag(Ur);
-        const scalar magOmega = mag(omega);
+        const scalar magUr = mag(s.Ur);
+        const scalar magOmega = mag(s.omega);
         if (magUr < VSMALL || magOmega < VSMALL)
         {
             return Zero;
         }
         return
-            1.615*sqr(d)*Foam::sqrt(rhoc*muc/magOmega)
-           *saffmanMeiCls(Re, 0.5*d*magOmega/magUr)*(Ur ^ omega);
+            1.615*sqr(s.d)*Foam::sqrt(s.rhoc*s.muc/magOmega)
+           *saffmanMeiCls(s.Re, 0.5*s.d*magOmega/magUr)*(s.Ur ^ s.omega);
     }
 
 public:

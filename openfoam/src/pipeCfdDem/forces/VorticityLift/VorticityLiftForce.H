@@ -33,19 +33,24 @@ class VorticityLiftForce
 :
     public LiftForce<CloudType>
 {
+public:
+
+    //- What a lift model sees of one particle
+    struct particleState
+    {
+        vector Ur;      //!< slip velocity U_c - U_p
+        vector omega;   //!< fluid vorticity at the particle
+        vector spin;    //!< particle angular velocity
+        scalar d;
+        scalar rhoc;
+        scalar muc;
+        scalar Re;      //!< rho_c |u_r| d/mu_c
+    };
+
 protected:
 
     //- The lift force on one particle [N]
-    virtual vector lift
-    (
-        const vector& Ur,       //!< slip velocity U_c - U_p
-        const vector& omega,    //!< fluid vorticity at the particle
-        const vector& spin,     //!< particle angular velocity
-        const scalar d,
-        const scalar rhoc,
-        const scalar muc,
-        const scalar Re         //!< rho_c |u_r| d/mu_c
-    ) const = 0;
+    virtual vector lift(const particleState& s) const = 0;
 
 public:
 
@@ -77,9 +82,8 @@ public:
         const scalar muc
     ) const
     {
-        forceSuSp value(Zero);
-        value.Su() = lift
-        (
+        const particleState s
+        {
             td.Uc() - p.U(),
             this->curlUcInterp().interpolate
             (
@@ -91,7 +95,9 @@ public:
             td.rhoc(),
             muc,
             Re
-        );
+        };
+        forceSuSp value(Zero);
+        value.Su() = lift(s);
         return value;
     }
 };
