@@ -9,7 +9,6 @@ directory is either complete or absent.
 from __future__ import annotations
 
 import json
-import math
 import shutil
 import subprocess
 from pathlib import Path
@@ -19,15 +18,6 @@ from foamlib import FoamFile
 from . import foamenv
 from .config import CaseConfig
 from .mesh import cell_centre_z, ogrid
-
-
-def spring_dashpot_damping(restitution: float) -> float:
-    """Damping coefficient alpha of OpenFOAM's spring-slider-dashpot model that
-    gives restitution e (Tsuji et al. 1992 with a Hertzian spring:
-    alpha = -sqrt(5) ln e / sqrt(pi^2 + ln^2 e); e = 0.85 -> 0.1155).  Used only
-    until the Hertz-Mindlin model, which takes e itself, replaces the stock one."""
-    ln_e = math.log(restitution)
-    return -math.sqrt(5.0) * ln_e / math.sqrt(math.pi**2 + ln_e**2)
 
 
 def case_parameters(cfg: CaseConfig) -> dict:
@@ -49,18 +39,39 @@ def case_parameters(cfg: CaseConfig) -> dict:
         "rhoParticle": mat.rho_p,
         "youngsModulus": mat.youngs_modulus,
         "poissonsRatio": mat.poissons_ratio,
-        "parcelsPerSecond": cfg.injection_rate,
-        "contactDamping": spring_dashpot_damping(mat.restitution),
+        "particlesPerSecond": cfg.injection_rate,
+        "insertionRadius": insertion_radius(cfg),
+        "seed": cfg.seed,
+        "insertionGap": INSERTION_GAP,
+        "restitutionPP": mat.restitution_pp,
+        "restitutionPW": mat.restitution_pw,
         "frictionPP": mat.friction_pp,
         "frictionPW": mat.friction_pw,
-        "collisionResolutionSteps": t.collision_resolution_steps,
+        "rollingFrictionPP": mat.rolling_friction_pp,
+        "rollingFrictionPW": mat.rolling_friction_pw,
+        "wallYoungsModulus": mat.wall_e,
+        "wallPoissonsRatio": mat.wall_nu,
         "deltaT": t.dt_cfd,
+        "demTimeStep": t.dt_dem,
         "endTime": t.end_time,
         "writeInterval": t.write_interval,
         "zProfile": cell_centre_z(s.z_profile, m),
         "zPressureLow": cell_centre_z(s.z_pressure_low, m),
         "zPressureHigh": cell_centre_z(s.z_pressure_high, m),
+        "collisionZMin": s.collision_window[0],
+        "collisionZMax": s.collision_window[1],
     }
+
+
+# Injected centres keep this relative clearance from the wall and from each
+# other (pipeInletInjection's default gap)
+INSERTION_GAP = 1e-3
+
+
+def insertion_radius(cfg: CaseConfig) -> float:
+    """Radius of the disc of injected particle centres: the faceted wall's
+    inscribed radius less d/2 (1 + gap), so that no particle touches the wall."""
+    return ogrid(cfg.mesh).inscribed_radius - 0.5 * cfg.dp * (1 + INSERTION_GAP)
 
 
 def git_commit() -> str:

@@ -73,6 +73,8 @@ def _default_out(cfg) -> Path:
 
 def cmd_run(args) -> int:
     cfg = _config_from_args(args)
+    for warning in cfg.warnings():
+        print(f"run-case: warning: {warning}", file=sys.stderr)
     out = args.out or _default_out(cfg)
     if out.exists():
         existing = casegen.read_config(out) if (out / "case.json").exists() else None

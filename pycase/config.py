@@ -12,6 +12,8 @@ import json
 import math
 from dataclasses import dataclass, field, fields
 
+from . import dem
+
 WATER_DENSITY = 998.2  # kg/m^3 (PHYSICS.md 7)
 WATER_VISCOSITY = 1.0e-3  # Pa s
 
@@ -43,9 +45,22 @@ class Material:
     rho_p: float = 2450.0  # kg/m^3
     youngs_modulus: float = 1.0e7  # Pa
     poissons_ratio: float = 0.3
-    restitution: float = 0.85
+    restitution_pp: float = 0.85
+    restitution_pw: float = 0.85
     friction_pp: float = 0.1
     friction_pw: float = 0.2
+    rolling_friction_pp: float = 0.0  # off, as in the paper
+    rolling_friction_pw: float = 0.0
+    wall_youngs_modulus: float | None = None  # Pa; None: the particle's
+    wall_poissons_ratio: float | None = None  # None: the particle's
+
+    @property
+    def wall_e(self) -> float:
+        return self.youngs_modulus if self.wall_youngs_modulus is None else self.wall_youngs_modulus
+
+    @property
+    def wall_nu(self) -> float:
+        return self.poissons_ratio if self.wall_poissons_ratio is None else self.wall_poissons_ratio
 
 
 @dataclass
@@ -64,15 +79,11 @@ class Mesh:
 @dataclass
 class Timing:
     dt_cfd: float = 2.0e-4  # s
+    dt_dem: float = 2.0e-5  # s; dt_cfd is a whole multiple of it
     end_time: float = 4.0  # s
     write_interval: float = 0.05  # s: fields and sampling
     average_start: float = 2.0  # s
     average_end: float = 4.0  # s
-    # OpenFOAM's stock collision model sub-cycles so that the fastest parcel's
-    # estimated contact time spans this many steps; 4 gives 10-12 sub-cycles per
-    # CFD step for 2 mm beads at 4.5 m/s, i.e. the paper's 2e-5 s DEM step
-    # (until the configured DEM step of the contact-model issue replaces it).
-    collision_resolution_steps: int = 4
 
 
 @dataclass
@@ -82,6 +93,16 @@ class Sampling:
     z_pressure_high: float = 2.2  # m
     n_bins: int = 10  # equal-area radial bins
     slab_half_width: float = 0.01  # m, particles within z_profile +- this
+    # Collisions are counted with their contact point in this z window;
+    # None: between the pressure planes (the paper's 1.7-2.2 m)
+    collision_z_min: float | None = None  # m
+    collision_z_max: float | None = None  # m
+
+    @property
+    def collision_window(self) -> tuple[float, float]:
+        low = self.z_pressure_low if self.collision_z_min is None else self.collision_z_min
+        high = self.z_pressure_high if self.collision_z_max is None else self.collision_z_max
+        return low, high
 
 
 @dataclass
@@ -93,6 +114,7 @@ class CaseConfig:
     preset: str = "quick"
     table2_row: int | None = None
     n_procs: int = 1
+    seed: int = 1  # random draws (injection positions)
     material: Material = field(default_factory=Material)
     mesh: Mesh = field(default_factory=Mesh)
     timing: Timing = field(default_factory=Timing)
@@ -117,6 +139,17 @@ class CaseConfig:
     @property
     def nu_f(self) -> float:
         return self.mu_f / self.rho_f
+
+    def time_step_check(self) -> dem.TimeStepCheck:
+        """The DEM step against the Rayleigh step and the Hertz contact time at
+        the conveying velocity (pycase.dem)."""
+        mat = self.material
+        return dem.check_time_step(self.timing.dt_dem, self.dp, mat.rho_p, mat.youngs_modulus,
+                                   mat.poissons_ratio, mat.wall_e, mat.wall_nu, impact_speed=self.uf)
+
+    def warnings(self) -> list[str]:
+        """What is allowed but doubtful (shown before a run starts)."""
+        return self.time_step_check().problems(soft=True) if self.cv > 0 else []
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
@@ -183,17 +216,33 @@ class CaseConfig:
             positive(f"material.{name}", getattr(self.material, name))
         need(0 <= self.material.poissons_ratio < 0.5, "material.poissons_ratio", self.material.poissons_ratio,
              "Poisson's ratio out of range", "0 <= nu < 0.5")
-        need(0 < self.material.restitution <= 1, "material.restitution", self.material.restitution,
-             "restitution coefficient out of range", "0 < e <= 1")
-        for name in ("friction_pp", "friction_pw"):
+        for name in ("restitution_pp", "restitution_pw"):
             value = getattr(self.material, name)
-            need(value >= 0, f"material.{name}", value, "friction coefficient is negative", ">= 0")
+            need(isinstance(value, (int, float)) and 0 < value <= 1, f"material.{name}", value,
+                 "restitution coefficient out of range", "0 < e <= 1")
+        for name in ("friction_pp", "friction_pw", "rolling_friction_pp", "rolling_friction_pw"):
+            value = getattr(self.material, name)
+            need(isinstance(value, (int, float)) and math.isfinite(value) and value >= 0, f"material.{name}",
+                 value, "friction coefficient must be a number >= 0", ">= 0")
+        if self.material.wall_youngs_modulus is not None:
+            positive("material.wall_youngs_modulus", self.material.wall_youngs_modulus)
+        if self.material.wall_poissons_ratio is not None:
+            need(0 <= self.material.wall_poissons_ratio < 0.5, "material.wall_poissons_ratio",
+                 self.material.wall_poissons_ratio, "Poisson's ratio out of range", "0 <= nu < 0.5")
+        need(isinstance(self.seed, int) and 0 <= self.seed < 2**31, "seed", self.seed,
+             "random seed must be a non-negative integer", "integer 0 - 2^31-1")
         positive("rho_f", self.rho_f)
         positive("mu_f", self.mu_f)
         t = self.timing
         for name in ("dt_cfd", "end_time", "write_interval"):
             positive(f"timing.{name}", getattr(t, name))
         need(t.dt_cfd < t.end_time, "timing.dt_cfd", t.dt_cfd, "CFD step longer than the run", f"< end time {t.end_time} s")
+        positive("timing.dt_dem", t.dt_dem)
+        need(t.dt_dem <= t.dt_cfd, "timing.dt_dem", t.dt_dem, "DEM step longer than the CFD step",
+             f"<= dt_cfd ({t.dt_cfd} s)")
+        sub_steps = t.dt_cfd / t.dt_dem
+        need(abs(sub_steps - round(sub_steps)) < 1e-6 * sub_steps, "timing.dt_dem", t.dt_dem,
+             "the CFD step must be a whole multiple of the DEM step", f"dt_cfd / k, e.g. {t.dt_cfd / 10:g} s")
         steps = t.write_interval / t.dt_cfd
         need(abs(steps - round(steps)) < 1e-6 * steps, "timing.write_interval", t.write_interval,
              "must be a whole multiple of the CFD step", f"k x {t.dt_cfd} s")
@@ -214,9 +263,17 @@ class CaseConfig:
         need(isinstance(s.n_bins, int) and 1 <= s.n_bins <= 100, "sampling.n_bins", s.n_bins,
              "radial bin count out of range", "integer 1-100")
         positive("sampling.slab_half_width", s.slab_half_width)
-        need(isinstance(t.collision_resolution_steps, int) and 1 <= t.collision_resolution_steps <= 100,
-             "timing.collision_resolution_steps", t.collision_resolution_steps,
-             "steps per contact out of range", "integer 1-100")
+        low, high = s.collision_window
+        for name, value in (("sampling.collision_z_min", low), ("sampling.collision_z_max", high)):
+            need(isinstance(value, (int, float)) and 0 <= value <= m.length, name, value,
+                 "collision window outside the pipe", f"0 <= z <= pipe length {m.length} m")
+        need(low < high, "sampling.collision_z_min", low, "collision window empty or reversed",
+             f"< collision_z_max ({high} m)")
+        if self.cv > 0:
+            hard = self.time_step_check().problems(soft=False)
+            need(not hard, "timing.dt_dem", t.dt_dem, "; ".join(hard) + " (the contacts would not be resolved)",
+                 f"<= {dem.RAYLEIGH_HARD:.0%} of the Rayleigh step and >= {dem.STEPS_HARD:g} steps per contact "
+                 f"(recommended: <= {dem.RAYLEIGH_SOFT:.0%} and >= {dem.STEPS_SOFT:g})")
         return self
 
 

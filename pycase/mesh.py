@@ -39,6 +39,17 @@ class OGrid:
     radial_grading: float  # blockMesh expansion ratio, last/first (core -> wall)
 
     @property
+    def n_wall_faces(self) -> int:
+        """Flat wall faces round the pipe (the wall polygon's sides)."""
+        return 4 * self.n_core
+
+    @property
+    def inscribed_radius(self) -> float:
+        """Distance from the axis to the middle of a wall face (the polygon's
+        vertices are on `radius`)."""
+        return self.radius * math.cos(math.pi / self.n_wall_faces)
+
+    @property
     def n_cells(self) -> int:
         return (self.n_core**2 + 4 * self.n_core * self.n_radial) * self.n_axial
 

@@ -1,6 +1,7 @@
 """Figures of one run (results/figures/*.png), from the contract files and
 OpenFOAM's output: radial profiles (paper Figs. 5, 9, 13 type), the pressure
-drop's time series, and where the particles are (Figs. 3, 7, 11 type: a side
+drop's time series, collisions against time (Figs. 4, 8, 12 type) and where
+the particles are (Figs. 3, 7, 11 type: a side
 view of the pipe and the cross-section slab at the profile plane)."""
 from __future__ import annotations
 
@@ -99,5 +100,27 @@ def particles_figure(run_dir: Path, cfg, cloud: dict, t: float) -> Path:
     fig.suptitle(_label(cfg), fontsize=9)
     fig.tight_layout()
     path = run_dir / "results" / "figures" / "particles.png"
+    _save(fig, path)
+    return path
+
+
+def collisions_figure(run_dir: Path, cfg, collisions: dict) -> Path:
+    """Collisions per sampling interval in the counting window against time
+    (paper Figs. 4, 8, 12 type)."""
+    t = 0.5 * (collisions["t_start"] + collisions["t_end"])
+    width = cfg.timing.write_interval
+    low, high = cfg.sampling.collision_window
+    fig, ax = plt.subplots(figsize=(8, 3.6))
+    ax.plot(t, collisions["pp_window"], marker="o", ms=3, color="C1", label="particle–particle")
+    ax.plot(t, collisions["pw_window"], marker="s", ms=3, color="C0", label="particle–wall")
+    ax.axvspan(cfg.timing.average_start, cfg.timing.average_end, color="C3", alpha=0.08,
+               label="averaging window")
+    ax.set(xlabel="time t (s)", ylabel=f"collisions per {width:g} s (–)",
+           title=f"Collisions with contact point in z = {low:g}–{high:g} m: {_label(cfg)}")
+    ax.title.set_fontsize(8)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    path = run_dir / "results" / "figures" / "collisions.png"
     _save(fig, path)
     return path

@@ -5,7 +5,7 @@ import math
 import pytest
 
 from pycase import cli
-from pycase.casegen import spring_dashpot_damping
+from pycase.casegen import case_parameters, insertion_radius
 from pycase.config import PRESETS, TABLE2, ConfigError, make_config
 
 
@@ -41,10 +41,46 @@ def test_paper_mesh_size():
     assert (m.n_core**2 + 4 * m.n_core * m.n_radial) * m.n_axial == 89600
 
 
-def test_spring_dashpot_damping_for_restitution():
-    # OPENFOAM-NOTES.md: e = 0.85 is alpha ~ 0.1155 for the spring-slider-dashpot; e = 1 is undamped.
-    assert spring_dashpot_damping(0.85) == pytest.approx(0.1155, abs=5e-4)
-    assert spring_dashpot_damping(1.0) == 0.0
+def test_dem_time_step_checks_hand_numbers():
+    from pycase import dem
+    # Rayleigh step, paper Eq. 25, d = 1 mm: G = 1e7/(2*1.3) = 3.846e6 Pa,
+    # pi * 0.5e-3 * sqrt(2450/3.846e6) / (0.1631*0.3 + 0.8766) = 3.965e-5/0.92553 = 4.284e-5 s,
+    # so the paper's 2e-5 s DEM step is 46.7 % of it (PHYSICS.md 3: "47 %: warn").
+    assert dem.rayleigh_time_step(0.5e-3, 2450, 1e7, 0.3) == pytest.approx(4.284e-5, rel=1e-3)
+    # Hertz contact, 2 mm beads head on at 1 m/s: E* = 1e7/(2*0.91) = 5.495e6 Pa,
+    # R* = 0.5 mm, m* = 2450*pi*0.002^3/12 = 5.131e-6 kg:
+    # 2.87*(m*^2/(R* E*^2 v))^(1/5) = 2.87*(2.633e-11/1.5097e10)^0.2 = 2.87*7.049e-5 = 2.023e-4 s.
+    e_star = dem.effective_modulus(1e7, 0.3, 1e7, 0.3)
+    assert e_star == pytest.approx(5.4945e6, rel=1e-4)
+    assert dem.hertz_contact_time(5.131e-6, 0.5e-3, e_star, 1.0) == pytest.approx(2.023e-4, rel=2e-3)
+
+    paper_1mm = make_config("paper", table2_row=7)   # d = 1 mm, U_f 4.5 m/s
+    check = paper_1mm.time_step_check()
+    assert check.rayleigh_fraction == pytest.approx(0.467, abs=0.002)
+    warnings = paper_1mm.warnings()
+    assert any("Rayleigh" in w for w in warnings) and any("DEM steps" in w for w in warnings)
+    assert make_config("paper", table2_row=2).warnings() == []   # d = 2 mm: 23 %, 7.5 steps
+
+
+def test_dem_step_past_the_hard_limit_is_refused():
+    cfg = make_config("paper", table2_row=7)
+    cfg.timing.dt_dem = 5e-5   # 117 % of the 1 mm Rayleigh step; 2e-4 = 4 x 5e-5
+    with pytest.raises(ConfigError) as e:
+        cfg.validate()
+    assert e.value.field_name == "timing.dt_dem" and "Rayleigh" in e.value.reason
+
+
+def test_injection_clears_the_faceted_wall():
+    # The wall is a 32-sided polygon; the injected centres stay d/2 (1 + 1e-3)
+    # inside its inscribed circle: R_vertices cos(pi/32) - 1.001 mm.
+    cfg = make_config("smoke")
+    from pycase.mesh import ogrid
+    grid = ogrid(cfg.mesh)
+    assert grid.inscribed_radius == pytest.approx(grid.radius * math.cos(math.pi / 32))
+    assert grid.inscribed_radius < cfg.mesh.diameter / 2   # inside D/2 although the vertices are outside
+    assert insertion_radius(cfg) == pytest.approx(grid.inscribed_radius - 1.001e-3)
+    params = case_parameters(cfg)
+    assert params["demTimeStep"] == 2e-5 and params["collisionZMin"] == cfg.sampling.z_pressure_low
 
 
 def test_end_time_keeps_window_length():
@@ -83,6 +119,35 @@ def test_bad_cli_input_fails_before_writing(argv, field, tmp_path, capsys):
     err = capsys.readouterr().err
     assert f"{field} = " in err and "allowed:" in err
     assert not out.exists() and not list(tmp_path.iterdir())
+
+
+def _bad(change):
+    cfg = make_config("smoke")
+    change(cfg)
+    return cfg
+
+
+BAD_CONFIGS = [
+    (lambda c: setattr(c.timing, "dt_dem", 3e-5), "timing.dt_dem"),         # 2e-4 / 3e-5 not whole
+    (lambda c: setattr(c.timing, "dt_dem", 4e-4), "timing.dt_dem"),         # longer than the CFD step
+    (lambda c: setattr(c.timing, "dt_dem", 0.0), "timing.dt_dem"),
+    (lambda c: setattr(c.material, "restitution_pw", 0.0), "material.restitution_pw"),
+    (lambda c: setattr(c.material, "restitution_pp", 1.2), "material.restitution_pp"),
+    (lambda c: setattr(c.material, "rolling_friction_pp", -0.1), "material.rolling_friction_pp"),
+    (lambda c: setattr(c.material, "wall_youngs_modulus", -1.0), "material.wall_youngs_modulus"),
+    (lambda c: setattr(c.material, "wall_poissons_ratio", 0.5), "material.wall_poissons_ratio"),
+    (lambda c: setattr(c.sampling, "collision_z_max", 0.7), "sampling.collision_z_max"),  # pipe is 0.6 m
+    (lambda c: setattr(c.sampling, "collision_z_min", 0.55), "sampling.collision_z_min"),  # above z_max
+    (lambda c: setattr(c, "seed", -3), "seed"),
+    (lambda c: setattr(c, "seed", 1.5), "seed"),
+]
+
+
+@pytest.mark.parametrize("change,field", BAD_CONFIGS)
+def test_bad_config_fields(change, field):
+    with pytest.raises(ConfigError) as e:
+        _bad(change).validate()
+    assert e.value.field_name == field
 
 
 def test_pipe_shorter_than_sampling_planes():

@@ -41,6 +41,24 @@ def surface_field_value(run_dir: Path, name: str) -> dict[str, np.ndarray]:
     return out
 
 
+def collision_counts(run_dir: Path, cloud: str = "kinematicCloud") -> dict[str, np.ndarray]:
+    """Per-CFD-step collision counts of the collisionCounter cloud function:
+    {'t', 'pp_window', 'pw_window', 'pp_all', 'pw_all'}.  Restart folders are
+    merged, the later start winning for a repeated time."""
+    rows: dict[float, list[float]] = {}
+    folder = run_dir / "postProcessing" / "lagrangian" / cloud / "collisionCounter"
+    for path in sorted(folder.glob("*/collisions.dat"), key=lambda p: float(p.parent.name)):
+        for line in path.read_text().splitlines():
+            if line and not line.startswith("#"):
+                values = [float(v) for v in line.split()]
+                if len(values) == 5:  # a line cut by an interruption is skipped
+                    rows[values[0]] = values[1:]
+    times = np.array(sorted(rows))
+    data = np.array([rows[t] for t in times]).reshape(-1, 4)
+    return {"t": times, "pp_window": data[:, 0], "pw_window": data[:, 1],
+            "pp_all": data[:, 2], "pw_all": data[:, 3]}
+
+
 def plane_samples(run_dir: Path, name: str = "profilePlane", surface: str = "zProfile") -> dict[float, dict]:
     """Raw plane samples per write time: {t: {'xy': (n,2), field: values}}."""
     out = {}

@@ -19,7 +19,7 @@ from .. import foamenv, plots
 from ..atomic import atomic_write
 from ..casegen import case_parameters, read_config
 from ..runner import latest_time
-from .readers import cloud_at_times, plane_samples, solver_log, surface_field_value
+from .readers import cloud_at_times, collision_counts, plane_samples, solver_log, surface_field_value
 
 N_BATCHES = 5
 
@@ -109,6 +109,38 @@ def pressure_drop(run_dir: Path, cfg) -> dict:
     }
 
 
+COLLISION_COLUMNS = ("pp_window", "pw_window", "pp_all", "pw_all")
+
+
+def collision_series(run_dir: Path, cfg) -> dict[str, np.ndarray]:
+    """Collision counts per sampling interval (the write interval, 0.05 s):
+    {'t_start', 't_end', column: counts} for the intervals the run covered."""
+    steps = collision_counts(run_dir)
+    width = cfg.timing.write_interval
+    n = int(math.floor(steps["t"].max() / width + 1e-6)) if steps["t"].size else 0
+    t_start = np.arange(n) * width
+    # Step ending at t belongs to the interval (t_start, t_start + width]
+    index = np.ceil(steps["t"] / width - 1e-6).astype(int) - 1
+    out = {"t_start": t_start, "t_end": t_start + width}
+    for name in COLLISION_COLUMNS:
+        out[name] = np.bincount(index[index < n], weights=steps[name][index < n], minlength=n)[:n]
+    return out
+
+
+def collision_rates(series: dict, cfg) -> dict:
+    """Collision rates (1/s) over the averaging window, with batch-means errors."""
+    t_lo, t_hi = cfg.timing.average_start, cfg.timing.average_end
+    sel = (series["t_start"] >= t_lo - 1e-9) & (series["t_end"] <= t_hi + 1e-9)
+    width = cfg.timing.write_interval
+    out = {"window_z_m": list(cfg.sampling.collision_window), "interval_s": width,
+           "n_intervals": int(sel.sum())}
+    for name in COLLISION_COLUMNS:
+        mean, err = batch_mean(series[name][sel] / width)
+        out[f"{name}_per_s"], out[f"{name}_per_s_stderr"] = mean, err
+        out[f"{name}_total"] = int(series[name].sum())
+    return out
+
+
 def post_process(run_dir: Path, timings: dict | None = None) -> dict:
     """Write results/summary.json and results/profiles.csv; return the summary."""
     run_dir = Path(run_dir)
@@ -120,6 +152,7 @@ def post_process(run_dir: Path, timings: dict | None = None) -> dict:
     series = pressure.pop("series")
     prof = {name: [row[i] for row in rows] for i, name in enumerate(header)}
     escaped = sum(log["particles_escaped"].values())
+    collisions = collision_series(run_dir, cfg) if cfg.cv > 0 else None
     summary = {
         "inputs": {"cv": cfg.cv, "uf_m_s": cfg.uf, "dp_m": cfg.dp, "preset": cfg.preset,
                    "table2_row": cfg.table2_row, "n_procs": cfg.n_procs},
@@ -136,7 +169,7 @@ def post_process(run_dir: Path, timings: dict | None = None) -> dict:
         },
         "in_situ_solids_fraction_profile_plane": _area_mean(prof["alpha_p"]),
         "mean_slip_velocity_m_s": _area_mean(np.array(prof["Uz_fluid_m_s"]) - np.array(prof["Uz_particle_m_s"])),
-        "collision_rates": None,  # collision counting arrives with the contact models (issue 4)
+        "collisions": collision_rates(collisions, cfg) if collisions is not None else None,
         "wall_time_s": dict(timings or {}, solver_execution_time_s=log["execution_time_s"]),
     }
     buf = io.StringIO()
@@ -144,14 +177,24 @@ def post_process(run_dir: Path, timings: dict | None = None) -> dict:
     writer.writerow(header)
     writer.writerows([[f"{v:.8g}" for v in row] for row in rows])
     atomic_write(run_dir / "results" / "profiles.csv", buf.getvalue())
+    if collisions is not None:
+        buf = io.StringIO()
+        writer = csv.writer(buf)
+        writer.writerow(["t_start_s", "t_end_s", *COLLISION_COLUMNS])
+        for i in range(len(collisions["t_start"])):
+            writer.writerow([f"{collisions['t_start'][i]:.6g}", f"{collisions['t_end'][i]:.6g}",
+                             *(int(collisions[name][i]) for name in COLLISION_COLUMNS)])
+        atomic_write(run_dir / "results" / "collisions.csv", buf.getvalue())
     atomic_write(run_dir / "results" / "summary.json", json.dumps(_clean(summary), indent=2) + "\n")
-    figures(run_dir, cfg, dict(series, **pressure))
+    figures(run_dir, cfg, dict(series, **pressure), collisions)
     return summary
 
 
-def figures(run_dir: Path, cfg, pressure_series: dict) -> list[Path]:
+def figures(run_dir: Path, cfg, pressure_series: dict, collisions: dict | None = None) -> list[Path]:
     """results/figures/*.png of this run."""
     out = [plots.profiles_figure(run_dir, cfg), plots.pressure_figure(run_dir, cfg, pressure_series)]
+    if collisions is not None:
+        out.append(plots.collisions_figure(run_dir, cfg, collisions))
     t = latest_time(run_dir)
     if cfg.cv > 0 and t > 0:
         out.append(plots.particles_figure(run_dir, cfg, cloud_at_times(run_dir, [t])[t], t))

@@ -194,23 +194,6 @@ inline scalar croweCeps3(const scalar Rep)
 }
 
 
-// * * * * * * * * * *  DEM time step (paper Eq. 25)  * * * * * * * * * * * //
-
-//- Rayleigh time step pi R sqrt(rho/G)/(0.1631 nu + 0.8766), G = E/(2(1+nu))
-inline scalar rayleighTimeStep
-(
-    const scalar radius,
-    const scalar rho,
-    const scalar youngsModulus,
-    const scalar poissonsRatio
-)
-{
-    const scalar G = youngsModulus/(2*(1 + poissonsRatio));
-    return
-        constant::mathematical::pi*radius*Foam::sqrt(rho/G)
-       /(0.1631*poissonsRatio + 0.8766);
-}
-
 } // End namespace correlations
 } // End namespace pipeCfdDem
 } // End namespace Foam

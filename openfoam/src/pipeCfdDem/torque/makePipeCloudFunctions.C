@@ -11,5 +11,7 @@ Description
 #include "CloudFunctionObject.H"
 
 #include "FluidTorque.H"
+#include "CollisionCounter.H"
 
 makeCloudFunctionObjectType(FluidTorque, pipeCloud);
+makeCloudFunctionObjectType(CollisionCounter, pipeCloud);

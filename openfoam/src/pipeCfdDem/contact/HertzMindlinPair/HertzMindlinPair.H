@@ -1,0 +1,174 @@
+/*---------------------------------------------------------------------------*\
+    pipeCfdDem -- License: GPL-3.0-or-later
+
+Class
+    Foam::HertzMindlinPair
+
+Description
+    Particle-particle Hertz-Mindlin (no slip) contacts (PHYSICS.md 3), a pair
+    model of OpenFOAM's pairCollision.  The law is hertzMindlinLaw; here is
+    the geometry: R* = R_A R_B/(R_A + R_B), m* = m_A m_B/(m_A + m_B), the
+    normal from B to A, the contact point's relative velocity
+        v_rel = U_A - U_B - (R_A omega_A + R_B omega_B) x n,
+    the tangential displacement kept in each particle's collision record
+    (A's and B's opposite), and the contact torques r_c x F_t (plus rolling
+    friction when mu_r > 0).  Elastic constants are the particle's
+    (constantProperties youngsModulus, poissonsRatio).
+
+    The DEM step is the user's: the CFD step is cut into
+    deltaT/demTimeStep sub-steps (a whole number), not into a count that
+    follows the fastest parcel.
+
+    Collision counting: a contact is new when particle A holds no record of
+    B from the previous DEM step.  A pair across a processor boundary is
+    evaluated on both processors (each with its real particle as A and a
+    referred copy, cell -1, as B); it is counted only where A has the lower
+    (origProc, origId), so once in all.
+
+    Dictionary (pairCollisionCoeffs):
+        pairModel hertzMindlinPair;
+        hertzMindlinPairCoeffs
+        {
+            e               0.85;   // restitution
+            mu              0.1;    // sliding friction
+            rollingFriction 0;      // mu_r (optional, default 0)
+            demTimeStep     2e-5;   // s
+        }
+\*---------------------------------------------------------------------------*/
+
+#ifndef HertzMindlinPair_H
+#define HertzMindlinPair_H
+
+#include "PairModel.H"
+#include "hertzMindlinLaw.H"
+#include "CollisionCounter.H"
+
+namespace Foam
+{
+
+template<class CloudType>
+class HertzMindlinPair
+:
+    public PairModel<CloudType>
+{
+    typedef CollisionCounter<typename CloudType::kinematicCloudType> counterType;
+
+    const pipeCfdDem::hertzMindlinLaw law_;
+
+    const scalar demTimeStep_;
+
+    mutable counterType* counter_ = nullptr;
+    mutable bool counterSearched_ = false;
+
+    counterType* counter() const
+    {
+        if (!counterSearched_)
+        {
+            counter_ = findCollisionCounter(const_cast<CloudType&>(this->owner()));
+            counterSearched_ = true;
+        }
+        return counter_;
+    }
+
+    //- Whether A sorts before B by (origProc, origId)
+    static bool before
+    (
+        const typename CloudType::parcelType& pA,
+        const typename CloudType::parcelType& pB
+    )
+    {
+        return pA.origProc() < pB.origProc()
+            || (pA.origProc() == pB.origProc() && pA.origId() < pB.origId());
+    }
+
+public:
+
+    TypeName("hertzMindlinPair");
+
+    HertzMindlinPair(const dictionary& dict, CloudType& cloud)
+    :
+        PairModel<CloudType>(dict, cloud, typeName),
+        law_
+        (
+            cloud.constProps().youngsModulus(), cloud.constProps().poissonsRatio(),
+            cloud.constProps().youngsModulus(), cloud.constProps().poissonsRatio(),
+            this->coeffDict().getScalar("e"),
+            this->coeffDict().getScalar("mu"),
+            this->coeffDict().template getOrDefault<scalar>("rollingFriction", 0)
+        ),
+        demTimeStep_(this->coeffDict().getScalar("demTimeStep"))
+    {}
+
+    virtual ~HertzMindlinPair() = default;
+
+    virtual bool controlsTimestep() const
+    {
+        return true;
+    }
+
+    virtual label nSubCycles() const
+    {
+        return pipeCfdDem::demSubSteps
+        (
+            this->owner().time().deltaTValue(), demTimeStep_
+        );
+    }
+
+    virtual void evaluatePair
+    (
+        typename CloudType::parcelType& pA,
+        typename CloudType::parcelType& pB
+    ) const
+    {
+        const vector rAB(pA.position() - pB.position());
+        const scalar distance = mag(rAB);
+        const scalar RA = 0.5*pA.d();
+        const scalar RB = 0.5*pB.d();
+        const scalar delta = RA + RB - distance;
+        if (delta <= 0)
+        {
+            return;
+        }
+
+        const vector n(rAB/(distance + VSMALL));
+        const bool newContact =
+            !pA.collisionRecords().checkPairRecord(pB.origProc(), pB.origId());
+
+        vector& xiAB =
+            pA.collisionRecords().matchPairRecord(pB.origProc(), pB.origId())
+           .collisionData();
+        vector& xiBA =
+            pB.collisionRecords().matchPairRecord(pA.origProc(), pA.origId())
+           .collisionData();
+
+        const vector vRel
+        (
+            pA.U() - pB.U() - ((RA*pA.omega() + RB*pB.omega()) ^ n)
+        );
+        const scalar Rstar = RA*RB/(RA + RB);
+        const scalar mstar = pA.mass()*pB.mass()/(pA.mass() + pB.mass());
+
+        const pipeCfdDem::contactForce c = law_.evaluate
+        (
+            delta, n, vRel, pA.omega() - pB.omega(), Rstar, mstar, RA,
+            this->owner().mesh().time().deltaTValue(), xiAB
+        );
+        xiBA = -xiAB;
+
+        const vector F(c.normal*n + c.tangential);
+        pA.f() += F;
+        pB.f() -= F;
+        pA.torque() += ((-RA*n) ^ c.tangential) + c.rollingTorque;
+        pB.torque() += ((-RB*n) ^ c.tangential) - c.rollingTorque*(RB/RA);
+
+        const bool referred = pB.cell() < 0;
+        if (newContact && (!referred || before(pA, pB)) && counter())
+        {
+            counter()->countPair(pB.position() + (RB - 0.5*delta)*n);
+        }
+    }
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,57 @@
+"""The compiled contact, injection and collision-counting models on particles
+in still water (openfoam/tests/demEval): the case's cloud evolves alone, the
+water does not move.  For tests and for users checking contact settings
+(restitution, friction, DEM step) on a generated case."""
+from __future__ import annotations
+
+import json
+import subprocess
+from pathlib import Path
+
+import numpy as np
+
+from . import foamenv
+
+EVAL_APP = foamenv.PLATFORMS / "bin" / "demEval"
+# Columns of one particle in the output: tag, x, y, z, U, omega, d
+TAG, POS, VEL, SPIN, DIAM = 0, slice(1, 4), slice(4, 7), slice(7, 10), 10
+
+
+def write_particles(path: Path, particles) -> None:
+    """particles: rows (x, y, z, ux, uy, uz, wx, wy, wz, d), SI."""
+    rows = [tuple(float(v) for v in row) for row in particles]
+    if any(len(row) != 10 for row in rows):
+        raise ValueError("each particle needs x y z ux uy uz wx wy wz d")
+    lines = [f"{len(rows)}", "("] + ["(" + " ".join(repr(v) for v in row) + ")" for row in rows] + [")"]
+    path.write_text("\n".join(lines) + "\n")
+
+
+def evolve(case: Path, particles, steps: int, every: int = 1, n_procs: int = 1) -> list[tuple[float, np.ndarray]]:
+    """Run demEval on `case` (its mesh, decomposed if n_procs > 1) with the
+    given particles for `steps` CFD steps; return [(t, rows sorted by tag)]."""
+    case = Path(case)
+    particle_file = case / "demParticles"
+    write_particles(particle_file, particles)
+    cmd = [str(EVAL_APP), "-case", str(case), "-particles", str(particle_file.resolve()), "-steps", str(steps),
+           "-every", str(every)]
+    if n_procs > 1:
+        cmd = ["mpirun", "-np", str(n_procs), *cmd, "-parallel"]
+    out = subprocess.run(cmd, capture_output=True, text=True, env=foamenv.environment())
+    (case / "log.demEval").write_text(out.stdout + out.stderr)
+    if out.returncode != 0:
+        raise RuntimeError(f"demEval failed:\n{out.stdout[-3000:]}\n{out.stderr[-3000:]}")
+    states = []
+    for line in out.stdout.splitlines():
+        if line.startswith('{"t"'):
+            state = json.loads(line)
+            rows = np.array(state["p"], dtype=float).reshape(-1, 11)
+            states.append((state["t"], rows[np.argsort(rows[:, TAG])]))
+    return states
+
+
+def collision_totals(case: Path) -> dict[str, int]:
+    """Collision counts of the whole demEval run (collisionCounter output)."""
+    from .post.readers import collision_counts
+
+    counts = collision_counts(Path(case))
+    return {name: int(counts[name].sum()) for name in ("pp_window", "pw_window", "pp_all", "pw_all")}
