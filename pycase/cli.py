@@ -32,6 +32,9 @@ def _parser() -> argparse.ArgumentParser:
                      help="lift set: Loth shear+spin (default), Saffman-Mei + Magnus, or none")
     run.add_argument("--np", type=int, dest="n_procs", help="MPI processes, axial decomposition (default: the preset's)")
     run.add_argument("--end-time", type=float, metavar="S", help="simulated time in s (the averaging window keeps its length and ends here)")
+    run.add_argument("--dt-dem", type=float, metavar="S",
+                     help="DEM step in s (default 2e-5; the 2e-4 s CFD step must be a whole multiple)")
+    run.add_argument("--seed", type=int, help="seed of the random draws (injection positions; default 1)")
     run.add_argument("--out", type=Path, help="run directory (default runs/<preset>-<case>)")
     run.add_argument("--quiet", action="store_true", help="no progress bar")
 
@@ -62,7 +65,7 @@ def _config_from_args(args):
         cv=None if args.cv is None else args.cv / 100.0,
         uf=args.uf,
         dp=None if args.dp is None else args.dp / 1000.0,
-        end_time=args.end_time, n_procs=args.n_procs, lift=args.lift)
+        end_time=args.end_time, n_procs=args.n_procs, lift=args.lift, dt_dem=args.dt_dem, seed=args.seed)
 
 
 def _default_out(cfg) -> Path:

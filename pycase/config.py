@@ -328,14 +328,18 @@ def _merge(base: dict, over: dict) -> dict:
 
 def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: float | None = None,
                 uf: float | None = None, dp: float | None = None, end_time: float | None = None,
-                lift: str | None = None,
-                n_procs: int | None = None) -> CaseConfig:
+                lift: str | None = None, n_procs: int | None = None, dt_dem: float | None = None,
+                seed: int | None = None) -> CaseConfig:
     """A validated config from a preset, optionally a Table 2 row, and overrides (SI)."""
     if preset not in PRESETS:
         raise ConfigError("preset", preset, "unknown preset", ", ".join(PRESETS))
     data = _merge({"preset": preset}, PRESETS[preset])
     if n_procs is not None:
         data["n_procs"] = n_procs
+    if seed is not None:
+        data["seed"] = seed
+    if dt_dem is not None:
+        data.setdefault("timing", {})["dt_dem"] = dt_dem
     if table2_row is not None:
         if table2_row not in TABLE2:
             raise ConfigError("case", table2_row, "no such Table 2 row", "1-9")

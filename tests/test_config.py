@@ -107,6 +107,10 @@ BAD_INPUTS = [
     (["--end-time", "-1"], "end_time"),
     (["--np", "0"], "n_procs"),
     (["--end-time", "0.02"], "timing.average_end"),  # shorter than the 0.05 s write interval
+    (["--dt-dem", "3e-5"], "timing.dt_dem"),          # 2e-4 s is not a whole multiple of it
+    (["--dt-dem", "1e-3"], "timing.dt_dem"),          # longer than the CFD step
+    (["--dt-dem", "1e-4", "--dp", "1"], "timing.dt_dem"),  # 233 % of the 1 mm Rayleigh step
+    (["--seed", "-1"], "seed"),
 ]
 
 

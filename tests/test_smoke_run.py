@@ -44,7 +44,7 @@ def test_contract_files(particles):
         assert key in summary
     assert list(profiles)[:3] == ["r_over_R", "alpha_p", "alpha_p_stderr"]
     assert (out / "Allrun").exists() and (out / "log.checkMesh").exists()
-    for name in ("profiles", "pressure_drop", "particles"):
+    for name in ("profiles", "pressure_drop", "particles", "collisions"):
         png = out / "results" / "figures" / f"{name}.png"
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 20_000
 
@@ -57,15 +57,28 @@ def test_particles_are_conserved_exactly(particles):
     assert p["balance_error"] == 0
 
 
-def test_injection_rate(particles):
-    # N = C_v U_f A / V_p over the simulated time.  OpenFOAM's patchInjection
-    # rounds each step's count at random (and drops fractions below one parcel
-    # a step), so the count is only kept on average: within 5 % here.  The
-    # project's own injection (contact-model issue) keeps it exactly.
+def test_injection_rate_is_exact(particles):
+    # pipeInletInjection keeps floor(N t) inserted by time t (N = C_v U_f A / V_p).
     _, summary, _ = particles
     p = summary["particles"]
-    expected = p["injection_rate_per_s"] * summary["simulated_time_s"]
-    assert p["injected"] == pytest.approx(expected, rel=0.05)
+    assert p["injected"] == math.floor(p["injection_rate_per_s"] * summary["simulated_time_s"] + 1e-9)
+
+
+def test_collisions_output(particles):
+    out, summary, _ = particles
+    c = summary["collisions"]
+    assert c["window_z_m"] == [0.3, 0.5]  # the smoke preset's pressure planes
+    with open(out / "results" / "collisions.csv") as f:
+        rows = list(csv.DictReader(f))
+    # One row per 0.05 s interval of the 0.2 s run; the totals are the rows' sums
+    assert [float(r["t_end_s"]) for r in rows] == pytest.approx([0.05, 0.1, 0.15, 0.2])
+    for name in ("pp_window", "pw_window", "pp_all", "pw_all"):
+        assert c[f"{name}_total"] == sum(int(r[name]) for r in rows)
+    # Particles do reach the wall and each other in the pipe, and the window is part of the pipe
+    assert c["pw_all_total"] > 0 and c["pp_all_total"] > 0
+    assert c["pw_window_total"] <= c["pw_all_total"] and c["pp_window_total"] <= c["pp_all_total"]
+    png = out / "results" / "figures" / "collisions.png"
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
 def test_mean_fluid_velocity_equals_inlet_velocity(particles, water):

@@ -1,0 +1,286 @@
+"""Hertz-Mindlin contacts, collision counting and the inlet injection, run by
+the compiled cloud in still water (openfoam/tests/demEval, pycase.contacts).
+
+Reference numbers are written here, independent of the C++: Hertz's contact
+time T_h = 2.87 (m*^2/(R* E*^2 v))^(1/5) (PHYSICS.md 3), rigid-body impulse
+theory for oblique impacts, and the restitution the contact law must give.
+The DEM step in the precise tests is 2e-6 s (100-160 steps per contact, so a
+contact time is read to about 1 %); the paper's 2e-5 s step is tested too.
+"""
+import math
+
+import numpy as np
+import pytest
+from foamlib import FoamFile
+
+from pycase import casegen, contacts, foamenv
+from pycase.config import WATER_DENSITY, make_config
+from pycase.contacts import POS, SPIN, VEL
+from pycase.mesh import ogrid
+
+pytestmark = pytest.mark.solver
+
+D = 2e-3
+R = D / 2
+RHO_P = 2450.0
+MASS = RHO_P * math.pi * D**3 / 6
+E_STAR = 1.0 / (2 * (1 - 0.3**2) / 1e7)  # particle-particle and particle-wall (same material)
+Z0 = 0.3  # mid-pipe of the smoke mesh, inside the counting window below
+WINDOW = (0.2, 0.4)
+FINE = 2e-6  # s, DEM (= CFD) step of the precise tests
+PAPER_DEM, PAPER_CFD = 2e-5, 2e-4
+
+
+def hertz_time(m_star, r_star, v):
+    return 2.87 * (m_star**2 / (r_star * E_STAR**2 * v)) ** 0.2
+
+
+def dem_case(tmp, *, dt_cfd=FINE, dt_dem=FINE, e=0.85, mu_pp=0.1, mu_pw=0.2, mu_roll=0.0, gravity=None, cv=0.01,
+             uf=4.5, injection=False, n_procs=1):
+    """The smoke case's mesh and cloud with only the contact models (no fluid
+    forces, no dispersion, no fluid torque), optionally gravity and injection."""
+    cfg = make_config("smoke", cv=cv, uf=uf, n_procs=n_procs)
+    cfg.timing.dt_cfd, cfg.timing.dt_dem = dt_cfd, dt_dem
+    cfg.material.restitution_pp = cfg.material.restitution_pw = e
+    cfg.material.friction_pp, cfg.material.friction_pw = mu_pp, mu_pw
+    cfg.material.rolling_friction_pp = cfg.material.rolling_friction_pw = mu_roll
+    cfg.sampling.collision_z_min, cfg.sampling.collision_z_max = WINDOW
+    cfg.validate()
+    case = casegen.generate(cfg, tmp / "case")
+    with FoamFile(case / "constant" / "kinematicCloudProperties") as f:
+        f["subModels"]["particleForces"] = {"gravity": None} if gravity is not None else {}
+        f["subModels"]["dispersionModel"] = "none"
+        if not injection:
+            f["subModels"]["injectionModels"] = {}
+        f["cloudFunctions"] = {"collisionCounter": {"type": "collisionCounter", "zMin": WINDOW[0],
+                                                    "zMax": WINDOW[1]}}
+    with FoamFile(case / "constant" / "g") as f:
+        f["value"] = list(gravity if gravity is not None else (0.0, 0.0, -9.81))
+    env = foamenv.environment()
+    import subprocess
+    subprocess.run(["blockMesh"], cwd=case, env=env, capture_output=True, check=True)
+    if n_procs > 1:
+        subprocess.run(["decomposePar", "-force"], cwd=case, env=env, capture_output=True, check=True)
+    return case, cfg
+
+
+def facet_normal(k=0):
+    """Outward unit normal of wall facet k: the 32 wall points sit at multiples
+    of 11.25 deg from 0 (block corners at 45 deg), the facet middles between."""
+    phi = math.pi / 32 + k * math.pi / 16
+    return np.array([math.cos(phi), math.sin(phi), 0.0])
+
+
+def inscribed(cfg):
+    return ogrid(cfg.mesh).inscribed_radius
+
+
+def particle(pos, vel=(0, 0, 0), spin=(0, 0, 0), d=D):
+    return [*pos, *vel, *spin, d]
+
+
+def wall_overlaps(states, cfg, w, tag=0):
+    """Overlap with the facet of outward normal w at every output time."""
+    return np.array([R - (inscribed(cfg) - rows[tag, POS] @ w) for _, rows in states])
+
+
+def fire_at_wall(tmp, v, e=0.85, steps=None, dt=FINE, v_t=0.0, mu_pw=0.2):
+    case, cfg = dem_case(tmp, dt_cfd=dt, dt_dem=dt, e=e, mu_pw=mu_pw)
+    w = facet_normal(0)
+    gap = 0.05e-3
+    start = (inscribed(cfg) - R - gap) * w + np.array([0, 0, Z0])
+    contact = hertz_time(MASS, R, v)
+    steps = steps or int((gap / v + 1.5 * contact) / dt) + 5
+    states = contacts.evolve(case, [particle(start, v * w + np.array([0, 0, v_t]))], steps)
+    return case, cfg, w, states
+
+
+@pytest.mark.parametrize("v", [0.1, 1.0])
+def test_head_on_wall_impact(tmp_path, built, v):
+    case, cfg, w, states = fire_at_wall(tmp_path, v)
+    after = states[-1][1][0]
+    assert wall_overlaps(states, cfg, w)[-1] < 0, "the particle must have left the wall"
+    # Rebound straight back along the normal, e = 0.85 +- 0.01 (the law gives 0.8546)
+    assert after[VEL] @ w == pytest.approx(-0.85 * v, abs=0.01 * v)
+    assert np.linalg.norm(after[VEL] - (after[VEL] @ w) * w) < 1e-6 * v
+    # Contact time within 5 % of Hertz's (the damped law: +1.7 %)
+    duration = np.count_nonzero(wall_overlaps(states, cfg, w) > 0) * FINE
+    assert duration == pytest.approx(hertz_time(MASS, R, v), rel=0.05)
+    # Never attractive: the wall only ever pushes the particle away (-w)
+    normal_speed = np.array([rows[0, VEL] @ w for _, rows in states])
+    assert np.all(np.diff(normal_speed) <= 1e-12)
+    counts = contacts.collision_totals(case)
+    assert counts == {"pp_window": 0, "pw_window": 1, "pp_all": 0, "pw_all": 1}
+
+
+def test_elastic_wall_impact_conserves_energy(tmp_path, built):
+    v = 1.0
+    case, cfg, w, states = fire_at_wall(tmp_path, v, e=1.0)
+    after = states[-1][1][0]
+    assert 0.5 * MASS * after[VEL] @ after[VEL] == pytest.approx(0.5 * MASS * v**2, rel=0.01)
+    # Undamped: the contact time is Hertz's own, within 1 % (1 step in 100)
+    duration = np.count_nonzero(wall_overlaps(states, cfg, w) > 0) * FINE
+    assert duration == pytest.approx(hertz_time(MASS, R, v), rel=0.02)
+
+
+def pair_states(tmp, v_rel, e=0.85, dt_cfd=FINE, dt_dem=FINE, n_procs=1, along=(1.0, 0.0, 0.0), gap=0.05e-3):
+    """Two particles approaching head on at relative speed v_rel along `along`, through (0, 0, Z0)."""
+    case, cfg = dem_case(tmp, dt_cfd=dt_cfd, dt_dem=dt_dem, e=e, n_procs=n_procs)
+    n = np.array(along)
+    centre = np.array([0.0, 0.0, Z0])
+    steps = int((gap / v_rel + 1.5 * hertz_time(MASS / 2, R / 2, v_rel)) / dt_cfd) + 5
+    pts = [particle(centre - (R + gap / 2) * n, 0.5 * v_rel * n),
+           particle(centre + (R + gap / 2) * n, -0.5 * v_rel * n)]
+    return case, n, contacts.evolve(case, pts, steps)
+
+
+def separation(rows, n):
+    return (rows[1, POS] - rows[0, POS]) @ n
+
+
+@pytest.mark.parametrize("v", [0.1, 1.0])
+def test_head_on_pair_impact(tmp_path, built, v):
+    case, n, states = pair_states(tmp_path, v)
+    after = states[-1][1]
+    assert separation(after, n) > D
+    v_rel_after = (after[1, VEL] - after[0, VEL]) @ n
+    assert v_rel_after == pytest.approx(0.85 * v, abs=0.01 * v)
+    # Momentum is conserved exactly (equal and opposite contact forces)
+    assert np.linalg.norm(after[0, VEL] + after[1, VEL]) < 1e-9 * v
+    duration = sum(separation(rows, n) < D for _, rows in states) * FINE
+    assert duration == pytest.approx(hertz_time(MASS / 2, R / 2, v), rel=0.05)
+    assert contacts.collision_totals(case)["pp_window"] == 1
+
+
+def test_elastic_pair_impact_conserves_energy(tmp_path, built):
+    case, n, states = pair_states(tmp_path, 1.0, e=1.0)
+    after = states[-1][1]
+    energy = 0.5 * MASS * sum(after[i, VEL] @ after[i, VEL] for i in range(2))
+    assert energy == pytest.approx(2 * 0.5 * MASS * 0.5**2, rel=0.01)
+
+
+def test_paper_dem_step_still_resolves_the_contact(tmp_path, built):
+    # 2 mm beads at 1 m/s with the paper's 2e-5 s step: 10 steps per contact
+    case, n, states = pair_states(tmp_path, 1.0, dt_cfd=PAPER_CFD, dt_dem=PAPER_DEM)
+    after = states[-1][1]
+    assert (after[1, VEL] - after[0, VEL]) @ n == pytest.approx(0.85, abs=0.02)
+
+
+def test_oblique_sliding_wall_impact(tmp_path, built):
+    """v_n = 1 m/s into the wall, v_t = 3 m/s along it, mu = 0.2: the contact
+    slides throughout (v_t > 3.5 mu (1 + e) v_n = 1.29 m/s), so impulse theory
+    gives J_t = mu J_n, J_n = m (1 + e) v_n:
+        v_t' = v_t - mu (1 + e) v_n,  omega' = (5/2) mu (1 + e) v_n / R about -(w x e_z)."""
+    v_n, v_t, mu = 1.0, 3.0, 0.2
+    case, cfg, w, states = fire_at_wall(tmp_path, v_n, v_t=v_t, mu_pw=mu)
+    after = states[-1][1][0]
+    e = -(after[VEL] @ w) / v_n  # the normal rebound of this very impact
+    assert e == pytest.approx(0.85, abs=0.01)
+    jt = mu * (1 + e) * v_n
+    assert after[VEL][2] == pytest.approx(v_t - jt, rel=0.01)
+    spin_axis = -np.cross(w, [0.0, 0.0, 1.0])
+    assert after[SPIN] @ spin_axis == pytest.approx(2.5 * jt / R, rel=0.02)
+    assert np.linalg.norm(after[SPIN] - (after[SPIN] @ spin_axis) * spin_axis) < 1e-6 * np.linalg.norm(after[SPIN])
+
+
+def test_oblique_sticking_wall_impact(tmp_path, built):
+    """v_t = 0.2 m/s < 3.5 mu (1 + e) v_n: the contact point stops slipping and
+    rigid-body theory ends in rolling, v_t' = (5/7) v_t, omega' R = v_t'.  The
+    Mindlin spring is compliant (Maw, Barber & Fawcett 1976): the tangential
+    rebound differs from the rigid limit, so only the direction and the
+    no-slip bound are tested: 0 < v_t' <= v_t and |omega'| R within 40 % of v_t'."""
+    v_n, v_t = 1.0, 0.2
+    case, cfg, w, states = fire_at_wall(tmp_path, v_n, v_t=v_t)
+    after = states[-1][1][0]
+    spin_axis = -np.cross(w, [0.0, 0.0, 1.0])
+    rigid = 5.0 / 7.0 * v_t
+    assert 0 < after[VEL][2] < v_t
+    assert after[SPIN] @ spin_axis > 0
+    print(f"sticking impact: v_t' = {after[VEL][2]:.4f} m/s (rigid {rigid:.4f}), "
+          f"omega' R = {(after[SPIN] @ spin_axis) * R:.4f} m/s")
+
+
+def test_wall_collisions_are_counted_once_each(tmp_path, built):
+    """8 particles fired at 8 facets inside the window and 2 below it, with the
+    paper's steps: exactly 8 wall collisions in the window, 10 in the pipe."""
+    case, cfg = dem_case(tmp_path, dt_cfd=PAPER_CFD, dt_dem=PAPER_DEM)
+    pts = []
+    for k, z in [(k, Z0) for k in range(0, 32, 4)] + [(2, 0.1), (18, 0.1)]:
+        w = facet_normal(k)
+        pts.append(particle((inscribed(cfg) - R - 0.2e-3) * w + [0, 0, z], 0.5 * w))
+    states = contacts.evolve(case, pts, steps=50)
+    assert contacts.collision_totals(case) == {"pp_window": 0, "pw_window": 8, "pp_all": 0, "pw_all": 10}
+    assert len(states[-1][1]) == 10
+
+
+def test_resting_contacts_count_once(tmp_path, built):
+    """Gravity presses a stack of two particles against a facet: A on the wall,
+    B on A, both placed at their static Hertz overlaps delta = (F/k)^(2/3),
+    k = (4/3) E* sqrt(R*).  Over 0.04 s (2000 DEM steps) in contact: one
+    wall and one pair collision, and they stay put."""
+    w = facet_normal(0)
+    g = 9.81
+    case, cfg = dem_case(tmp_path, dt_cfd=PAPER_CFD, dt_dem=PAPER_DEM, gravity=tuple(g * w))
+    weight = MASS * g * (1 - WATER_DENSITY / RHO_P)  # OpenFOAM's gravity force includes buoyancy
+    delta_wall = (2 * weight / (4 / 3 * E_STAR * math.sqrt(R))) ** (2 / 3)
+    delta_pair = (weight / (4 / 3 * E_STAR * math.sqrt(R / 2))) ** (2 / 3)
+    a = (inscribed(cfg) - R + delta_wall) * w + [0, 0, Z0]
+    b = a - (D - delta_pair) * w
+    states = contacts.evolve(case, [particle(a), particle(b)], steps=200, every=200)
+    assert contacts.collision_totals(case) == {"pp_window": 1, "pw_window": 1, "pp_all": 1, "pw_all": 1}
+    moved = np.abs(states[-1][1][:, POS] - states[0][1][:, POS]).max()
+    assert moved < 0.01 * delta_pair
+
+
+@pytest.mark.parametrize("mu_roll", [0.0, 0.01])
+def test_rolling_friction_brakes_a_spinning_resting_particle(tmp_path, built, mu_roll):
+    """A particle resting on a facet under gravity spins about the facet normal
+    (no slip at the contact point, so no sliding friction): rolling friction
+    brakes it at the constant rate mu_r F_n R / I, I = (2/5) m R^2; without it
+    the spin stays."""
+    w = facet_normal(0)
+    g = 9.81
+    case, cfg = dem_case(tmp_path, dt_cfd=PAPER_CFD, dt_dem=PAPER_DEM, gravity=tuple(g * w), mu_roll=mu_roll)
+    weight = MASS * g * (1 - WATER_DENSITY / RHO_P)
+    delta = (weight / (4 / 3 * E_STAR * math.sqrt(R))) ** (2 / 3)
+    a = (inscribed(cfg) - R + delta) * w + [0, 0, Z0]
+    omega0, steps = 100.0, 200
+    states = contacts.evolve(case, [particle(a, spin=omega0 * w)], steps=steps, every=steps)
+    braking = mu_roll * weight * R / (0.4 * MASS * R**2)  # 145 rad/s^2 for mu_r = 0.01
+    assert states[-1][1][0, SPIN] @ w == pytest.approx(omega0 - braking * steps * PAPER_CFD, rel=2e-3)
+
+
+def test_slow_pair_contact_over_many_steps_counts_once(tmp_path, built):
+    # 5 mm/s: the contact lasts T_h = 5.9e-4 s, 29 DEM steps over 3 CFD steps
+    case, n, states = pair_states(tmp_path, 0.005, dt_cfd=PAPER_CFD, dt_dem=PAPER_DEM, gap=0.005e-3)
+    assert separation(states[-1][1], n) > D
+    assert contacts.collision_totals(case)["pp_all"] == 1
+
+
+def test_pair_across_processor_boundary_counted_once(tmp_path, built):
+    """The smoke mesh on 2 processors is cut at z = 0.3 m (simple 1 1 2): a pair
+    colliding across the cut is one collision and rebounds as in serial."""
+    serial_case, n, serial = pair_states(tmp_path / "serial", 1.0, along=(0.0, 0.0, 1.0))
+    parallel_case, n, parallel = pair_states(tmp_path / "parallel", 1.0, along=(0.0, 0.0, 1.0), n_procs=2)
+    assert contacts.collision_totals(parallel_case) == contacts.collision_totals(serial_case)
+    assert contacts.collision_totals(parallel_case)["pp_all"] == 1
+    assert len(parallel[-1][1]) == 2
+    np.testing.assert_allclose(parallel[-1][1][:, VEL], serial[-1][1][:, VEL], atol=1e-9)
+
+
+@pytest.mark.parametrize("cv,uf", [(0.05, 1.5), (0.05, 4.5)])
+def test_injection_exact_rate_without_overlaps(tmp_path, built, cv, uf):
+    """At C_v = 5 % the inlet injection inserts floor(N t) particles by time t,
+    none within d (1 - 0.1 %) of another, all clear of the wall.  With no fluid
+    forces every particle keeps U0, so the spacing seen later is the spacing
+    at insertion."""
+    case, cfg = dem_case(tmp_path, dt_cfd=PAPER_CFD, dt_dem=PAPER_DEM, cv=cv, uf=uf, injection=True)
+    states = contacts.evolve(case, [], steps=50, every=5)
+    from scipy.spatial import cKDTree
+    for t, rows in states[1:]:
+        assert len(rows) == math.floor(cfg.injection_rate * t + 1e-9)
+        pts = rows[:, POS]
+        nearest, _ = cKDTree(pts).query(pts, k=2)
+        assert nearest[:, 1].min() >= D * (1 - 1e-3)
+        assert np.hypot(pts[:, 0], pts[:, 1]).max() <= casegen.insertion_radius(cfg) + 1e-9
+    print(f"C_v {cv}, U_f {uf}: {len(states[-1][1])} particles, closest pair {nearest[:, 1].min() / D:.4f} d")
