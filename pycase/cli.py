@@ -34,7 +34,9 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--end-time", type=float, metavar="S", help="simulated time in s (the averaging window keeps its length and ends here)")
     run.add_argument("--dt-dem", type=float, metavar="S",
                      help="DEM step in s (default 2e-5; the 2e-4 s CFD step must be a whole multiple)")
-    run.add_argument("--seed", type=int, help="seed of the random draws (injection positions; default 1)")
+    run.add_argument("--seed", type=int, help="seed of the random draws (injection positions, random walk; default 1)")
+    run.add_argument("--turbulence-modulation", choices=("on", "off"), default="on",
+                     help="Crowe's turbulence modulation by the particles in the water's k-epsilon (default on)")
     run.add_argument("--out", type=Path, help="run directory (default runs/<preset>-<case>)")
     run.add_argument("--quiet", action="store_true", help="no progress bar")
 
@@ -65,13 +67,15 @@ def _config_from_args(args):
         cv=None if args.cv is None else args.cv / 100.0,
         uf=args.uf,
         dp=None if args.dp is None else args.dp / 1000.0,
-        end_time=args.end_time, n_procs=args.n_procs, lift=args.lift, dt_dem=args.dt_dem, seed=args.seed)
+        end_time=args.end_time, n_procs=args.n_procs, lift=args.lift, dt_dem=args.dt_dem, seed=args.seed,
+        turbulence_modulation=args.turbulence_modulation == "on")
 
 
 def _default_out(cfg) -> Path:
     name = f"row{cfg.table2_row}" if cfg.table2_row else f"cv{cfg.cv * 100:g}_uf{cfg.uf:g}_dp{cfg.dp * 1000:g}"
     lift = "" if cfg.lift == "loth" else f"_lift-{cfg.lift}"
-    return Path("runs") / f"{cfg.preset}-{name}{lift}"
+    modulation = "" if cfg.turbulence_modulation else "_no-modulation"
+    return Path("runs") / f"{cfg.preset}-{name}{lift}{modulation}"
 
 
 def cmd_run(args) -> int:

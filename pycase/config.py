@@ -114,7 +114,8 @@ class CaseConfig:
     preset: str = "quick"
     table2_row: int | None = None
     n_procs: int = 1
-    seed: int = 1  # random draws (injection positions)
+    seed: int = 1  # random draws (injection positions, random walk)
+    turbulence_modulation: bool = True  # Crowe's S_k, S_eps (PHYSICS.md 4)
     material: Material = field(default_factory=Material)
     mesh: Mesh = field(default_factory=Mesh)
     timing: Timing = field(default_factory=Timing)
@@ -229,6 +230,8 @@ class CaseConfig:
         if self.material.wall_poissons_ratio is not None:
             need(0 <= self.material.wall_poissons_ratio < 0.5, "material.wall_poissons_ratio",
                  self.material.wall_poissons_ratio, "Poisson's ratio out of range", "0 <= nu < 0.5")
+        need(isinstance(self.turbulence_modulation, bool), "turbulence_modulation", self.turbulence_modulation,
+             "must be a switch", "true (on) or false (off)")
         need(isinstance(self.seed, int) and 0 <= self.seed < 2**31, "seed", self.seed,
              "random seed must be a non-negative integer", "integer 0 - 2^31-1")
         positive("rho_f", self.rho_f)
@@ -329,7 +332,7 @@ def _merge(base: dict, over: dict) -> dict:
 def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: float | None = None,
                 uf: float | None = None, dp: float | None = None, end_time: float | None = None,
                 lift: str | None = None, n_procs: int | None = None, dt_dem: float | None = None,
-                seed: int | None = None) -> CaseConfig:
+                seed: int | None = None, turbulence_modulation: bool | None = None) -> CaseConfig:
     """A validated config from a preset, optionally a Table 2 row, and overrides (SI)."""
     if preset not in PRESETS:
         raise ConfigError("preset", preset, "unknown preset", ", ".join(PRESETS))
@@ -338,6 +341,8 @@ def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: flo
         data["n_procs"] = n_procs
     if seed is not None:
         data["seed"] = seed
+    if turbulence_modulation is not None:
+        data["turbulence_modulation"] = turbulence_modulation
     if dt_dem is not None:
         data.setdefault("timing", {})["dt_dem"] = dt_dem
     if table2_row is not None:

@@ -7,14 +7,29 @@ from __future__ import annotations
 import json
 import subprocess
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
 from . import foamenv
 
 EVAL_APP = foamenv.PLATFORMS / "bin" / "demEval"
-# Columns of one particle in the output: tag, x, y, z, U, omega, d
-TAG, POS, VEL, SPIN, DIAM = 0, slice(1, 4), slice(4, 7), slice(7, 10), 10
+# Columns of one particle in the output: tag, x, y, z, U, omega, d, the
+# dispersion model's fluctuation u' and eddy clock tTurb
+TAG, POS, VEL, SPIN, DIAM, UTURB, TTURB = 0, slice(1, 4), slice(4, 7), slice(7, 10), 10, slice(11, 14), 14
+N_COLUMNS = 15
+
+
+class State(NamedTuple):
+    """One printed step: time, particle rows (sorted by tag), and the divided
+    method's totals: solid volume given to the cells, particle volume, and
+    the momentum the step gave the water."""
+    t: float
+    rows: np.ndarray
+    solid: float
+    particle_volume: float
+    momentum_source: np.ndarray
+    cells: np.ndarray  # with cells=True: rows (x, y, z, V, solid, S_k, S_eps)
 
 
 def write_particles(path: Path, particles) -> None:
@@ -26,14 +41,18 @@ def write_particles(path: Path, particles) -> None:
     path.write_text("\n".join(lines) + "\n")
 
 
-def evolve(case: Path, particles, steps: int, every: int = 1, n_procs: int = 1) -> list[tuple[float, np.ndarray]]:
+def evolve(case: Path, particles, steps: int, every: int = 1, n_procs: int = 1, k: float = 0.0,
+           epsilon: float = 1.0, cells: bool = False) -> list[State]:
     """Run demEval on `case` (its mesh, decomposed if n_procs > 1) with the
-    given particles for `steps` CFD steps; return [(t, rows sorted by tag)]."""
+    given particles for `steps` CFD steps, in still water with uniform k and
+    epsilon; return the printed states."""
     case = Path(case)
     particle_file = case / "demParticles"
     write_particles(particle_file, particles)
     cmd = [str(EVAL_APP), "-case", str(case), "-particles", str(particle_file.resolve()), "-steps", str(steps),
-           "-every", str(every)]
+           "-every", str(every), "-k", repr(float(k)), "-epsilon", repr(float(epsilon))]
+    if cells:
+        cmd.append("-cells")
     if n_procs > 1:
         cmd = ["mpirun", "-np", str(n_procs), *cmd, "-parallel"]
     out = subprocess.run(cmd, capture_output=True, text=True, env=foamenv.environment())
@@ -44,8 +63,9 @@ def evolve(case: Path, particles, steps: int, every: int = 1, n_procs: int = 1) 
     for line in out.stdout.splitlines():
         if line.startswith('{"t"'):
             state = json.loads(line)
-            rows = np.array(state["p"], dtype=float).reshape(-1, 11)
-            states.append((state["t"], rows[np.argsort(rows[:, TAG])]))
+            rows = np.array(state["p"], dtype=float).reshape(-1, N_COLUMNS)
+            states.append(State(state["t"], rows[np.argsort(rows[:, TAG])], state["solid"], state["Vp"],
+                                np.array(state["UTrans"]), np.array(state["cells"], dtype=float).reshape(-1, 7)))
     return states
 
 

@@ -81,7 +81,7 @@ def particle(pos, vel=(0, 0, 0), spin=(0, 0, 0), d=D):
 
 def wall_overlaps(states, cfg, w, tag=0):
     """Overlap with the facet of outward normal w at every output time."""
-    return np.array([R - (inscribed(cfg) - rows[tag, POS] @ w) for _, rows in states])
+    return np.array([R - (inscribed(cfg) - rows[tag, POS] @ w) for _, rows, *_ in states])
 
 
 def fire_at_wall(tmp, v, e=0.85, steps=None, dt=FINE, v_t=0.0, mu_pw=0.2):
@@ -107,7 +107,7 @@ def test_head_on_wall_impact(tmp_path, built, v):
     duration = np.count_nonzero(wall_overlaps(states, cfg, w) > 0) * FINE
     assert duration == pytest.approx(hertz_time(MASS, R, v), rel=0.05)
     # Never attractive: the wall only ever pushes the particle away (-w)
-    normal_speed = np.array([rows[0, VEL] @ w for _, rows in states])
+    normal_speed = np.array([rows[0, VEL] @ w for _, rows, *_ in states])
     assert np.all(np.diff(normal_speed) <= 1e-12)
     counts = contacts.collision_totals(case)
     assert counts == {"pp_window": 0, "pw_window": 1, "pp_all": 0, "pw_all": 1}
@@ -147,7 +147,7 @@ def test_head_on_pair_impact(tmp_path, built, v):
     assert v_rel_after == pytest.approx(0.85 * v, abs=0.01 * v)
     # Momentum is conserved exactly (equal and opposite contact forces)
     assert np.linalg.norm(after[0, VEL] + after[1, VEL]) < 1e-9 * v
-    duration = sum(separation(rows, n) < D for _, rows in states) * FINE
+    duration = sum(separation(rows, n) < D for _, rows, *_ in states) * FINE
     assert duration == pytest.approx(hertz_time(MASS / 2, R / 2, v), rel=0.05)
     assert contacts.collision_totals(case)["pp_window"] == 1
 
@@ -277,7 +277,7 @@ def test_injection_exact_rate_without_overlaps(tmp_path, built, cv, uf):
     case, cfg = dem_case(tmp_path, dt_cfd=PAPER_CFD, dt_dem=PAPER_DEM, cv=cv, uf=uf, injection=True)
     states = contacts.evolve(case, [], steps=50, every=5)
     from scipy.spatial import cKDTree
-    for t, rows in states[1:]:
+    for t, rows, *_ in states[1:]:
         assert len(rows) == math.floor(cfg.injection_rate * t + 1e-9)
         pts = rows[:, POS]
         nearest, _ = cKDTree(pts).query(pts, k=2)

@@ -134,12 +134,24 @@ def test_profiles_directions(particles, water):
     assert math.isfinite(summary["mean_slip_velocity_m_s"])
 
 
-def test_parallel_run_conserves_particles(tmp_path_factory, built):
-    out, summary, prof = run(tmp_path_factory, "smoke_np2", "--np", "2", "--end-time", "0.15")
+def test_parallel_run_matches_serial(particles, tmp_path_factory, built):
+    """The smoke case on 2 processes (cut at z = 0.3 m, between the pressure
+    planes) against the serial run: the same particles injected (the
+    injection is exact), escaped counts within Poisson noise (3 sigma), and
+    the profiles within 4 combined standard errors (batch means; plus 2 % of
+    the velocity scale for the water's profiles, whose batch errors of a
+    0.1 s window understate the run-to-run spread)."""
+    out, summary, prof = run(tmp_path_factory, "smoke_np2", "--np", "2")
+    _, serial, serial_prof = particles
     assert (out / "processor1").exists() and (out / "log.reconstructPar").exists()
-    p = summary["particles"]
-    assert p["injected"] > 200 and p["balance_error"] == 0
+    p, q = summary["particles"], serial["particles"]
+    assert p["balance_error"] == 0
+    assert p["injected"] == q["injected"]
+    assert abs(p["escaped"] - q["escaped"]) <= 3 * math.sqrt(p["escaped"] + q["escaped"])
     assert summary["pressure"]["Uz_fluid_mean_plane_m_s"] == pytest.approx(4.5, rel=0.01)
+    for name, floor in (("alpha_p", 0.0), ("Uz_fluid_m_s", 0.09), ("u_rms_m_s", 0.01)):
+        err = np.hypot(prof[f"{name}_stderr"], serial_prof[f"{name}_stderr"])
+        assert np.all(np.abs(prof[name] - serial_prof[name]) <= 4 * err + floor), name
 
 
 def test_rerun_resumes_without_recomputing(water, capsys):

@@ -118,6 +118,13 @@ const word cloudName(args.get<word>("cloud", "kinematicCloud"));
 Info<< "Constructing particle cloud " << cloudName << endl;
 Foam::pipeCloud cloud(cloudName, rhoc, Uc, muc, g);
 
+// The divided method's bookkeeping: the fluid fraction and the cloud's
+// carrier sources spread over the cells holding each particle's 64 parts.
+Foam::pipeCfdDem::dividedCoupling& coupling
+(
+    Foam::pipeCfdDem::dividedCoupling::New(mesh)
+);
+
 // Lower bound of the fluid fraction, from the cloud's packing limit.
 const scalar alphacMin
 (
@@ -125,6 +132,10 @@ const scalar alphacMin
   - cloud.particleProperties().subDict("constantProperties")
        .get<scalar>("alphaMax")
 );
+
+// CPU time of the fluid-fraction step (reported each step: its share of the run)
+cpuTime fluidFractionTimer;
+scalar fluidFractionCpu = 0;
 
 #include "updateFluidFraction.H"
 

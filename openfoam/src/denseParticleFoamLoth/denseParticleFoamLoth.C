@@ -26,6 +26,10 @@ Description
     (with their buoyancy) and through them on the water.  The outlet carries a
     fixed value, the inlet and wall fixedFluxPressure.
 
+    The fluid fraction and the cloud's momentum and turbulence sources are
+    spread by the divided method (each particle's 64 parts, libpipeCfdDem's
+    dividedCoupling, PHYSICS.md 6).
+
     No physics formulas live here: forces, contacts, dispersion and the fluid
     fraction are the cloud's models (libpipeCfdDem and OpenFOAM's lagrangian
     library), selected in constant/<cloud>Properties.
@@ -78,7 +82,9 @@ int main(int argc, char *argv[])
         muc = rhoc*carrierTransport.nu();
 
         Info<< "Evolving " << cloud.name() << endl;
+        coupling.beginStep(runTime.deltaTValue());
         cloud.evolve();
+        coupling.finishSources(cloud.UTrans().field(), cloud.UCoeff().field());
 
         #include "updateFluidFraction.H"
         #include "cloudMomentumSource.H"

@@ -2,23 +2,31 @@
     pipeCfdDem -- License: GPL-3.0-or-later
 
 Typedef
-    Foam::pipeCloud
+    Foam::pipeParcel, Foam::pipeCloud
 
 Description
-    The cloud type the solver evolves: the one place that names it.  For now
-    OpenFOAM's colliding kinematic cloud; the project's own parcel layer
-    (fluid-torque spin, random-walk state) replaces it here, and every model
-    is then registered for that cloud (ARCHITECTURE.md, "Rules of the house").
+    The parcel and cloud types the solver evolves: the one place that names
+    them.  The parcel is the project's layer (PipeParcel: divided-method
+    sources) on OpenFOAM's colliding kinematic parcel; clouds/makePipeCloud.C
+    instantiates OpenFOAM's submodel families for this cloud, and every
+    project model registers for it (ARCHITECTURE.md, "Rules of the house").
 \*---------------------------------------------------------------------------*/
 
 #ifndef pipeCloud_H
 #define pipeCloud_H
 
-#include "basicKinematicCollidingCloud.H"
+#include "Cloud.H"
+#include "KinematicCloud.H"
+#include "CollidingCloud.H"
+#include "KinematicParcel.H"
+#include "CollidingParcel.H"
+#include "PipeParcel.H"
 
 namespace Foam
 {
-    typedef basicKinematicCollidingCloud pipeCloud;
+    typedef PipeParcel<CollidingParcel<KinematicParcel<particle>>> pipeParcel;
+
+    typedef CollidingCloud<KinematicCloud<Cloud<pipeParcel>>> pipeCloud;
 }
 
 #endif
