@@ -10,7 +10,7 @@ import json
 import sys
 from pathlib import Path
 
-from . import casegen, foamenv, models, runner
+from . import foamenv, models, report, runner, studies
 from .config import LIFT_MODELS, PRESETS, TABLE2, ConfigError, make_config
 from .models import MODELS
 from .post import post_process
@@ -40,8 +40,22 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--out", type=Path, help="run directory (default runs/<preset>-<case>)")
     run.add_argument("--quiet", action="store_true", help="no progress bar")
 
+    for name, text in (("table2", "the paper's Table 2 matrix: nine rows as seven runs, then summary.csv and figures"),
+                       ("lift-study", "ceramic spheres d = 2.32 mm with lift off, Saffman-Mei + Magnus and Loth")):
+        study = sub.add_parser(name, help=text)
+        study.add_argument("--preset", default="quick", help=f"one of {', '.join(PRESETS)} (default quick)")
+        study.add_argument("--jobs", type=int, default=1, metavar="J", help="runs at a time (default 1)")
+        study.add_argument("--np", type=int, dest="n_procs", help="MPI processes per run (default: the preset's)")
+        study.add_argument("--out", type=Path, help=f"study folder (default runs/{name}-<preset>)")
+        if name == "lift-study":
+            study.add_argument("--cv", type=float, metavar="PERCENT", help="inlet solids fraction in %% (default: the preset's)")
+            study.add_argument("--uf", type=float, metavar="M_S", help="inlet water velocity in m/s (default: the preset's)")
+
     post = sub.add_parser("post", help="post-process a run directory again")
     post.add_argument("run_dir", type=Path)
+
+    rep = sub.add_parser("report", help="a Markdown report of a run, the Table 2 matrix or the lift study")
+    rep.add_argument("path", type=Path, help="a run directory or a study folder")
 
     models = sub.add_parser("models", help="the compiled force/torque/turbulence correlations")
     msub = models.add_subparsers(dest="models_command", required=True)
@@ -84,23 +98,31 @@ def cmd_run(args) -> int:
         print(f"run-case: warning: {warning}", file=sys.stderr)
     out = args.out or _default_out(cfg)
     if out.exists():
-        existing = casegen.read_config(out) if (out / "case.json").exists() else None
-        if existing is None or existing.to_dict() != cfg.to_dict():
-            raise ConfigError("out", str(out), "directory exists and holds another case",
-                              "a new directory, or the same inputs to resume this one")
+        studies.check_same_case(cfg, out)
         print(f"run-case: resuming {out} from t = {runner.latest_time(out):g} s")
     else:
-        foamenv.check_built()
-        casegen.generate(cfg, out)
         print(f"run-case: {out}: C_v {cfg.cv * 100:g} %, U_f {cfg.uf:g} m/s, d {cfg.dp * 1000:g} mm, "
               f"preset {cfg.preset}, {cfg.injection_rate:.1f} particles/s")
-    timings = runner.run_case(out, quiet=args.quiet)
-    summary = post_process(out, timings)
+    summary, _ = studies.run_or_resume(cfg, out, quiet=args.quiet)
     p = summary["pressure"]
-    print(f"run-case: done in {timings['solver_s']:.0f} s: dp = {p['dp_Pa']:.0f} +- {p['dp_Pa_stderr']:.0f} Pa, "
-          f"I_total = {p['I_total']:.3f}, particles in pipe {summary['particles']['in_pipe']}; "
-          f"results in {out / 'results'}")
+    print(f"run-case: done in {summary['wall_time_s']['solver_s']:.0f} s: dp = {p['dp_Pa']:.0f} +- "
+          f"{p['dp_Pa_stderr']:.0f} Pa, I_total = {p['I_total']:.3f}, particles in pipe "
+          f"{summary['particles']['in_pipe']}; results in {out / 'results'}")
     return 0
+
+
+def cmd_study(args) -> int:
+    folder = args.out or Path("runs") / f"{args.command}-{args.preset}"
+    if args.command == "table2":
+        results, paths = studies.table2(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs)
+    else:
+        results, paths = studies.lift_study(
+            args.preset, folder, jobs=args.jobs, n_procs=args.n_procs,
+            cv=None if args.cv is None else args.cv / 100.0, uf=args.uf)
+    failed = [r for r in results if r.status == "failed"]
+    print(f"run-case: {len(results) - len(failed)} of {len(results)} runs finished; wrote "
+          + ", ".join(str(p) for p in paths))
+    return 1 if failed else 0
 
 
 def cmd_post(args) -> int:
@@ -108,6 +130,15 @@ def cmd_post(args) -> int:
         raise ConfigError("run_dir", str(args.run_dir), "not a run directory (no case.json)", "a directory made by run-case run")
     summary = post_process(args.run_dir)
     print(json.dumps({k: summary[k] for k in ("dp_Pa", "I_total", "I_excess")}, indent=2))
+    return 0
+
+
+def cmd_report(args) -> int:
+    try:
+        out = report.report(args.path)
+    except FileNotFoundError as e:
+        raise ConfigError("path", str(args.path), str(e), "a run directory or a table2 / lift-study folder") from e
+    print(f"run-case: wrote {out}")
     return 0
 
 
@@ -125,7 +156,8 @@ def cmd_models(args) -> int:
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
-        return {"run": cmd_run, "post": cmd_post, "models": cmd_models}[args.command](args)
+        return {"run": cmd_run, "post": cmd_post, "models": cmd_models, "table2": cmd_study,
+                "lift-study": cmd_study, "report": cmd_report}[args.command](args)
     except (ConfigError, models.ModelInputError) as e:
         print(f"run-case: error: {e}", file=sys.stderr)
         return 2

@@ -124,3 +124,71 @@ def collisions_figure(run_dir: Path, cfg, collisions: dict) -> Path:
     path = run_dir / "results" / "figures" / "collisions.png"
     _save(fig, path)
     return path
+
+
+def _read_csv(path: Path) -> dict[str, np.ndarray]:
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return {k: np.array([float(r[k]) if r[k] != "" else np.nan for r in rows]) for k in rows[0]} if rows else {}
+
+
+def compare_runs(folder: Path, stem: str, title: str, runs: list[tuple[str, Path]],
+                 parameter: tuple[str, list[float]] | None = None) -> list[Path]:
+    """Cross-run figures: radial profiles of every run (paper Figs. 2, 5, 9,
+    13 type), collisions against time (Figs. 4, 8, 12) and, when a parameter
+    varies, I against it (Figs. 6, 10, 14).  Each figure names its runs."""
+    import json
+
+    paths = []
+    fig, axes = plt.subplots(1, 4, figsize=(17, 4.2))
+    panels = [("alpha_p", "solids volume fraction α_p (–)"), ("Uz_fluid_m_s", "water axial velocity (m/s)"),
+              ("Uz_particle_m_s", "particle axial velocity (m/s)"), ("u_rms_m_s", "u_RMS = √(2k/3) (m/s)")]
+    for i, (label, run_dir) in enumerate(runs):
+        col = _read_csv(Path(run_dir) / "results" / "profiles.csv")
+        for ax, (name, ylabel) in zip(axes, panels):
+            ax.errorbar(col["r_over_R"], col[name], yerr=col[f"{name}_stderr"], marker="os^vD<>"[i % 7], ms=4,
+                        capsize=3, color=f"C{i}", label=label)
+            ax.set(xlabel="r/R (–)", ylabel=ylabel, xlim=(0, 1))
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle(f"Radial profiles (±1 standard error): {title}", fontsize=9)
+    fig.tight_layout()
+    paths.append(Path(folder) / f"{stem}-profiles.png")
+    _save(fig, paths[-1])
+
+    fig, (pp, pw) = plt.subplots(1, 2, figsize=(12, 4))
+    for i, (label, run_dir) in enumerate(runs):
+        path = Path(run_dir) / "results" / "collisions.csv"
+        if path.exists():
+            col = _read_csv(path)
+            if col:
+                t = 0.5 * (col["t_start_s"] + col["t_end_s"])
+                pp.plot(t, col["pp_window"], marker="o", ms=3, color=f"C{i}", label=label)
+                pw.plot(t, col["pw_window"], marker="s", ms=3, color=f"C{i}", label=label)
+    for ax, what in ((pp, "particle–particle"), (pw, "particle–wall")):
+        ax.set(xlabel="time t (s)", ylabel=f"{what} collisions per interval (–)", title=what)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle(f"Collisions in the counting window: {title}", fontsize=9)
+    fig.tight_layout()
+    paths.append(Path(folder) / f"{stem}-collisions.png")
+    _save(fig, paths[-1])
+
+    if parameter is not None:
+        xlabel, values = parameter
+        summaries = [json.loads((Path(d) / "results" / "summary.json").read_text())["pressure"] for _, d in runs]
+        fig, ax = plt.subplots(figsize=(6.5, 4.2))
+        for key, text, colour in (("I_total", "I_total = Δp/(ρ g ΔL)", "C3"),
+                                  ("I_excess", "I_excess (water column removed)", "C0")):
+            y = [s[key] if s[key] is not None else np.nan for s in summaries]
+            err = [s[f"{key}_stderr"] if s[f"{key}_stderr"] is not None else np.nan for s in summaries]
+            ax.errorbar(values, y, yerr=err, marker="o", capsize=3, color=colour, label=text)
+        ax.set(xlabel=xlabel, ylabel="hydraulic gradient I (–)", title=title)
+        ax.title.set_fontsize(8)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        paths.append(Path(folder) / f"{stem}-I.png")
+        _save(fig, paths[-1])
+    return paths

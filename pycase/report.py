@@ -1,0 +1,236 @@
+"""`run-case report DIR`: a Markdown report (report.md beside its PNG figures)
+of one run, the Table 2 matrix or the lift study.  For a study it checks the
+paper's conclusions (PHYSICS.md 8) against the numbers: a trend counts as
+shown when each step of it exceeds twice the combined standard error, as
+contradicted when a step goes the other way by that much, and as
+inconclusive otherwise.  Nothing in the verdicts is written by hand.
+"""
+from __future__ import annotations
+
+import csv
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .atomic import atomic_write
+from .studies import TABLE2_GROUPS
+
+SIGMAS = 2.0  # a difference counts when it exceeds this many combined standard errors
+
+
+@dataclass
+class Quantity:
+    value: float
+    error: float
+
+    def minus(self, other: "Quantity") -> "Quantity":
+        return Quantity(self.value - other.value, math.hypot(self.error, other.error))
+
+
+def _q(value, error) -> Quantity:
+    v = float(value) if value not in (None, "") else math.nan
+    e = float(error) if error not in (None, "") else math.nan
+    return Quantity(v, e if math.isfinite(e) else 0.0)
+
+
+def trend(values: list[Quantity], rising: bool = True) -> str:
+    """'shown', 'contradicted' or 'inconclusive' for a monotonic trend."""
+    steps = [b.minus(a) for a, b in zip(values[:-1], values[1:])]
+    if any(not math.isfinite(s.value) for s in steps):
+        return "inconclusive (missing values)"
+    sign = 1 if rising else -1
+    if all(sign * s.value > SIGMAS * s.error for s in steps):
+        return "shown"
+    if any(-sign * s.value > SIGMAS * s.error for s in steps):
+        return "contradicted"
+    return "inconclusive"
+
+
+def greater(a: Quantity, b: Quantity) -> str:
+    """a > b?"""
+    return trend([b, a], rising=True)
+
+
+def _profiles(run_dir: Path) -> dict[str, np.ndarray]:
+    with open(run_dir / "results" / "profiles.csv") as f:
+        rows = list(csv.DictReader(f))
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
+def _summary(run_dir: Path) -> dict:
+    return json.loads((run_dir / "results" / "summary.json").read_text())
+
+
+def _profile_q(prof, name, i) -> Quantity:
+    return _q(prof[name][i], prof[f"{name}_stderr"][i])
+
+
+def _area_mean_q(prof, name) -> Quantity:
+    v, e = prof[name], prof[f"{name}_stderr"]
+    ok = np.isfinite(v)
+    if not ok.any():
+        return Quantity(math.nan, 0.0)
+    return Quantity(float(v[ok].mean()), float(np.sqrt(np.nansum(e[ok] ** 2)) / ok.sum()))
+
+
+def _pressure_q(summary, key) -> Quantity:
+    p = summary["pressure"]
+    return _q(p.get(key), p.get(f"{key}_stderr"))
+
+
+def _collision_q(summary, key) -> Quantity:
+    c = summary.get("collisions") or {}
+    return _q(c.get(f"{key}_per_s"), c.get(f"{key}_per_s_stderr"))
+
+
+def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
+    """(conclusion, evidence, verdict) for PHYSICS.md 8, items 2-4."""
+    with open(folder / "summary.csv") as f:
+        lines = {int(line["row"]): line for line in csv.DictReader(f)}
+    runs = {row: folder / line["run"] for row, line in lines.items() if line["status"] != "failed"}
+    checks = []
+
+    def group(name):
+        rows = TABLE2_GROUPS[name][0]
+        if not all(row in runs for row in rows):
+            return None
+        return [(_summary(runs[row]), _profiles(runs[row])) for row in rows]
+
+    def evidence(values: list[Quantity], unit="") -> str:
+        return " → ".join(f"{q.value:.4g} ± {q.error:.2g}{unit}" for q in values)
+
+    for name, what in (("cv", "C_v 1 → 2.5 → 5 %"), ("uf", "U_f 1.5 → 3 → 4.5 m/s"), ("dp", "d 1 → 1.5 → 2 mm")):
+        data = group(name)
+        if data is None:
+            checks.append((f"{what}: trends", "runs missing or failed", "inconclusive"))
+            continue
+        i_total = [_pressure_q(s, "I_total") for s, _ in data]
+        centre = [_profile_q(p, "alpha_p", 0) for _, p in data]
+        pp = [_collision_q(s, "pp_window") for s, _ in data]
+        pw = [_collision_q(s, "pw_window") for s, _ in data]
+        if name == "cv":
+            checks += [
+                (f"{what}: I rises", evidence(i_total), trend(i_total)),
+                (f"{what}: solids fraction at the centre rises", evidence(centre), trend(centre)),
+                (f"{what}: u_RMS falls (area mean)", evidence([_area_mean_q(p, "u_rms_m_s") for _, p in data], " m/s"),
+                 trend([_area_mean_q(p, "u_rms_m_s") for _, p in data], rising=False)),
+                (f"{what}: particle-particle collisions rise", evidence(pp, " /s"), trend(pp)),
+            ]
+        elif name == "uf":
+            near_wall = [_profile_q(p, "u_rms_m_s", -1) for _, p in data]
+            checks += [
+                (f"{what}: I rises", evidence(i_total), trend(i_total)),
+                (f"{what}: u_RMS near the wall rises", evidence(near_wall, " m/s"), trend(near_wall)),
+                (f"{what}: solids fraction at the centre rises", evidence(centre), trend(centre)),
+                (f"{what}: particle-particle collisions rise", evidence(pp, " /s"), trend(pp)),
+            ]
+        else:
+            up = [_area_mean_q(p, "Uz_particle_m_s") for _, p in data]
+            checks += [
+                (f"{what}: particle-particle collisions fall", evidence(pp, " /s"), trend(pp, rising=False)),
+                (f"{what}: particle axial velocity falls (area mean)", evidence(up, " m/s"), trend(up, rising=False)),
+                (f"{what}: higher centre peak of the solids fraction", evidence(centre), trend(centre)),
+            ]
+        checks.append((f"{what}: wall collisions ≪ particle-particle (largest case)",
+                       f"pw {pw[-1].value:.4g} ± {pw[-1].error:.2g} /s, pp {pp[-1].value:.4g} ± {pp[-1].error:.2g} /s",
+                       greater(pp[-1], pw[-1])))
+    ranges = {}
+    for name in TABLE2_GROUPS:
+        data = group(name)
+        if data is not None:
+            values = [_pressure_q(s, "I_total").value for s, _ in data]
+            ranges[name] = max(values) - min(values)
+    if len(ranges) == 3:
+        shown = ranges["dp"] < min(ranges["cv"], ranges["uf"]) and ranges["uf"] > ranges["cv"]
+        checks.append(("I changes most with U_f, least with d",
+                       ", ".join(f"range over {k}: {v:.4g}" for k, v in ranges.items()),
+                       "shown" if shown else "contradicted"))
+    return checks
+
+
+def lift_checks(folder: Path) -> list[tuple[str, str, str]]:
+    """PHYSICS.md 8, item 1."""
+    with open(folder / "summary.csv") as f:
+        lines = {line["lift"]: line for line in csv.DictReader(f) if line["status"] != "failed"}
+    if set(lines) != {"none", "saffman-magnus", "loth"}:
+        return [("lift comparison", "runs missing or failed", "inconclusive")]
+    prof = {lift: _profiles(folder / line["run"]) for lift, line in lines.items()}
+
+    def centre(lift):
+        return _profile_q(prof[lift], "alpha_p", 0)
+
+    def wall(lift):
+        return _profile_q(prof[lift], "alpha_p", -1)
+
+    def ev(*pairs):
+        return ", ".join(f"{label} {q.value:.4g} ± {q.error:.2g}" for label, q in pairs)
+
+    return [
+        ("Loth lift: solids fraction peaks at the centre (centre > wall ring)",
+         ev(("centre", centre("loth")), ("wall", wall("loth"))), greater(centre("loth"), wall("loth"))),
+        ("Loth gives a more central peak than Saffman + Magnus",
+         ev(("Loth", centre("loth")), ("Saffman-Magnus", centre("saffman-magnus"))),
+         greater(centre("loth"), centre("saffman-magnus"))),
+        ("Without lift the centre peak is missing (centre lower than with Loth)",
+         ev(("none", centre("none")), ("Loth", centre("loth"))), greater(centre("loth"), centre("none"))),
+        ("Without lift the wall value is too high (higher than with Loth)",
+         ev(("none", wall("none")), ("Loth", wall("loth"))), greater(wall("none"), wall("loth"))),
+    ]
+
+
+def _figures(folder: Path, base: Path) -> list[str]:
+    return [f"![{p.stem}]({p.relative_to(base).as_posix()})" for p in sorted(folder.glob("*.png"))]
+
+
+def _table(header: list[str], rows: list[list]) -> list[str]:
+    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    out += ["| " + " | ".join(str(v) for v in row) + " |" for row in rows]
+    return out
+
+
+def report(path: Path) -> Path:
+    """Write report.md for a run directory or a study folder; return its path."""
+    path = Path(path)
+    lines: list[str] = []
+    if (path / "case.json").exists():
+        s = _summary(path)
+        inputs, p = s["inputs"], s["pressure"]
+        lines += [f"# Run {path.name}", "",
+                  f"C_v {inputs['cv'] * 100:g} %, U_f {inputs['uf_m_s']:g} m/s, d {inputs['dp_m'] * 1e3:g} mm, "
+                  f"preset {inputs['preset']}; simulated {s['simulated_time_s']:g} s, averaged over "
+                  f"{s['averaging_window_s'][0]:g}–{s['averaging_window_s'][1]:g} s; commit {s.get('git_commit')}", ""]
+        c = s.get("collisions") or {}
+        rows = [["static pressure drop Δp (Pa)", f"{p['dp_Pa']:.1f} ± {p['dp_Pa_stderr']:.1f}"],
+                ["I_total = Δp/(ρ g ΔL)", f"{p['I_total']:.4f} ± {p['I_total_stderr']:.4f}"],
+                ["I_excess (water column removed)", f"{p['I_excess']:.4f} ± {p['I_excess_stderr']:.4f}"],
+                ["particles injected / in the pipe", f"{s['particles']['injected']} / {s['particles']['in_pipe']}"]]
+        if c:
+            rows += [["particle-particle collisions in the window (1/s)",
+                      f"{c['pp_window_per_s']} ± {c['pp_window_per_s_stderr']}"],
+                     ["particle-wall collisions in the window (1/s)",
+                      f"{c['pw_window_per_s']} ± {c['pw_window_per_s_stderr']}"]]
+        lines += _table(["quantity", "value ± standard error"], rows) + [""]
+        lines += _figures(path / "results" / "figures", path)
+        out = path / "results" / "report.md"
+    elif (path / "summary.csv").exists():
+        with open(path / "summary.csv") as f:
+            table = list(csv.DictReader(f))
+        is_table2 = any(line["row"] for line in table)
+        lines += [f"# {'Table 2 matrix' if is_table2 else 'Lift study'}: {path.name}", "",
+                  f"SIGMAS = {SIGMAS:g}: a step of a trend counts when it exceeds {SIGMAS:g} combined standard "
+                  "errors (batch means).", ""]
+        keys = ["row", "run", "status", "cv", "uf_m_s", "dp_mm", "lift", "I_total", "I_total_stderr",
+                "I_excess", "pp_window_per_s", "pw_window_per_s"]
+        lines += _table(keys, [[line[k] for k in keys] for line in table]) + [""]
+        checks = table2_checks(path) if is_table2 else lift_checks(path)
+        lines += ["## The paper's conclusions (PHYSICS.md 8)", ""]
+        lines += _table(["conclusion", "these results", "verdict"], [list(c) for c in checks]) + [""]
+        lines += _figures(path / "figures", path)
+        out = path / "report.md"
+    else:
+        raise FileNotFoundError(f"{path} is neither a run directory (case.json) nor a study folder (summary.csv)")
+    atomic_write(out, "\n".join(lines) + "\n")
+    return out

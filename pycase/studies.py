@@ -1,0 +1,209 @@
+"""Sets of runs: one run (generate or resume), the paper's Table 2 matrix and
+the lift-model study, with their summaries and cross-run figures.
+
+Every run lives in its own directory under the study's folder; a study is
+resumable: a finished run (its results written, its latest time at the end
+time) is skipped, an interrupted one resumes from its last written time, and
+a run that fails is marked failed with its reason without stopping the
+others.
+"""
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import os
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from . import casegen, foamenv, plots, runner
+from .atomic import atomic_write
+from .config import TABLE2, CaseConfig, ConfigError, make_config
+from .post import post_process
+
+# Ceramic spheres of the lift validation (paper Fig. 2; PHYSICS.md 7)
+LIFT_STUDY_DP = 2.32e-3
+LIFT_STUDY_MODELS = ("none", "saffman-magnus", "loth")
+
+# The Table 2 groups: which rows vary which parameter (paper Figs. 4-14)
+TABLE2_GROUPS = {
+    "cv": ((1, 2, 3), "inlet solids fraction C_v (%)", lambda cfg: cfg.cv * 100),
+    "uf": ((4, 5, 6), "inlet water velocity U_f (m/s)", lambda cfg: cfg.uf),
+    "dp": ((7, 8, 9), "particle diameter d (mm)", lambda cfg: cfg.dp * 1e3),
+}
+
+
+@dataclass
+class PlannedRun:
+    name: str  # its directory under the study folder
+    cfg: CaseConfig
+    rows: tuple[int, ...] = ()  # the Table 2 rows it stands for
+    label: str = ""
+
+
+@dataclass
+class RunResult:
+    run: PlannedRun
+    directory: Path
+    status: str  # "done", "skipped" (finished before), "failed"
+    reason: str = ""
+    summary: dict = field(default_factory=dict)
+
+
+def is_finished(run_dir: Path, cfg: CaseConfig) -> bool:
+    return (run_dir / "results" / "summary.json").exists() and \
+        runner.latest_time(run_dir) >= cfg.timing.end_time - 1e-9
+
+
+def check_same_case(cfg: CaseConfig, out: Path) -> None:
+    """An existing run directory may only be resumed with its own inputs."""
+    existing = casegen.read_config(out) if (Path(out) / "case.json").exists() else None
+    if existing is None or existing.to_dict() != cfg.to_dict():
+        raise ConfigError("out", str(out), "directory exists and holds another case",
+                          "a new directory, or the same inputs to resume this one")
+
+
+def run_or_resume(cfg: CaseConfig, out: Path, quiet: bool = False) -> tuple[dict, bool]:
+    """Generate and run `out`, or resume it if it holds the same case; returns
+    (summary, resumed).  A directory holding another case is refused."""
+    out = Path(out)
+    resumed = out.exists()
+    if resumed:
+        check_same_case(cfg, out)
+    else:
+        foamenv.check_built()
+        casegen.generate(cfg, out)
+    timings = runner.run_case(out, quiet=quiet)
+    return post_process(out, timings), resumed
+
+
+def table2_plan(preset: str, n_procs: int | None = None) -> list[PlannedRun]:
+    """The nine rows of Table 2 as seven runs: rows with the same C_v, U_f and
+    d (2, 6 and 9) are one run."""
+    plan: dict[tuple, PlannedRun] = {}
+    for row, (cv, uf, dp) in sorted(TABLE2.items()):
+        key = (cv, uf, dp)
+        if key in plan:
+            plan[key].rows += (row,)
+            continue
+        cfg = make_config(preset, table2_row=row, n_procs=n_procs)
+        plan[key] = PlannedRun(f"row{row}", cfg, (row,),
+                               f"C_v {cv * 100:g} %, U_f {uf:g} m/s, d {dp * 1e3:g} mm")
+    return list(plan.values())
+
+
+def lift_plan(preset: str, n_procs: int | None = None, cv: float | None = None,
+              uf: float | None = None) -> list[PlannedRun]:
+    """Ceramic spheres, d = 2.32 mm, with each lift set (the preset's C_v and
+    U_f unless given)."""
+    return [PlannedRun(f"lift-{lift}", make_config(preset, cv=cv, uf=uf, dp=LIFT_STUDY_DP, lift=lift,
+                                                   n_procs=n_procs), (), f"lift {lift}")
+            for lift in LIFT_STUDY_MODELS]
+
+
+def run_plan(plan: list[PlannedRun], folder: Path, jobs: int = 1, quiet: bool = True,
+             log=print) -> list[RunResult]:
+    """Run every planned run under `folder`, `jobs` at a time."""
+    if not (isinstance(jobs, int) and jobs >= 1):
+        raise ConfigError("jobs", jobs, "number of simultaneous runs", "integer >= 1")
+    cores = os.cpu_count() or 1
+    n_procs = max(run.cfg.n_procs for run in plan)
+    if jobs * n_procs > cores:
+        log(f"run-case: warning: {jobs} runs x {n_procs} processes on {cores} cores: they will share cores")
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+
+    def one(run: PlannedRun) -> RunResult:
+        out = folder / run.name
+        if is_finished(out, run.cfg) and casegen.read_config(out).to_dict() == run.cfg.to_dict():
+            log(f"run-case: {run.name}: finished before, skipped")
+            return RunResult(run, out, "skipped", summary=json.loads((out / "results" / "summary.json").read_text()))
+        try:
+            log(f"run-case: {run.name}: {run.label} ({'resuming' if out.exists() else 'starting'})")
+            summary, _ = run_or_resume(run.cfg, out, quiet=quiet)
+        except (runner.RunError, ConfigError, OSError, ValueError) as e:
+            reason = str(e).splitlines()[0]
+            log(f"run-case: {run.name}: FAILED: {reason}")
+            return RunResult(run, out, "failed", reason)
+        log(f"run-case: {run.name}: done, I_total = {summary['pressure']['I_total']:.3f}")
+        return RunResult(run, out, "done", summary=summary)
+
+    with ThreadPoolExecutor(max_workers=jobs) as pool:
+        return list(pool.map(one, plan))
+
+
+SUMMARY_COLUMNS = [
+    "row", "run", "status", "reason", "cv", "uf_m_s", "dp_mm", "lift",
+    "dp_Pa", "dp_Pa_stderr", "I_total", "I_total_stderr", "I_excess", "I_excess_stderr",
+    "in_situ_solids_fraction", "mean_slip_velocity_m_s",
+    "pp_window_per_s", "pp_window_per_s_stderr", "pw_window_per_s", "pw_window_per_s_stderr",
+    "particles_in_pipe", "simulated_time_s",
+]
+
+
+def summary_rows(results: list[RunResult], by_row: bool) -> list[dict]:
+    """One line per Table 2 row (a shared run repeated) or per run."""
+    lines = []
+    for res in results:
+        cfg, s = res.run.cfg, res.summary
+        p, c = s.get("pressure", {}), s.get("collisions") or {}
+        base = {
+            "run": res.run.name, "status": res.status, "reason": res.reason,
+            "cv": cfg.cv, "uf_m_s": cfg.uf, "dp_mm": cfg.dp * 1e3, "lift": cfg.lift,
+            "dp_Pa": p.get("dp_Pa"), "dp_Pa_stderr": p.get("dp_Pa_stderr"),
+            "I_total": p.get("I_total"), "I_total_stderr": p.get("I_total_stderr"),
+            "I_excess": p.get("I_excess"), "I_excess_stderr": p.get("I_excess_stderr"),
+            "in_situ_solids_fraction": s.get("in_situ_solids_fraction_profile_plane"),
+            "mean_slip_velocity_m_s": s.get("mean_slip_velocity_m_s"),
+            "pp_window_per_s": c.get("pp_window_per_s"), "pp_window_per_s_stderr": c.get("pp_window_per_s_stderr"),
+            "pw_window_per_s": c.get("pw_window_per_s"), "pw_window_per_s_stderr": c.get("pw_window_per_s_stderr"),
+            "particles_in_pipe": (s.get("particles") or {}).get("in_pipe"),
+            "simulated_time_s": s.get("simulated_time_s"),
+        }
+        for row in (res.run.rows if by_row else ("",)):
+            lines.append(dict(base, row=row))
+    return sorted(lines, key=lambda line: (line["row"] == "", line["row"] or 0, line["run"]))
+
+
+def write_summary(folder: Path, results: list[RunResult], by_row: bool) -> Path:
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=SUMMARY_COLUMNS)
+    writer.writeheader()
+    for line in summary_rows(results, by_row):
+        writer.writerow({k: ("" if v is None or (isinstance(v, float) and not math.isfinite(v)) else
+                             (f"{v:.6g}" if isinstance(v, float) else v)) for k, v in line.items()})
+    path = Path(folder) / "summary.csv"
+    atomic_write(path, buf.getvalue())
+    return path
+
+
+def table2(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = True,
+           log=print) -> tuple[list[RunResult], list[Path]]:
+    """Run (or resume) the Table 2 matrix; write summary.csv and the figure sets."""
+    results = run_plan(table2_plan(preset, n_procs), folder, jobs, quiet, log)
+    paths = [write_summary(folder, results, by_row=True)]
+    by_row = {row: res for res in results for row in res.run.rows}
+    for group, (rows, xlabel, value) in TABLE2_GROUPS.items():
+        runs = [by_row[row] for row in rows if by_row[row].status != "failed"]
+        if runs:
+            title = f"Table 2 rows {', '.join(map(str, rows))} (preset {preset}): {xlabel}"
+            paths += plots.compare_runs(folder / "figures", f"table2-{group}", title,
+                                        [(r.run.label, r.directory) for r in runs],
+                                        parameter=(xlabel, [value(r.run.cfg) for r in runs]))
+    return results, paths
+
+
+def lift_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, cv: float | None = None,
+               uf: float | None = None, quiet: bool = True, log=print) -> tuple[list[RunResult], list[Path]]:
+    results = run_plan(lift_plan(preset, n_procs, cv, uf), folder, jobs, quiet, log)
+    paths = [write_summary(folder, results, by_row=False)]
+    runs = [r for r in results if r.status != "failed"]
+    if runs:
+        cfg = runs[0].run.cfg
+        title = (f"Lift models, ceramic spheres d {cfg.dp * 1e3:g} mm, C_v {cfg.cv * 100:g} %, "
+                 f"U_f {cfg.uf:g} m/s (preset {preset})")
+        paths += plots.compare_runs(folder / "figures", "lift-study", title,
+                                    [(r.run.label, r.directory) for r in runs])
+    return results, paths

@@ -1,0 +1,163 @@
+"""The Table 2 matrix and the lift study as sets of runs: which runs, how an
+interrupted study resumes, what it writes.  The solver is replaced by a fake
+that writes what a finished run leaves (so these run in a second); the real
+runs are the smoke tests'."""
+import csv
+import json
+from pathlib import Path
+
+import pytest
+
+from pycase import cli, runner, studies
+from pycase.config import TABLE2
+
+
+def test_table2_is_seven_runs_for_nine_rows():
+    plan = studies.table2_plan("smoke")
+    assert len(plan) == 7
+    rows = sorted(row for run in plan for row in run.rows)
+    assert rows == list(range(1, 10))
+    shared = next(run for run in plan if 2 in run.rows)
+    assert shared.rows == (2, 6, 9) and shared.name == "row2"
+    for run in plan:
+        assert (run.cfg.cv, run.cfg.uf, run.cfg.dp) == TABLE2[run.rows[0]]
+        assert run.cfg.preset == "smoke"
+
+
+def test_lift_plan():
+    plan = studies.lift_plan("smoke")
+    assert [run.cfg.lift for run in plan] == ["none", "saffman-magnus", "loth"]
+    assert all(run.cfg.dp == pytest.approx(2.32e-3) for run in plan)
+
+
+class FakeSolver:
+    """Stands in for runner.run_case and post_process: a run 'reaches' its end
+    time (a time folder) and gets results; runs named in `fail` raise."""
+
+    def __init__(self, fail=()):
+        self.fail, self.calls = set(fail), []
+
+    def run_case(self, run_dir, quiet=False):
+        run_dir = Path(run_dir)
+        self.calls.append(run_dir.name)
+        if run_dir.name in self.fail:
+            (run_dir / "0.05").mkdir(exist_ok=True)  # got some way, then died
+            raise runner.RunError(f"{run_dir.name}: solver diverged (fake)")
+        cfg = studies.casegen.read_config(run_dir)
+        (run_dir / f"{cfg.timing.end_time:g}").mkdir(exist_ok=True)
+        return {"mesh_s": 0.0, "solver_s": 1.0}
+
+    def post_process(self, run_dir, timings=None):
+        run_dir = Path(run_dir)
+        cfg = studies.casegen.read_config(run_dir)
+        i = 1.0 + 10 * cfg.cv + 0.01 * cfg.uf**2
+        summary = {"pressure": {"dp_Pa": i * 4896.0, "dp_Pa_stderr": 10.0, "I_total": i, "I_total_stderr": 0.01,
+                                "I_excess": i - 1, "I_excess_stderr": 0.01},
+                   "collisions": {"pp_window_per_s": 100.0, "pp_window_per_s_stderr": 5.0,
+                                  "pw_window_per_s": 50.0, "pw_window_per_s_stderr": 3.0},
+                   "inputs": {"cv": cfg.cv, "uf_m_s": cfg.uf, "dp_m": cfg.dp, "preset": cfg.preset},
+                   "averaging_window_s": [cfg.timing.average_start, cfg.timing.average_end],
+                   "particles": {"injected": 600, "in_pipe": 500}, "simulated_time_s": cfg.timing.end_time,
+                   "in_situ_solids_fraction_profile_plane": cfg.cv, "mean_slip_velocity_m_s": 0.2,
+                   "wall_time_s": timings or {}}
+        results = run_dir / "results"
+        results.mkdir(exist_ok=True)
+        (results / "summary.json").write_text(json.dumps(summary))
+        names = ["alpha_p", "Uz_fluid_m_s", "u_rms_m_s", "Uz_particle_m_s"]
+        with open(results / "profiles.csv", "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["r_over_R"] + [c for n in names for c in (n, f"{n}_stderr")])
+            for r in (0.3, 0.6, 0.9):
+                w.writerow([r] + [v for n in names for v in (cfg.cv * (1 - r * r), 0.001)])
+        with open(results / "collisions.csv", "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["t_start_s", "t_end_s", "pp_window", "pw_window", "pp_all", "pw_all"])
+            w.writerow([0, 0.05, 3, 1, 10, 4])
+        return summary
+
+
+@pytest.fixture
+def fake(monkeypatch):
+    def install(fail=()):
+        solver = FakeSolver(fail)
+        monkeypatch.setattr(studies.runner, "run_case", solver.run_case)
+        monkeypatch.setattr(studies, "post_process", solver.post_process)
+        monkeypatch.setattr(studies.foamenv, "check_built", lambda: None)
+        return solver
+    return install
+
+
+def read_summary(folder):
+    with open(folder / "summary.csv") as f:
+        return list(csv.DictReader(f))
+
+
+def test_interrupted_matrix_resumes_without_redoing_finished_runs(tmp_path, fake):
+    folder = tmp_path / "table2"
+    first = fake(fail={"row5"})
+    results, _ = studies.table2("smoke", folder, log=lambda *_: None)
+    assert sorted(first.calls) == sorted(run.name for run in studies.table2_plan("smoke"))
+    status = {r.run.name: r.status for r in results}
+    assert status.pop("row5") == "failed" and set(status.values()) == {"done"}
+    lines = read_summary(folder)
+    assert [int(line["row"]) for line in lines] == list(range(1, 10))  # row 2's run reported 3 times
+    assert {line["status"] for line in lines if line["row"] == "5"} == {"failed"}
+    assert "diverged" in next(line["reason"] for line in lines if line["row"] == "5")
+    assert [line["I_total"] for line in lines if line["row"] in ("2", "6", "9")] == \
+        [lines[1]["I_total"]] * 3
+
+    second = fake()
+    results, paths = studies.table2("smoke", folder, log=lambda *_: None)
+    assert second.calls == ["row5"]  # the finished six are skipped, the failed one resumes
+    assert {r.status for r in results if r.run.name != "row5"} == {"skipped"}
+    assert next(r for r in results if r.run.name == "row5").status == "done"
+    assert {line["status"] for line in read_summary(folder)} == {"done", "skipped"}
+    pngs = [p for p in paths if p.suffix == ".png"]
+    assert len(pngs) == 9  # 3 groups x (profiles, collisions, I against the parameter)
+    for png in pngs:
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
+
+
+def test_lift_study_cli(tmp_path, fake, capsys):
+    fake()
+    out = tmp_path / "lift"
+    assert cli.main(["lift-study", "--preset", "smoke", "--out", str(out)]) == 0
+    lines = read_summary(out)
+    assert [line["lift"] for line in lines] == ["loth", "none", "saffman-magnus"]  # sorted by run name
+    assert (out / "figures" / "lift-study-profiles.png").exists()
+    assert "3 of 3 runs finished" in capsys.readouterr().out
+
+
+def test_study_bad_inputs_fail_before_anything_is_written(tmp_path, fake):
+    fake()
+    assert cli.main(["table2", "--preset", "huge", "--out", str(tmp_path / "a")]) == 2
+    assert cli.main(["table2", "--preset", "smoke", "--jobs", "0", "--out", str(tmp_path / "b")]) == 2
+    assert not list(tmp_path.iterdir())
+
+
+def test_trend_verdicts_use_the_standard_errors():
+    from pycase.report import Quantity, trend
+    q = lambda v, e=0.1: Quantity(v, e)  # noqa: E731
+    assert trend([q(1.0), q(1.5), q(2.0)]) == "shown"            # each step 0.5 > 2 x 0.14
+    assert trend([q(1.0), q(1.1), q(2.0)]) == "inconclusive"     # first step within the noise
+    assert trend([q(1.0), q(0.5), q(2.0)]) == "contradicted"     # a significant step down
+    assert trend([q(2.0), q(1.0)], rising=False) == "shown"
+
+
+def test_report_of_matrix_and_run(tmp_path, fake):
+    fake()
+    folder = tmp_path / "t2"
+    studies.table2("smoke", folder, log=lambda *_: None)
+    assert cli.main(["report", str(folder)]) == 0
+    text = (folder / "report.md").read_text()
+    assert "## The paper's conclusions" in text
+    # The fake's I = 1 + 10 C_v + 0.01 U_f^2 (+- 0.01): 1.3025, 1.4525, 1.7025 over C_v
+    # (shown); its range over C_v (0.4) exceeds that over U_f (0.18): the paper's
+    # "I changes most with U_f" is contradicted by these numbers
+    assert "| C_v 1 → 2.5 → 5 %: I rises | 1.303 ± 0.01 → 1.453 ± 0.01 → 1.703 ± 0.01 | shown |" in text
+    assert "| I changes most with U_f, least with d | range over cv: 0.4, range over uf: 0.18, " \
+           "range over dp: 0 | contradicted |" in text
+    assert text.count("![") == 9
+    assert cli.main(["report", str(folder / "row1")]) == 0
+    assert "I_total" in (folder / "row1" / "results" / "report.md").read_text()
+    assert cli.main(["report", str(tmp_path)]) == 2
