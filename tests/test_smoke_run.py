@@ -44,7 +44,7 @@ def test_contract_files(particles):
         assert key in summary
     assert list(profiles)[:3] == ["r_over_R", "alpha_p", "alpha_p_stderr"]
     assert (out / "Allrun").exists() and (out / "log.checkMesh").exists()
-    for name in ("profiles", "pressure_drop", "particles", "collisions"):
+    for name in ("profiles", "pressure_drop", "particles", "particles_3d", "collisions"):
         png = out / "results" / "figures" / f"{name}.png"
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 20_000
 

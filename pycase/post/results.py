@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 from foamlib import FoamFile
 
-from .. import foamenv, plots
+from .. import foamenv, plots, render
 from ..atomic import atomic_write
 from ..casegen import case_parameters, read_config
 from ..runner import latest_time
@@ -197,7 +197,9 @@ def figures(run_dir: Path, cfg, pressure_series: dict, collisions: dict | None =
         out.append(plots.collisions_figure(run_dir, cfg, collisions))
     t = latest_time(run_dir)
     if cfg.cv > 0 and t > 0:
-        out.append(plots.particles_figure(run_dir, cfg, cloud_at_times(run_dir, [t])[t], t))
+        cloud = cloud_at_times(run_dir, [t])[t]
+        out.append(plots.particles_figure(run_dir, cfg, cloud, t))
+        out.append(render.particles_picture(run_dir, cfg, cloud, t))
     return out
 
 
