@@ -59,6 +59,8 @@ def case_parameters(cfg: CaseConfig) -> dict:
         "zProfile": cell_centre_z(s.z_profile, m),
         "zPressureLow": cell_centre_z(s.z_pressure_low, m),
         "zPressureHigh": cell_centre_z(s.z_pressure_high, m),
+        "slabZMin": cell_centre_z(s.z_profile, m) - s.slab_half_width,
+        "slabZMax": cell_centre_z(s.z_profile, m) + s.slab_half_width,
         "collisionZMin": s.collision_window[0],
         "collisionZMax": s.collision_window[1],
     }

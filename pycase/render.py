@@ -4,6 +4,7 @@ and the cross-section slab seen along the axis, particles drawn as spheres of
 their diameter coloured by their axial velocity."""
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -14,6 +15,9 @@ SEGMENT = 0.05  # m of pipe shown on each side of the profile plane
 
 
 def particles_picture(run_dir: Path, cfg, cloud: dict, t: float) -> Path:
+    if not os.environ.get("DISPLAY"):
+        # No X server: go straight to VTK's EGL window (else VTK tries X first and warns)
+        os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
     import pyvista as pv
 
     radius = cfg.mesh.diameter / 2

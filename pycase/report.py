@@ -141,13 +141,15 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
     for name in TABLE2_GROUPS:
         data = group(name)
         if data is not None:
-            values = [_pressure_q(s, "I_total").value for s, _ in data]
-            ranges[name] = max(values) - min(values)
+            values = [_pressure_q(s, "I_total") for s, _ in data]
+            high = max(values, key=lambda q: q.value)
+            low = min(values, key=lambda q: q.value)
+            ranges[name] = high.minus(low)
     if len(ranges) == 3:
-        shown = ranges["dp"] < min(ranges["cv"], ranges["uf"]) and ranges["uf"] > ranges["cv"]
-        checks.append(("I changes most with U_f, least with d",
-                       ", ".join(f"range over {k}: {v:.4g}" for k, v in ranges.items()),
-                       "shown" if shown else "contradicted"))
+        order = [ranges["dp"], ranges["cv"], ranges["uf"]]
+        checks.append(("I changes most with U_f, least with d (range of I over each group)",
+                       ", ".join(f"{k}: {q.value:.4g} ± {q.error:.2g}" for k, q in ranges.items()),
+                       trend(order)))
     return checks
 
 

@@ -49,6 +49,24 @@ def test_contract_files(particles):
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 20_000
 
 
+def test_slab_sampler_matches_the_written_cloud(particles):
+    """The slabSampler's particles at each 0.05 s are exactly the written
+    cloud's particles within the slab round the profile plane."""
+    from pycase.casegen import case_parameters, read_config
+    from pycase.post.readers import cloud_at_times, slab_samples
+
+    out, _, _ = particles
+    cfg = read_config(out)
+    params = case_parameters(cfg)
+    slabs = slab_samples(out)
+    assert sorted(slabs) == pytest.approx([0.05, 0.1, 0.15, 0.2])
+    for t, cloud in cloud_at_times(out, list(slabs)).items():
+        sel = (cloud["points"][:, 2] >= params["slabZMin"]) & (cloud["points"][:, 2] <= params["slabZMax"])
+        key = lambda pts: pts[np.lexsort(pts.T)]  # noqa: E731
+        assert len(slabs[t]["points"]) == sel.sum()
+        np.testing.assert_allclose(key(slabs[t]["points"]), key(cloud["points"][sel]), atol=1e-9)
+
+
 def test_particles_are_conserved_exactly(particles):
     _, summary, _ = particles
     p = summary["particles"]

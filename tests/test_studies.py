@@ -155,8 +155,8 @@ def test_report_of_matrix_and_run(tmp_path, fake):
     # (shown); its range over C_v (0.4) exceeds that over U_f (0.18): the paper's
     # "I changes most with U_f" is contradicted by these numbers
     assert "| C_v 1 → 2.5 → 5 %: I rises | 1.303 ± 0.01 → 1.453 ± 0.01 → 1.703 ± 0.01 | shown |" in text
-    assert "| I changes most with U_f, least with d | range over cv: 0.4, range over uf: 0.18, " \
-           "range over dp: 0 | contradicted |" in text
+    assert "| I changes most with U_f, least with d (range of I over each group) | cv: 0.4 ± 0.014, " \
+           "uf: 0.18 ± 0.014, dp: 0 ± 0.014 | contradicted |" in text
     assert text.count("![") == 9
     assert cli.main(["report", str(folder / "row1")]) == 0
     assert "I_total" in (folder / "row1" / "results" / "report.md").read_text()

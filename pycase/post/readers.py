@@ -59,6 +59,18 @@ def collision_counts(run_dir: Path, cloud: str = "kinematicCloud") -> dict[str, 
             "pp_all": data[:, 2], "pw_all": data[:, 3]}
 
 
+def slab_samples(run_dir: Path, cloud: str = "kinematicCloud") -> dict[float, dict]:
+    """Particles in the slab round the profile plane, per sampled time
+    (slabSampler output): {t: {'points', 'U', 'd'}}."""
+    out = {}
+    folder = run_dir / "postProcessing" / "lagrangian" / cloud / "slabSampler"
+    for path in folder.glob("*/particles.dat") if folder.exists() else []:
+        lines = [line for line in path.read_text().splitlines() if line and not line.startswith("#")]
+        data = np.array([[float(v) for v in line.split()] for line in lines]).reshape(-1, 7)
+        out[float(path.parent.name)] = {"points": data[:, :3], "U": data[:, 3:6], "d": data[:, 6]}
+    return dict(sorted(out.items()))
+
+
 def plane_samples(run_dir: Path, name: str = "profilePlane", surface: str = "zProfile") -> dict[float, dict]:
     """Raw plane samples per write time: {t: {'xy': (n,2), field: values}}."""
     out = {}

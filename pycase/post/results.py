@@ -19,7 +19,7 @@ from .. import foamenv, plots, render
 from ..atomic import atomic_write
 from ..casegen import case_parameters, read_config
 from ..runner import latest_time
-from .readers import cloud_at_times, collision_counts, plane_samples, solver_log, surface_field_value
+from .readers import cloud_at_times, collision_counts, plane_samples, slab_samples, solver_log, surface_field_value
 
 N_BATCHES = 5
 
@@ -67,7 +67,9 @@ def radial_profiles(run_dir: Path, cfg) -> tuple[list[str], list[list[float]]]:
         per_time["u_rms_m_s"].append(_bin_means(r, np.sqrt(2.0 * np.maximum(s["k.water"], 0) / 3.0), edges))
     z_plane = case_parameters(cfg)["zProfile"]
     if cfg.cv > 0 and samples:
-        clouds = cloud_at_times(run_dir, list(samples))
+        # The slab sampler's output where the run has it, else the written clouds
+        slabs = {t: c for t, c in slab_samples(run_dir).items() if t_lo - 1e-9 <= t <= t_hi + 1e-9}
+        clouds = slabs or cloud_at_times(run_dir, list(samples))
         for c in clouds.values():
             sel = np.abs(c["points"][:, 2] - z_plane) <= cfg.sampling.slab_half_width
             r = np.hypot(c["points"][sel, 0], c["points"][sel, 1]) / radius

@@ -12,6 +12,8 @@ Description
 
 #include "FluidTorque.H"
 #include "CollisionCounter.H"
+#include "SlabSampler.H"
 
 makeCloudFunctionObjectType(FluidTorque, pipeCloud);
 makeCloudFunctionObjectType(CollisionCounter, pipeCloud);
+makeCloudFunctionObjectType(SlabSampler, pipeCloud);
