@@ -166,24 +166,41 @@ public:
 };
 
 
-//- The collision counter among the cloud functions of a (colliding) cloud,
-//  if it has one (else nullptr)
+//- A contact model's link to the cloud's collision counter: found among the
+//  cloud functions on first use (they are built after the collision model),
+//  nullptr when the cloud has none
 template<class CloudType>
-CollisionCounter<typename CloudType::kinematicCloudType>*
-findCollisionCounter(CloudType& cloud)
+class collisionCounterLink
 {
+public:
+
     typedef CollisionCounter<typename CloudType::kinematicCloudType> counterType;
-    auto& functions = cloud.functions();
-    forAll(functions, i)
+
+private:
+
+    mutable counterType* counter_ = nullptr;
+    mutable bool searched_ = false;
+
+public:
+
+    counterType* get(const CloudType& cloud) const
     {
-        counterType* counter = dynamic_cast<counterType*>(&functions[i]);
-        if (counter)
+        if (!searched_)
         {
-            return counter;
+            auto& functions = const_cast<CloudType&>(cloud).functions();
+            forAll(functions, i)
+            {
+                counter_ = dynamic_cast<counterType*>(&functions[i]);
+                if (counter_)
+                {
+                    break;
+                }
+            }
+            searched_ = true;
         }
+        return counter_;
     }
-    return nullptr;
-}
+};
 
 } // End namespace Foam
 

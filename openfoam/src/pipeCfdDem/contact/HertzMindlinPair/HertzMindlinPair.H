@@ -51,24 +51,11 @@ class HertzMindlinPair
 :
     public PairModel<CloudType>
 {
-    typedef CollisionCounter<typename CloudType::kinematicCloudType> counterType;
-
     const pipeCfdDem::hertzMindlinLaw law_;
 
     const scalar demTimeStep_;
 
-    mutable counterType* counter_ = nullptr;
-    mutable bool counterSearched_ = false;
-
-    counterType* counter() const
-    {
-        if (!counterSearched_)
-        {
-            counter_ = findCollisionCounter(const_cast<CloudType&>(this->owner()));
-            counterSearched_ = true;
-        }
-        return counter_;
-    }
+    const collisionCounterLink<CloudType> counter_;
 
     //- Whether A sorts before B by (origProc, origId)
     static bool before
@@ -162,9 +149,10 @@ public:
         pB.torque() += ((-RB*n) ^ c.tangential) - c.rollingTorque*(RB/RA);
 
         const bool referred = pB.cell() < 0;
-        if (newContact && (!referred || before(pA, pB)) && counter())
+        auto* counter = counter_.get(this->owner());
+        if (counter && newContact && (!referred || before(pA, pB)))
         {
-            counter()->countPair(pB.position() + (RB - 0.5*delta)*n);
+            counter->countPair(pB.position() + (RB - 0.5*delta)*n);
         }
     }
 };

@@ -46,24 +46,11 @@ class HertzMindlinWall
 :
     public WallModel<CloudType>
 {
-    typedef CollisionCounter<typename CloudType::kinematicCloudType> counterType;
-
     const pipeCfdDem::hertzMindlinLaw law_;
 
     const scalar demTimeStep_;
 
-    mutable counterType* counter_ = nullptr;
-    mutable bool counterSearched_ = false;
-
-    counterType* counter() const
-    {
-        if (!counterSearched_)
-        {
-            counter_ = findCollisionCounter(const_cast<CloudType&>(this->owner()));
-            counterSearched_ = true;
-        }
-        return counter_;
-    }
+    const collisionCounterLink<CloudType> counter_;
 
     //- One contact site; returns whether the particle overlaps it
     bool evaluateSite
@@ -170,9 +157,10 @@ public:
             }
         }
 
-        if (touching && !wasTouching && counter())
+        auto* counter = counter_.get(this->owner());
+        if (counter && touching && !wasTouching)
         {
-            counter()->countWall(contact);
+            counter->countWall(contact);
         }
     }
 };
