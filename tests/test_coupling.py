@@ -10,11 +10,14 @@ import math
 
 import numpy as np
 import pytest
+import pyvista as pv
 from foamlib import FoamFile
+from scipy.spatial import cKDTree
 
 from pycase import contacts
 from pycase.config import WATER_VISCOSITY
 from pycase.contacts import POS, TTURB, UTURB, VEL
+from pycase.post.results import equal_area_edges, ring_means
 
 from test_contacts import D, FINE, PAPER_CFD, PAPER_DEM, Z0, dem_case, facet_normal, inscribed, particle
 
@@ -66,6 +69,54 @@ def test_solid_volume_is_conserved(tmp_path, built, n_procs):
     assert state.particle_volume == pytest.approx(len(pts) * VP, rel=1e-12)
     assert state.solid == pytest.approx(state.particle_volume, rel=1e-10)
     assert state.cells[:, 4].sum() == pytest.approx(state.particle_volume, rel=1e-10)
+
+
+def test_uniform_particles_give_a_flat_solid_fraction(tmp_path, built):
+    """72,000 beads of 1 mm with centres uniformly random (a Poisson process,
+    so beads may overlap: only their volume counts here, nothing moves) in
+    r < R_c = R_inscribed - d/2: wherever the sphere of radius d/2 round a
+    point lies inside that centre domain, the expected solid fraction is
+    exactly n V_p (n = N / (pi R_c^2 L)), here 10 %.  The divided method's cell
+    values, averaged over equal-area rings (volume-weighted, the post's
+    ring_means), are flat at that value out to r/R = 0.866, within 4 Poisson
+    standard errors of each ring's bead count; the wall ring holds less, as
+    the centre domain ends inside it.  (Non-overlapping placement would not
+    do as a reference: random sequential addition packs the domain's edge
+    denser, and the inner rings came out 1 % low.)"""
+    case, cfg = dem_case(tmp_path)
+    d, target = 1e-3, 0.10
+    r_c, z_lo, z_hi = inscribed(cfg) - d / 2, 0.02, 0.58
+    vp = math.pi * d**3 / 6
+    n = int(round(target * math.pi * r_c**2 * (z_hi - z_lo) / vp))
+    rng = np.random.default_rng(11)
+    r, phi = r_c * np.sqrt(rng.random(n)), 2 * math.pi * rng.random(n)
+    centres = np.column_stack([r * np.cos(phi), r * np.sin(phi), rng.uniform(z_lo, z_hi, n)])
+    state = contacts.evolve(case, [particle(c, d=d) for c in centres], steps=0, cells=True)[0]
+    assert state.solid == pytest.approx(n * vp, rel=1e-10)
+    expected = n * vp / (math.pi * r_c**2 * (z_hi - z_lo))
+    assert expected == pytest.approx(target, rel=1e-3)
+
+    (case / "case.foam").touch()
+    reader = pv.OpenFOAMReader(str(case / "case.foam"))
+    reader.disable_all_cell_arrays()  # the mesh only
+    mesh = reader.read()["internalMesh"]
+    centre = np.asarray(mesh.cell_centers().points)
+    volume = np.asarray(mesh.compute_cell_sizes(length=False, area=False)["Volume"])
+    solid = np.zeros(len(centre))
+    _, index = cKDTree(centre).query(state.cells[:, :3])
+    np.add.at(solid, index, state.cells[:, 4])
+    # Cells whose whole length lies where the expectation holds axially (10 mm cells)
+    layer = (centre[:, 2] > z_lo + d / 2 + 0.005) & (centre[:, 2] < z_hi - d / 2 - 0.005)
+    edges = equal_area_edges(8)
+    r = np.hypot(centre[layer, 0], centre[layer, 1]) / (cfg.mesh.diameter / 2)
+    alpha = ring_means(r, solid[layer] / volume[layer], edges, weights=volume[layer])
+    ring_volume = math.pi * (cfg.mesh.diameter / 2) ** 2 / 8 * (np.ptp(centre[layer, 2]) + 0.01)
+    sigma = expected / math.sqrt(expected * ring_volume / vp)  # Poisson, about 2,600 beads per ring
+    flat = edges[1:] <= 0.8661  # ring's outer edge + a cell + d/2 inside R_c - d/2
+    assert flat.sum() == 6
+    np.testing.assert_allclose(alpha[flat], expected, atol=4 * sigma)
+    assert abs(alpha[flat].mean() - expected) < 4 * sigma / math.sqrt(flat.sum())
+    assert alpha[-1] < expected - 10 * sigma  # the wall ring holds less
 
 
 def test_parts_across_the_processor_cut_reach_the_other_side(tmp_path, built):

@@ -1,12 +1,16 @@
 """Post-processing pieces on synthetic OpenFOAM output, with known answers."""
 import math
+import subprocess
 
 import numpy as np
 import pytest
+from foamlib import FoamFieldFile
 
-from pycase.post.readers import surface_field_value
+from pycase import casegen, foamenv
 from pycase.atomic import atomic_write
-from pycase.post.results import _bin_means, batch_mean, equal_area_edges
+from pycase.config import make_config
+from pycase.post.readers import surface_field_value
+from pycase.post.results import batch_mean, equal_area_edges, pressure_drop, radial_profiles, ring_means
 
 
 def test_equal_area_rings():
@@ -31,12 +35,15 @@ def test_batch_mean_sees_correlation():
     assert err > 5 * np.std(np.sin(t)) / math.sqrt(t.size)
 
 
-def test_bin_means():
+def test_ring_means():
     r = np.array([0.1, 0.2, 0.8, 0.9, 0.95])
     v = np.array([1.0, 3.0, 10.0, 20.0, 30.0])
-    out = _bin_means(r, v, equal_area_edges(2))  # edges 0, 0.7071, 1
+    out = ring_means(r, v, equal_area_edges(2))  # edges 0, 0.7071, 1
     assert out == pytest.approx([2.0, 20.0])
-    out = _bin_means(r, v, equal_area_edges(20))
+    # Weighted by area: (1*1 + 3*3)/4 and (10*1 + 20*1 + 30*2)/4
+    out = ring_means(r, v, equal_area_edges(2), weights=np.array([1.0, 3.0, 1.0, 1.0, 2.0]))
+    assert out == pytest.approx([2.5, 22.5])
+    out = ring_means(r, v, equal_area_edges(20))
     assert np.isnan(out).sum() == 20 - 4  # r = 0.1 and 0.2 share the first ring (r < 0.224)
 
 
@@ -64,3 +71,74 @@ def test_atomic_write_leaves_no_temporary(tmp_path):
     assert target.read_text() == '{"a": 1}\n'
     assert [p.name for p in target.parent.iterdir()] == ["summary.json"]
     assert target.stat().st_mode & 0o777 == 0o644
+
+
+def _synthetic_case(tmp_path):
+    """The smoke case's mesh with prescribed fields at t = 0, sampled by the
+    case's own function objects (postProcess): what post reads of a run."""
+    cfg = make_config("smoke", cv=0.0)
+    # Twice the smoke mesh's resolution across the pipe (16 x 12 cells, 30,720
+    # in all): the ring averages of a cell-wise field are then within 0.2 % of
+    # the smooth field's (measured: 2 % on 8 x 6, 0.01 % on 32 x 24)
+    cfg.mesh.n_core, cfg.mesh.n_radial, cfg.mesh.n_axial = 16, 12, 30
+    case = casegen.generate(cfg, tmp_path / "synthetic")
+    cfg.timing.average_start = cfg.timing.average_end = 0.0  # the one sampled time (post only)
+    env = foamenv.environment()
+    subprocess.run(["blockMesh"], cwd=case, env=env, capture_output=True, check=True)
+    subprocess.run(["postProcess", "-func", "writeCellCentres", "-time", "0"], cwd=case, env=env,
+                   capture_output=True, check=True)
+    centres = np.asarray(FoamFieldFile(case / "0" / "C").internal_field)
+    return cfg, case, centres
+
+
+def _sample(case, fields=("U.water", "k.water", "alpha.water", "p")):
+    out = subprocess.run(["postProcess", "-time", "0", "-fields", "(" + " ".join(fields) + ")"], cwd=case,
+                         env=foamenv.environment(), capture_output=True, text=True)
+    assert out.returncode == 0, out.stdout[-2000:] + out.stderr[-2000:]
+
+
+@pytest.mark.solver
+def test_prescribed_fields_give_known_profiles_and_pressure_drop(tmp_path, built):
+    """Parabolic U_z = 2 U (1 - (r/R)^2), alpha_p = 0.2 (r/R)^2, uniform k and
+    p = -G z (kinematic) written into the cells; the profile plane and the
+    pressure planes are sampled by the case's function objects.
+    Known answers: the area average over the ring [a, b] of r/R of
+    1 - (r/R)^2 is 1 - (a^2 + b^2)/2, of (r/R)^2 it is (a^2 + b^2)/2;
+    u_RMS = sqrt(2k/3); with p = -G z the static drop over dz is
+    rho (G + g) dz, so I_total = (G + g)/g."""
+    cfg, case, c = _synthetic_case(tmp_path)
+    radius, u_bulk, k, g_big = cfg.mesh.diameter / 2, 3.0, 0.06, 0.5 * 9.81
+    rho2 = (c[:, 0] ** 2 + c[:, 1] ** 2) / radius**2
+    n = len(c)
+    with FoamFieldFile(case / "0" / "U.water") as f:
+        f.internal_field = np.column_stack([np.zeros(n), np.zeros(n), 2 * u_bulk * (1 - rho2)])
+    with FoamFieldFile(case / "0" / "alpha.water") as f:
+        f.internal_field = 1 - 0.2 * rho2
+    with FoamFieldFile(case / "0" / "k.water") as f:
+        f.internal_field = np.full(n, k)
+    with FoamFieldFile(case / "0" / "p") as f:
+        f.internal_field = -g_big * c[:, 2]
+    _sample(case)
+
+    header, rows = radial_profiles(case, cfg)
+    prof = {name: np.array([row[i] for row in rows]) for i, name in enumerate(header)}
+    edges = equal_area_edges(cfg.sampling.n_bins)
+    mean_rho2 = 0.5 * (edges[1:] ** 2 + edges[:-1] ** 2)
+    # Tolerance 0.5 % of the centre-line value: the field is constant over each
+    # ~1 mm cell (the measured deviation is 0.2 %).  A plain mean of the cut
+    # faces instead of the area average is 4 % off next to the wall, where the
+    # faces are ten times smaller.  The direction: the profile falls to the wall.
+    np.testing.assert_allclose(prof["Uz_fluid_m_s"], 2 * u_bulk * (1 - mean_rho2), atol=0.005 * 2 * u_bulk)
+    assert np.all(np.diff(prof["Uz_fluid_m_s"]) < 0)
+    np.testing.assert_allclose(prof["alpha_p"], 0.2 * mean_rho2, atol=0.005 * 0.2)
+    np.testing.assert_allclose(prof["u_rms_m_s"], math.sqrt(2 * k / 3), rtol=1e-6)
+    # The mean of equal-area rings is the area average: the bulk velocity (0.5 %)
+    assert np.mean(prof["Uz_fluid_m_s"]) == pytest.approx(u_bulk, rel=0.005)
+
+    pressure = pressure_drop(case, cfg)
+    dz = pressure["z_high_m"] - pressure["z_low_m"]
+    # Planes through cell centres: every cut face carries p at the plane's z exactly.
+    assert pressure["dp_Pa"] == pytest.approx(cfg.rho_f * (g_big + 9.81) * dz, rel=1e-6)
+    assert pressure["I_total"] == pytest.approx(1.5, rel=1e-6)
+    assert pressure["I_excess"] == pytest.approx(0.5, rel=1e-6)
+    assert pressure["water_column_Pa"] == pytest.approx(cfg.rho_f * 9.81 * dz, rel=1e-9)

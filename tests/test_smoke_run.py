@@ -44,9 +44,15 @@ def test_contract_files(particles):
         assert key in summary
     assert list(profiles)[:3] == ["r_over_R", "alpha_p", "alpha_p_stderr"]
     assert (out / "Allrun").exists() and (out / "log.checkMesh").exists()
-    for name in ("profiles", "pressure_drop", "particles", "particles_3d", "collisions"):
-        png = out / "results" / "figures" / f"{name}.png"
-        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 20_000
+    # Every figure of a run, with its pixel size (matplotlib's figure size at
+    # 110 dpi; the pyvista window), read from the PNG header
+    sizes = {"profiles": (1430, 440), "pressure_drop": (880, 396), "particles": (1210, 550),
+             "particles_3d": (1400, 900), "collisions": (880, 396)}
+    assert sorted(p.stem for p in (out / "results" / "figures").glob("*.png")) == sorted(sizes)
+    for name, size in sizes.items():
+        png = (out / "results" / "figures" / f"{name}.png").read_bytes()
+        assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 20_000
+        assert (int.from_bytes(png[16:20], "big"), int.from_bytes(png[20:24], "big")) == size, name
 
 
 def test_slab_sampler_matches_the_written_cloud(particles):

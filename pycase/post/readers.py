@@ -71,23 +71,18 @@ def slab_samples(run_dir: Path, cloud: str = "kinematicCloud") -> dict[float, di
     return dict(sorted(out.items()))
 
 
-def plane_samples(run_dir: Path, name: str = "profilePlane", surface: str = "zProfile") -> dict[float, dict]:
-    """Raw plane samples per write time: {t: {'xy': (n,2), field: values}}."""
+def plane_samples(run_dir: Path, name: str = "profilePlane", surface: str = "zProfile") -> dict:
+    """The profile plane's cut faces with their cell values, per write time
+    (surfaces function object, vtk format, read with pyvista): {t: PolyData}."""
+    import pyvista as pv
+
     out = {}
     folder = run_dir / "postProcessing" / name
-    for tdir in folder.iterdir() if folder.exists() else []:
+    for path in folder.glob(f"*/{surface}.vtp") if folder.exists() else []:
         try:
-            t = float(tdir.name)
+            out[float(path.parent.name)] = pv.read(path)
         except ValueError:
             continue
-        sample = {}
-        for path in tdir.glob(f"*_{surface}.raw"):
-            field = path.name[: -len(f"_{surface}.raw")]
-            data = np.loadtxt(path, comments="#", ndmin=2)
-            sample["xy"] = data[:, :2]
-            sample[field] = data[:, 3:] if data.shape[1] > 4 else data[:, 3]
-        if sample:
-            out[t] = sample
     return dict(sorted(out.items()))
 
 

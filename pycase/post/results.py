@@ -42,13 +42,41 @@ def equal_area_edges(n_bins: int) -> np.ndarray:
     return np.sqrt(np.arange(n_bins + 1) / n_bins)
 
 
-def _bin_means(r_over_r: np.ndarray, values: np.ndarray, edges: np.ndarray) -> np.ndarray:
+def ring_means(r_over_r: np.ndarray, values: np.ndarray, edges: np.ndarray,
+               weights: np.ndarray | None = None) -> np.ndarray:
+    """Mean of values in each ring [edges[i], edges[i+1]) of r/R, weighted by
+    weights (face areas for an area average; None: plain mean, e.g. over
+    particles); NaN for an empty ring.  Points beyond the last edge (the
+    faceted wall's corners) count in the last ring."""
     idx = np.clip(np.digitize(r_over_r, edges) - 1, 0, len(edges) - 2)
-    out = np.full(len(edges) - 1, np.nan)
-    for i in range(len(edges) - 1):
-        sel = idx == i
-        if sel.any():
-            out[i] = values[sel].mean()
+    weights = np.ones_like(values, dtype=float) if weights is None else np.asarray(weights, dtype=float)
+    total = np.bincount(idx, weights=weights, minlength=len(edges) - 1)
+    weighted = np.bincount(idx, weights=weights * values, minlength=len(edges) - 1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(total > 0, weighted / total, np.nan)
+
+
+def section_ring_means(section, radius: float, edges: np.ndarray, subdivide: int = 2) -> dict[str, np.ndarray]:
+    """Area averages of a cut plane's face values over the rings of r/R: each
+    face is split along the ring circles (pyvista clip on r), so a face that
+    straddles two rings counts in each by its area there.  The faces are first
+    subdivided (4^subdivide triangles each) because the clip follows r
+    interpolated linearly over a triangle: on the quick mesh's 1.7 mm faces the
+    inner disc came out 1.4 % small without, 0.1 % with subdivide=2.  Faces
+    beyond r = R (the faceted wall's corners) count in the last ring."""
+    cut = section.triangulate().subdivide(subdivide, "linear") if subdivide else section.triangulate()
+    cut.point_data["r_over_R"] = np.hypot(cut.points[:, 0], cut.points[:, 1]) / radius
+    names = list(section.cell_data.keys())
+    out = {name: np.full((len(edges) - 1, *np.shape(section.cell_data[name])[1:]), np.nan) for name in names}
+    for i, (lo, hi) in enumerate(zip(edges[:-1], edges[1:])):
+        ring = cut.clip_scalar(scalars="r_over_R", value=lo, invert=False) if lo > 0 else cut
+        if i < len(edges) - 2:
+            ring = ring.clip_scalar(scalars="r_over_R", value=hi, invert=True)
+        if ring.n_cells == 0:
+            continue
+        area = np.asarray(ring.compute_cell_sizes(length=False, volume=False)["Area"])
+        for name in names:
+            out[name][i] = np.average(np.asarray(ring.cell_data[name], dtype=float), weights=area, axis=0)
     return out
 
 
@@ -61,10 +89,11 @@ def radial_profiles(run_dir: Path, cfg) -> tuple[list[str], list[list[float]]]:
     samples = {t: s for t, s in plane_samples(run_dir).items() if t_lo - 1e-9 <= t <= t_hi + 1e-9}
     per_time = {"alpha_p": [], "Uz_fluid_m_s": [], "u_rms_m_s": [], "Uz_particle_m_s": []}
     for t, s in samples.items():
-        r = np.hypot(s["xy"][:, 0], s["xy"][:, 1]) / radius
-        per_time["alpha_p"].append(_bin_means(r, 1.0 - s["alpha.water"], edges))
-        per_time["Uz_fluid_m_s"].append(_bin_means(r, s["U.water"][:, 2], edges))
-        per_time["u_rms_m_s"].append(_bin_means(r, np.sqrt(2.0 * np.maximum(s["k.water"], 0) / 3.0), edges))
+        s.cell_data["u_rms"] = np.sqrt(2.0 * np.maximum(np.asarray(s.cell_data["k.water"]), 0) / 3.0)
+        rings = section_ring_means(s, radius, edges)
+        per_time["alpha_p"].append(1.0 - rings["alpha.water"])
+        per_time["Uz_fluid_m_s"].append(rings["U.water"][:, 2])
+        per_time["u_rms_m_s"].append(rings["u_rms"])
     z_plane = case_parameters(cfg)["zProfile"]
     if cfg.cv > 0 and samples:
         # The slab sampler's output where the run has it, else the written clouds
@@ -73,7 +102,7 @@ def radial_profiles(run_dir: Path, cfg) -> tuple[list[str], list[list[float]]]:
         for c in clouds.values():
             sel = np.abs(c["points"][:, 2] - z_plane) <= cfg.sampling.slab_half_width
             r = np.hypot(c["points"][sel, 0], c["points"][sel, 1]) / radius
-            per_time["Uz_particle_m_s"].append(_bin_means(r, c["U"][sel, 2], edges))
+            per_time["Uz_particle_m_s"].append(ring_means(r, c["U"][sel, 2], edges))  # particle average
     header = ["r_over_R"]
     columns = [centres]
     for name, series in per_time.items():
