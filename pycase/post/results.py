@@ -87,6 +87,15 @@ def radial_profiles(run_dir: Path, cfg) -> tuple[list[str], list[list[float]]]:
     edges = equal_area_edges(cfg.sampling.n_bins)
     centres = np.sqrt(0.5 * (edges[1:] ** 2 + edges[:-1] ** 2))  # area-median radius of each ring
     samples = {t: s for t, s in plane_samples(run_dir).items() if t_lo - 1e-9 <= t <= t_hi + 1e-9}
+    if not samples:
+        folder = run_dir / "postProcessing" / "profilePlane"
+        legacy = sorted(folder.glob("*/*.raw")) if folder.exists() else []
+        raise FileNotFoundError(
+            f"no profile-plane samples (zProfile.vtp) in {folder} within the averaging window "
+            f"{t_lo:g}-{t_hi:g} s" + (": this run was sampled in the old raw format, which has no face areas; "
+                                      "re-sample its written times: copy cases/verticalPipe/system/sampling into the "
+                                      "run's system/ and run `postProcess -fields '(U.water k.water alpha.water p)'` "
+                                      "in the run directory" if legacy else ""))
     per_time = {"alpha_p": [], "Uz_fluid_m_s": [], "u_rms_m_s": [], "Uz_particle_m_s": []}
     for t, s in samples.items():
         s.cell_data["u_rms"] = np.sqrt(2.0 * np.maximum(np.asarray(s.cell_data["k.water"]), 0) / 3.0)
