@@ -16,7 +16,7 @@ from pathlib import Path
 from foamlib import FoamFile
 
 from . import foamenv
-from .config import CaseConfig
+from .config import WALL_FUNCTIONS, CaseConfig
 from .mesh import cell_centre_z, ogrid
 
 
@@ -36,6 +36,8 @@ def case_parameters(cfg: CaseConfig) -> dict:
         "injectionModel": "inletPatch",
         "dispersionModel": "paperRandomWalk",
         "turbulenceModulation": cfg.turbulence_modulation,
+        "nutWallFunction": WALL_FUNCTIONS[cfg.wall_function][0],
+        "epsilonLowReCorrection": WALL_FUNCTIONS[cfg.wall_function][1],
         "dp": cfg.dp,
         "rhoParticle": mat.rho_p,
         "youngsModulus": mat.youngs_modulus,

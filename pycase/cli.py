@@ -11,7 +11,8 @@ import sys
 from pathlib import Path
 
 from . import foamenv, models, report, runner, studies
-from .config import LIFT_MODELS, PRESETS, TABLE2, ConfigError, make_config
+from .casegen import read_config
+from .config import LIFT_MODELS, PRESETS, TABLE2, WALL_FUNCTIONS, ConfigError, load_config_file, make_config
 from .models import MODELS
 from .post import post_process
 
@@ -27,16 +28,21 @@ def _parser() -> argparse.ArgumentParser:
     which.add_argument("--cv", type=float, metavar="PERCENT", help="inlet solids volume fraction in %% (0 = water alone)")
     which.add_argument("--uf", type=float, metavar="M_S", help="inlet water velocity in m/s")
     which.add_argument("--dp", type=float, metavar="MM", help="particle diameter in mm")
-    run.add_argument("--preset", default="quick", help=f"one of {', '.join(PRESETS)} (default quick)")
-    run.add_argument("--lift", choices=LIFT_MODELS, default="loth",
+    run.add_argument("--config", type=Path, metavar="FILE.toml",
+                     help="the case from a TOML file with case.json's fields (SI units; unset ones from its preset)")
+    run.add_argument("--resume", type=Path, metavar="DIR", help="continue an interrupted run directory to its end time")
+    run.add_argument("--preset", help=f"one of {', '.join(PRESETS)} (default quick)")
+    run.add_argument("--lift", choices=LIFT_MODELS,
                      help="lift set: Loth shear+spin (default), Saffman-Mei + Magnus, or none")
     run.add_argument("--np", type=int, dest="n_procs", help="MPI processes, axial decomposition (default: the preset's)")
     run.add_argument("--end-time", type=float, metavar="S", help="simulated time in s (the averaging window keeps its length and ends here)")
     run.add_argument("--dt-dem", type=float, metavar="S",
                      help="DEM step in s (default 2e-5; the 2e-4 s CFD step must be a whole multiple)")
     run.add_argument("--seed", type=int, help="seed of the random draws (injection positions, random walk; default 1)")
-    run.add_argument("--turbulence-modulation", choices=("on", "off"), default="on",
+    run.add_argument("--turbulence-modulation", choices=("on", "off"),
                      help="Crowe's turbulence modulation by the particles in the water's k-epsilon (default on)")
+    run.add_argument("--wall-function", choices=list(WALL_FUNCTIONS),
+                     help="k-epsilon wall treatment: standard log law (default) or Spalding's law (any y+)")
     run.add_argument("--out", type=Path, help="run directory (default runs/<preset>-<case>)")
     run.add_argument("--quiet", action="store_true", help="no progress bar")
 
@@ -50,6 +56,15 @@ def _parser() -> argparse.ArgumentParser:
         if name == "lift-study":
             study.add_argument("--cv", type=float, metavar="PERCENT", help="inlet solids fraction in %% (default: the preset's)")
             study.add_argument("--uf", type=float, metavar="M_S", help="inlet water velocity in m/s (default: the preset's)")
+
+    sp = sub.add_parser("single-phase", help="water alone at 1.5, 3 and 4.5 m/s against Colebrook and the log law")
+    sp.add_argument("--preset", default="quick", help=f"one of {', '.join(PRESETS)} (default quick)")
+    sp.add_argument("--wall-function", choices=list(WALL_FUNCTIONS), default="standard",
+                    help="k-epsilon wall treatment (default standard)")
+    sp.add_argument("--end-time", type=float, metavar="S", help=f"simulated time in s (default {studies.SINGLE_PHASE_END_TIME:g})")
+    sp.add_argument("--jobs", type=int, default=1, metavar="J", help="runs at a time (default 1)")
+    sp.add_argument("--np", type=int, dest="n_procs", help="MPI processes per run (default: the preset's)")
+    sp.add_argument("--out", type=Path, help="study folder (default runs/single-phase-<preset>-<wall function>)")
 
     post = sub.add_parser("post", help="post-process a run directory again")
     post.add_argument("run_dir", type=Path)
@@ -72,31 +87,56 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
+# Options that describe the case (not allowed with --config or --resume)
+CASE_OPTIONS = ("case", "cv", "uf", "dp", "preset", "lift", "n_procs", "end_time", "dt_dem", "seed",
+                "turbulence_modulation", "wall_function")
+
+
 def _config_from_args(args):
+    given = [name for name in CASE_OPTIONS if getattr(args, name) is not None]
+    for source in ("resume", "config"):
+        if getattr(args, source) is not None and given:
+            raise ConfigError(given[0], getattr(args, given[0]), f"--{source} takes the case from "
+                              f"{'the run directory' if source == 'resume' else 'the file'}",
+                              f"--{source} alone (with --out/--quiet), or the case options without it")
+    if args.resume is not None and args.config is not None:
+        raise ConfigError("config", str(args.config), "--resume continues the run directory's own case",
+                          "either --resume DIR or --config FILE")
+    if args.resume is not None:
+        if not (args.resume / "case.json").exists():
+            raise ConfigError("resume", str(args.resume), "not a run directory (no case.json)",
+                              "a directory made by run-case run")
+        return read_config(args.resume)
+    if args.config is not None:
+        return load_config_file(args.config)
     if args.case is not None and any(v is not None for v in (args.cv, args.uf, args.dp)):
         raise ConfigError("case", args.case, "a Table 2 row sets C_v, U_f and d itself",
                           "either --case N or --cv/--uf/--dp")
     return make_config(
-        args.preset, table2_row=args.case,
+        args.preset or "quick", table2_row=args.case,
         cv=None if args.cv is None else args.cv / 100.0,
         uf=args.uf,
         dp=None if args.dp is None else args.dp / 1000.0,
         end_time=args.end_time, n_procs=args.n_procs, lift=args.lift, dt_dem=args.dt_dem, seed=args.seed,
-        turbulence_modulation=args.turbulence_modulation == "on")
+        turbulence_modulation=None if args.turbulence_modulation is None else args.turbulence_modulation == "on",
+        wall_function=args.wall_function)
 
 
 def _default_out(cfg) -> Path:
     name = f"row{cfg.table2_row}" if cfg.table2_row else f"cv{cfg.cv * 100:g}_uf{cfg.uf:g}_dp{cfg.dp * 1000:g}"
     lift = "" if cfg.lift == "loth" else f"_lift-{cfg.lift}"
     modulation = "" if cfg.turbulence_modulation else "_no-modulation"
-    return Path("runs") / f"{cfg.preset}-{name}{lift}{modulation}"
+    wall = "" if cfg.wall_function == "standard" else f"_wall-{cfg.wall_function}"
+    return Path("runs") / f"{cfg.preset}-{name}{lift}{modulation}{wall}"
 
 
 def cmd_run(args) -> int:
     cfg = _config_from_args(args)
     for warning in cfg.warnings():
         print(f"run-case: warning: {warning}", file=sys.stderr)
-    out = args.out or _default_out(cfg)
+    if args.resume is not None and args.out is not None and args.out.resolve() != args.resume.resolve():
+        raise ConfigError("out", str(args.out), "--resume continues in its own directory", f"{args.resume} or no --out")
+    out = args.resume or args.out or _default_out(cfg)
     if out.exists():
         studies.check_same_case(cfg, out)
         print(f"run-case: resuming {out} from t = {runner.latest_time(out):g} s")
@@ -119,10 +159,28 @@ def cmd_study(args) -> int:
         results, paths = studies.lift_study(
             args.preset, folder, jobs=args.jobs, n_procs=args.n_procs,
             cv=None if args.cv is None else args.cv / 100.0, uf=args.uf)
-    failed = [r for r in results if r.status == "failed"]
-    print(f"run-case: {len(results) - len(failed)} of {len(results)} runs finished; wrote "
+    unfinished = [r for r in results if not r.ok]
+    print(f"run-case: {len(results) - len(unfinished)} of {len(results)} runs finished; wrote "
           + ", ".join(str(p) for p in paths))
-    return 1 if failed else 0
+    if any(r.status == "interrupted" for r in results):
+        print("run-case: interrupted; the same command continues where it stopped")
+        return 130
+    return 1 if unfinished else 0
+
+
+def cmd_single_phase(args) -> int:
+    folder = args.out or Path("runs") / f"single-phase-{args.preset}-{args.wall_function}"
+    lines, paths = studies.single_phase(args.preset, folder, args.wall_function, args.end_time, jobs=args.jobs,
+                                        n_procs=args.n_procs)
+    for line in lines:
+        if line["status"] not in ("done", "skipped"):
+            print(f"run-case: {line['run']}: {line['status']}: {line['reason']}")
+        else:
+            print(f"run-case: U_f {line['uf_m_s']:g} m/s, Re {line['Re']:.0f}: frictional gradient "
+                  f"{line['frictional_gradient_Pa_m']:.0f} Pa/m, Colebrook {line['colebrook_gradient_Pa_m']:.0f} "
+                  f"({line['error_vs_colebrook'] * 100:+.1f} %), first cell y+ {line['y_plus_first_cell']:.1f}")
+    print("run-case: wrote " + ", ".join(str(p) for p in paths))
+    return 1 if any(line["status"] not in ("done", "skipped") for line in lines) else 0
 
 
 def cmd_post(args) -> int:
@@ -156,8 +214,13 @@ def cmd_models(args) -> int:
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
-        return {"run": cmd_run, "post": cmd_post, "models": cmd_models, "table2": cmd_study,
-                "lift-study": cmd_study, "report": cmd_report}[args.command](args)
+        with runner.stop_on_signals():
+            return {"run": cmd_run, "post": cmd_post, "models": cmd_models, "table2": cmd_study,
+                    "lift-study": cmd_study, "report": cmd_report,
+                    "single-phase": cmd_single_phase}[args.command](args)
+    except runner.Interrupted as e:
+        print(f"run-case: {e}", file=sys.stderr)
+        return 130
     except (ConfigError, models.ModelInputError) as e:
         print(f"run-case: error: {e}", file=sys.stderr)
         return 2

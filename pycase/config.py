@@ -116,6 +116,7 @@ class CaseConfig:
     n_procs: int = 1
     seed: int = 1  # random draws (injection positions, random walk)
     turbulence_modulation: bool = True  # Crowe's S_k, S_eps (PHYSICS.md 4)
+    wall_function: str = "standard"  # k-epsilon wall treatment: see WALL_FUNCTIONS
     material: Material = field(default_factory=Material)
     mesh: Mesh = field(default_factory=Mesh)
     timing: Timing = field(default_factory=Timing)
@@ -141,6 +142,19 @@ class CaseConfig:
     def nu_f(self) -> float:
         return self.mu_f / self.rho_f
 
+    @property
+    def insertion_area_fraction(self) -> float:
+        """Area of the disc of injected centres over the pipe section."""
+        from .casegen import insertion_radius
+
+        return math.pi * insertion_radius(self) ** 2 / self.pipe_area
+
+    @property
+    def inlet_packing(self) -> float:
+        """Solids fraction of the layer the injection fills: the whole flux
+        C_v U_f A enters through the injection disc."""
+        return self.cv / self.insertion_area_fraction
+
     def time_step_check(self) -> dem.TimeStepCheck:
         """The DEM step against the Rayleigh step and the Hertz contact time at
         the conveying velocity (pycase.dem)."""
@@ -150,7 +164,13 @@ class CaseConfig:
 
     def warnings(self) -> list[str]:
         """What is allowed but doubtful (shown before a run starts)."""
-        return self.time_step_check().problems(soft=True) if self.cv > 0 else []
+        if self.cv <= 0:
+            return []
+        out = self.time_step_check().problems(soft=True)
+        if self.inlet_packing > INLET_PACKING_SOFT:
+            out.append(f"particles fill {self.inlet_packing:.0%} of the layer they are injected into (above "
+                       f"{INLET_PACKING_SOFT:.0%}): injection may have to wait for free places (logged as 'no free place')")
+        return out
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
@@ -168,6 +188,9 @@ class CaseConfig:
             if key not in known:
                 raise ConfigError(key, value, "unknown key", ", ".join(sorted(known)))
             if key in groups:
+                if not isinstance(value, dict):
+                    raise ConfigError(key, value, "must be a table of fields",
+                                      ", ".join(sorted(f.name for f in fields(groups[key]))))
                 sub_known = {f.name for f in fields(groups[key])}
                 for sub in value:
                     if sub not in sub_known:
@@ -187,6 +210,7 @@ class CaseConfig:
             need(isinstance(value, (int, float)) and math.isfinite(value) and value > 0,
                  name, value, "must be a positive number", "> 0")
 
+        _check_types(self)
         need(self.preset in PRESETS, "preset", self.preset, "unknown preset", ", ".join(PRESETS))
         need(self.lift in LIFT_MODELS, "lift", self.lift, "unknown lift set", ", ".join(LIFT_MODELS))
         if self.table2_row is not None:
@@ -230,6 +254,8 @@ class CaseConfig:
         if self.material.wall_poissons_ratio is not None:
             need(0 <= self.material.wall_poissons_ratio < 0.5, "material.wall_poissons_ratio",
                  self.material.wall_poissons_ratio, "Poisson's ratio out of range", "0 <= nu < 0.5")
+        need(self.wall_function in WALL_FUNCTIONS, "wall_function", self.wall_function,
+             "unknown wall treatment", ", ".join(WALL_FUNCTIONS))
         need(isinstance(self.turbulence_modulation, bool), "turbulence_modulation", self.turbulence_modulation,
              "must be a switch", "true (on) or false (off)")
         need(isinstance(self.seed, int) and 0 <= self.seed < 2**31, "seed", self.seed,
@@ -273,12 +299,31 @@ class CaseConfig:
         need(low < high, "sampling.collision_z_min", low, "collision window empty or reversed",
              f"< collision_z_max ({high} m)")
         if self.cv > 0:
+            packing = self.inlet_packing
+            need(packing <= INLET_PACKING_HARD, "cv", _SIValue(self.cv, self.cv * 100, "%"),
+                 f"the inlet cannot place this solids flux without overlaps: particles would fill "
+                 f"{packing:.0%} of the volume they enter in (injection disc of {self.insertion_area_fraction:.0%} "
+                 f"of the section), beyond random packing's jamming limit {INLET_PACKING_HARD:.1%}",
+                 f"C_v <= {INLET_PACKING_HARD * self.insertion_area_fraction * 100:.1f} %"
+                 f" for d = {self.dp * 1e3:g} mm in this pipe")
             hard = self.time_step_check().problems(soft=False)
             need(not hard, "timing.dt_dem", t.dt_dem, "; ".join(hard) + " (the contacts would not be resolved)",
                  f"<= {dem.RAYLEIGH_HARD:.0%} of the Rayleigh step and >= {dem.STEPS_HARD:g} steps per contact "
                  f"(recommended: <= {dem.RAYLEIGH_SOFT:.0%} and >= {dem.STEPS_SOFT:g})")
         return self
 
+
+# Random sequential addition of equal spheres jams at a volume fraction of
+# 0.384 (Torquato, Uche & Stillinger 2006): the injection cannot place more.
+# Measured with pipeInletInjection: 34.5 % (C_v 30 % at 1.5 m/s, d 2 mm)
+# was placed exactly without a wait, hence the warning only above 35 %.
+INLET_PACKING_HARD = 0.384
+INLET_PACKING_SOFT = 0.35
+
+# k-epsilon wall treatments -> (nut wall function, epsilonWallFunction's
+# lowReCorrection).  "standard": the log law, laminar below y+ = 11.53;
+# "spalding": Spalding's single law of the wall, valid at any y+ of the first cell.
+WALL_FUNCTIONS = {"standard": ("nutkWallFunction", False), "spalding": ("nutUSpaldingWallFunction", True)}
 
 # Lift sets (cases/verticalPipe/constant/liftModels/<name>)
 LIFT_MODELS = ("loth", "saffman-magnus", "none")
@@ -332,7 +377,9 @@ def _merge(base: dict, over: dict) -> dict:
 def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: float | None = None,
                 uf: float | None = None, dp: float | None = None, end_time: float | None = None,
                 lift: str | None = None, n_procs: int | None = None, dt_dem: float | None = None,
-                seed: int | None = None, turbulence_modulation: bool | None = None) -> CaseConfig:
+                dt_cfd: float | None = None,
+                seed: int | None = None, turbulence_modulation: bool | None = None,
+                wall_function: str | None = None) -> CaseConfig:
     """A validated config from a preset, optionally a Table 2 row, and overrides (SI)."""
     if preset not in PRESETS:
         raise ConfigError("preset", preset, "unknown preset", ", ".join(PRESETS))
@@ -343,8 +390,12 @@ def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: flo
         data["seed"] = seed
     if turbulence_modulation is not None:
         data["turbulence_modulation"] = turbulence_modulation
+    if wall_function is not None:
+        data["wall_function"] = wall_function
     if dt_dem is not None:
         data.setdefault("timing", {})["dt_dem"] = dt_dem
+    if dt_cfd is not None:
+        data.setdefault("timing", {})["dt_cfd"] = dt_cfd
     if table2_row is not None:
         if table2_row not in TABLE2:
             raise ConfigError("case", table2_row, "no such Table 2 row", "1-9")
@@ -364,3 +415,49 @@ def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: flo
         timing["average_end"] = end_time
         timing["average_start"] = max(0.0, end_time - window)
     return CaseConfig.from_dict(data).validate()
+
+
+_TYPES = {"float": ((int, float), "a number"), "int": ((int,), "an integer"), "bool": ((bool,), "true or false"),
+          "str": ((str,), "a string")}
+
+
+def _check_types(obj, prefix: str = "") -> None:
+    """Every field holds its declared type (from a config file anything can
+    come): the error names the field.  Booleans are not numbers here."""
+    for f in fields(obj):
+        value = getattr(obj, f.name)
+        name = f"{prefix}{f.name}"
+        if dataclasses.is_dataclass(value):
+            _check_types(value, f"{name}.")
+            continue
+        declared = [t.strip() for t in str(f.type).split("|")]
+        if value is None and "None" in declared:
+            continue
+        base = next(t for t in declared if t != "None")
+        if base not in _TYPES:
+            continue
+        types, text = _TYPES[base]
+        if not isinstance(value, types) or (base != "bool" and isinstance(value, bool)):
+            raise ConfigError(name, value, f"must be {text}", text + (" or unset" if "None" in declared else ""))
+
+
+def load_config_file(path) -> "CaseConfig":
+    """A case from a TOML file with case.json's schema (SI units): the file's
+    `preset` (default quick) gives every value the file does not set; unknown
+    keys are errors."""
+    import tomllib
+    from pathlib import Path
+
+    path = Path(path)
+    try:
+        data = tomllib.loads(path.read_text())
+    except FileNotFoundError:
+        raise ConfigError("config", str(path), "no such file", "a TOML file with case.json's fields") from None
+    except tomllib.TOMLDecodeError as e:
+        raise ConfigError("config", str(path), f"not valid TOML ({e})", "TOML, e.g. cv = 0.025") from None
+    preset = data.get("preset", "quick")
+    if preset not in PRESETS:
+        raise ConfigError("preset", preset, "unknown preset", ", ".join(PRESETS))
+    base = CaseConfig.from_dict(_merge({"preset": preset}, PRESETS[preset])).to_dict()
+    CaseConfig.from_dict(data)  # unknown keys and malformed tables, named as in the file
+    return CaseConfig.from_dict(_merge(base, data)).validate()

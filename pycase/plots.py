@@ -192,3 +192,33 @@ def compare_runs(folder: Path, stem: str, title: str, runs: list[tuple[str, Path
         paths.append(Path(folder) / f"{stem}-I.png")
         _save(fig, paths[-1])
     return paths
+
+
+def single_phase_figure(folder: Path, title: str, runs: list[tuple[str, dict, dict]]) -> Path:
+    """Water alone: u+ against y+ of every run with the log law (left) and the
+    friction factor against Re with Colebrook's smooth-pipe curve (right)."""
+    from .validation import colebrook_friction_factor, log_law
+
+    fig, (wall, moody) = plt.subplots(1, 2, figsize=(12, 4.5))
+    y = np.logspace(0, 4, 200)
+    wall.semilogx(y, log_law(y), "k--", lw=1, label="log law ln(y+)/0.41 + 5.2")
+    wall.semilogx(y[y < 11], y[y < 11], "k:", lw=1, label="u+ = y+")
+    for i, (label, prof, fr) in enumerate(runs):
+        wall.semilogx(prof["y_plus"], prof["u_plus"], "os^vD"[i % 5], ms=3, color=f"C{i}", alpha=0.6,
+                      label=f"{label} (Re_τ {fr['Re_tau']:.0f})")
+        moody.errorbar(fr["Re"], fr["f"], yerr=fr["f_stderr"], marker="os^vD"[i % 5], color=f"C{i}", capsize=3,
+                       label=f"{label}: {fr['error_vs_colebrook'] * 100:+.1f} %")
+    wall.set(xlabel="y+ = y u_τ/ν (–)", ylabel="u+ = U_z/u_τ (–)", xlim=(1, 1e4), ylim=(0, 35),
+             title="profile plane, u_τ from the measured friction")
+    re = np.logspace(np.log10(3e4), np.log10(2e5), 50)
+    moody.semilogx(re, [colebrook_friction_factor(r) for r in re], "k-", lw=1, label="Colebrook, smooth pipe")
+    moody.set(xlabel="Re = U_f D/ν (–)", ylabel="Darcy friction factor f (–)",
+              title="frictional gradient between the pressure planes")
+    for ax in (wall, moody):
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=7)
+    fig.suptitle(title, fontsize=9)
+    fig.tight_layout()
+    path = Path(folder) / "single-phase.png"
+    _save(fig, path)
+    return path

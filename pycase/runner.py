@@ -8,8 +8,14 @@ startFrom latestTime); the mesh is only made once.
 """
 from __future__ import annotations
 
+import contextlib
+import math
+import os
 import re
+import shutil
+import signal
 import subprocess
+import threading
 import time
 from pathlib import Path
 
@@ -25,6 +31,190 @@ PARCELS = r"^ *Current number of parcels *= *(\d+)"
 
 class RunError(RuntimeError):
     pass
+
+
+class Interrupted(RunError):
+    """The run was stopped on request after writing a restartable time."""
+
+
+class Diverged(RunError):
+    """The solver was stopped because its numbers blew up."""
+
+
+# ---- stopping on request (Ctrl-C, SIGTERM) --------------------------------
+# The case's controlDict sets OptimisationSwitches/stopAtWriteNowSignal to
+# SIGUSR1: on it the solver writes the current time and stops (all ranks
+# agree on the step: Time::run reduces the request).  mpirun forwards SIGUSR1
+# to its ranks.  The solver runs in its own session, so a Ctrl-C in the
+# terminal reaches only run-case, which asks every running solver to stop; a
+# second Ctrl-C kills them without writing.
+STOP_SIGNAL = signal.SIGUSR1
+STOP = threading.Event()
+_running: set = set()
+_running_lock = threading.Lock()
+
+
+def request_stop(signum=None, frame=None) -> None:
+    with _running_lock:
+        procs = list(_running)
+    if STOP.is_set():
+        for proc in procs:
+            _kill(proc)
+        return
+    STOP.set()
+    for proc in procs:
+        with contextlib.suppress(ProcessLookupError):
+            proc.send_signal(STOP_SIGNAL)
+
+
+def _kill(proc) -> None:
+    with contextlib.suppress(ProcessLookupError, PermissionError):
+        os.killpg(proc.pid, signal.SIGKILL)
+
+
+@contextlib.contextmanager
+def stop_on_signals():
+    """Within: SIGINT and SIGTERM ask the running solvers to write and stop
+    (main thread only; studies run their solvers in worker threads)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    STOP.clear()
+    old = {sig: signal.signal(sig, request_stop) for sig in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield
+    finally:
+        for sig, handler in old.items():
+            signal.signal(sig, handler)
+
+
+# ---- one run directory, one run at a time -----------------------------------
+LOCK_NAME = ".run-case.lock"
+
+
+@contextlib.contextmanager
+def run_lock(run_dir: Path):
+    """Hold run_dir/.run-case.lock while running: its first line names the
+    owner's process id, later lines the solver's (note_solver).  A second run
+    on the same directory is refused while any of them lives; a lock whose
+    processes are all gone (kill -9) is taken over."""
+    path = Path(run_dir) / LOCK_NAME
+    for _ in range(2):
+        try:
+            fd = os.open(path, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o644)
+            break
+        except FileExistsError:
+            alive = [pid for pid in _lock_pids(path) if _alive(pid)]
+            if alive:
+                raise RunError(f"{run_dir} is in use by process {alive[0]} (lock {path}): another run-case "
+                               f"is running this directory; wait for it or stop it first") from None
+            path.unlink(missing_ok=True)  # stale: its processes are gone
+    else:
+        raise RunError(f"could not take the lock {path}")
+    with os.fdopen(fd, "w") as f:
+        f.write(f"run-case {os.getpid()} {time.strftime('%Y-%m-%dT%H:%M:%S')}\n")
+    try:
+        yield
+    finally:
+        path.unlink(missing_ok=True)
+
+
+def note_solver(run_dir: Path, pid: int) -> None:
+    """Record the solver's process id in the run's lock (an orphaned solver
+    keeps the directory locked until it is gone)."""
+    path = Path(run_dir) / LOCK_NAME
+    if path.exists():
+        with open(path, "a") as f:
+            f.write(f"solver {pid}\n")
+
+
+def _lock_pids(path: Path) -> list[int]:
+    pids = []
+    with contextlib.suppress(OSError):
+        for line in path.read_text().splitlines():
+            parts = line.split()
+            if len(parts) >= 2 and parts[1].isdigit():
+                pids.append(int(parts[1]))
+    return pids
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+# ---- watching the solver for divergence -----------------------------------
+_NUMBER = r"([-+0-9.eE]+|nan|-?inf)"
+_COURANT = re.compile(rf"^Courant Number mean: {_NUMBER} max: {_NUMBER}")
+_CONTINUITY = re.compile(rf"^time step continuity errors : sum local = {_NUMBER}")
+_RESIDUAL = re.compile(rf"Solving for (\S+), Initial residual = {_NUMBER}, Final residual = {_NUMBER}")
+_MASS = re.compile(rf"^ *Current mass in system *= *{_NUMBER}")
+_KINETIC = re.compile(rf"^ *Linear kinetic energy *= *{_NUMBER}")
+_TIME = re.compile(rf"^Time = {_NUMBER}$")
+
+
+class SolverWatch:
+    """Reads the solver log line by line and says when a run has blown up:
+    NaN or inf anywhere in the numbers, a Courant number beyond COURANT_MAX,
+    a continuity error beyond CONTINUITY_MAX, or particles whose mean speed
+    exceeds SPEED_FACTOR x U_f.  Limits: a sound run of this case has Courant
+    numbers below 0.5 and local continuity errors below 1e-4 (measured over
+    the presets); particles move at about U_f."""
+
+    COURANT_MAX = 20.0
+    CONTINUITY_MAX = 1e-2
+    SPEED_FACTOR = 20.0
+
+    def __init__(self, uf: float, dt_cfd: float):
+        self.uf, self.dt_cfd = uf, dt_cfd
+        self.time = math.nan
+        self.mass = 0.0
+
+    def line(self, text: str) -> str | None:
+        """A diagnosis if this line shows divergence, else None."""
+        text = text.strip()
+        if m := _TIME.match(text):
+            self.time = float(m.group(1))
+            return None
+        when = f"at t = {self.time:g} s"
+        if m := _COURANT.match(text):
+            mean, peak = float(m.group(1)), float(m.group(2))
+            if not (math.isfinite(mean) and math.isfinite(peak)):
+                return f"the Courant number is {peak} {when}: the velocity field holds NaN/inf ({self._cause()})"
+            if peak > self.COURANT_MAX:
+                return (f"the Courant number reached {peak:.3g} (mean {mean:.3g}) {when}, beyond "
+                        f"{self.COURANT_MAX:g}: the CFD step {self.dt_cfd:g} s is too large for this mesh and "
+                        f"speed, or the velocity is blowing up ({self._cause()})")
+        elif m := _CONTINUITY.match(text):
+            err = float(m.group(1))
+            if not math.isfinite(err) or err > self.CONTINUITY_MAX:
+                return (f"the continuity error reached {err:.3g} {when} (sound runs: < 1e-4): the pressure "
+                        f"solution failed ({self._cause()})")
+        elif m := _RESIDUAL.search(text):
+            field, initial, final = m.group(1), float(m.group(2)), float(m.group(3))
+            if not (math.isfinite(initial) and math.isfinite(final)):
+                return f"the {field} solver returned a residual of {final} {when}: {field} holds NaN/inf ({self._cause()})"
+        elif m := _MASS.match(text):
+            self.mass = float(m.group(1))
+        elif m := _KINETIC.match(text):
+            energy = float(m.group(1))
+            if not math.isfinite(energy):
+                return f"the particles' kinetic energy is {energy} {when} (a particle's velocity is NaN/inf; {self._cause()})"
+            if self.mass > 0:
+                speed = math.sqrt(2 * energy / self.mass)
+                if speed > self.SPEED_FACTOR * self.uf:
+                    return (f"the particles' mean speed reached {speed:.3g} m/s {when}, over {self.SPEED_FACTOR:g} "
+                            f"x U_f: contact forces are not resolved (DEM step or overlaps at injection; "
+                            f"{self._cause()})")
+        return None
+
+    def _cause(self) -> str:
+        return f"likely causes: the CFD step {self.dt_cfd:g} s, the mesh, or the loading"
 
 
 def run_tool(run_dir: Path, args: list[str], log_name: str | None = None) -> None:
@@ -60,21 +250,85 @@ def _time_dirs(case: Path) -> list[float]:
     return sorted(out)
 
 
+# The last line OpenFOAM writes into every field file (IOobject::writeEndDivider)
+_END_DIVIDER = b"// ************************************************************************* //"
+
+
+def _written_files(time_dir: Path) -> set[str]:
+    """The field files a complete write must hold again: the top-level fields
+    and uniform/time (the cloud's files come and go with its particles)."""
+    names = {p.name for p in time_dir.iterdir() if p.is_file()}
+    return names | ({"uniform/time"} if (time_dir / "uniform" / "time").is_file() else set())
+
+
+def _complete(time_dir: Path, expected: set[str]) -> bool:
+    """A written time is complete when it holds every field file the previous
+    complete time held and every file in it ends with OpenFOAM's closing
+    divider (a kill -9 during the write leaves a file short or missing)."""
+    if not expected <= _written_files(time_dir):
+        return False
+    for path in time_dir.rglob("*"):
+        if path.is_file():
+            size = path.stat().st_size
+            with open(path, "rb") as f:
+                f.seek(max(0, size - 200))
+                if _END_DIVIDER not in f.read():
+                    return False
+    return True
+
+
+def set_aside_incomplete_times(run_dir: Path) -> list[Path]:
+    """Rename written times that a hard kill left half-written to
+    '<t>.incomplete' (no longer a time for OpenFOAM or post-processing);
+    returns them.  Checked in the run directory and every processor directory."""
+    moved = []
+    for case in [Path(run_dir), *sorted(Path(run_dir).glob("processor[0-9]*"))]:
+        times = [t for t in _time_dirs(case) if t > 0]
+        expected = _written_files(case / "0") if (case / "0").exists() else set()
+        for t in times:
+            tdir = case / _time_name(case, t)
+            if _complete(tdir, expected):
+                expected = _written_files(tdir)
+            else:
+                target = tdir.with_name(tdir.name + ".incomplete")
+                shutil.rmtree(target, ignore_errors=True)
+                tdir.rename(target)
+                moved.append(target)
+    return moved
+
+
+def _time_name(case: Path, t: float) -> str:
+    for p in case.iterdir():
+        if p.is_dir() and re.fullmatch(r"[0-9.eE+-]+", p.name):
+            with contextlib.suppress(ValueError):
+                if float(p.name) == t:
+                    return p.name
+    raise FileNotFoundError(f"no time directory {t:g} in {case}")
+
+
 def latest_time(run_dir: Path) -> float:
     case = run_dir / "processor0" if (run_dir / "processor0").exists() else run_dir
     times = _time_dirs(case)
     return times[-1] if times else 0.0
 
 
-def run_solver(run_dir: Path, n_procs: int, end_time: float, quiet: bool = False) -> float:
-    """Run the solver with a live progress bar; return the wall time in s."""
+def run_solver(run_dir: Path, cfg, quiet: bool = False) -> float:
+    """Run the solver with a live progress bar; return the wall time in s.
+    Raises Interrupted when stopped on request (a restartable time written),
+    Diverged when the watch stopped it (nothing written after the last good
+    time), RunError when it failed."""
+    n_procs, end_time = cfg.n_procs, cfg.timing.end_time
     args = [foamenv.SOLVER]
     if n_procs > 1:
         args = ["mpirun", "--oversubscribe", "-np", str(n_procs), foamenv.SOLVER, "-parallel"]
     log = run_dir / f"log.{foamenv.SOLVER}"
     start_time = latest_time(run_dir)
+    if STOP.is_set():
+        raise Interrupted(f"{run_dir}: not started (a stop was requested)")
     mode = "a" if log.exists() else "w"
     analyzer = solver_analyzer()
+    watch = SolverWatch(cfg.uf, cfg.timing.dt_cfd)
+    diagnosis = None
     t0 = time.monotonic()
     columns = [TextColumn("[bold]{task.description}"), BarColumn(),
                TextColumn("t = {task.completed:.4f} / {task.total:.4f} s"),
@@ -82,18 +336,36 @@ def run_solver(run_dir: Path, n_procs: int, end_time: float, quiet: bool = False
     with open(log, mode) as out, Progress(*columns, disable=quiet, transient=False) as progress:
         task = progress.add_task(foamenv.SOLVER, total=end_time, completed=start_time, parcels=0)
         proc = subprocess.Popen(args, cwd=run_dir, env=foamenv.environment(), stdout=subprocess.PIPE,
-                                stderr=subprocess.STDOUT, text=True, bufsize=1)
+                                stderr=subprocess.STDOUT, text=True, bufsize=1, start_new_session=True)
+        with _running_lock:
+            _running.add(proc)
+        note_solver(run_dir, proc.pid)
         try:
             for line in proc.stdout:
                 out.write(line)
                 analyzer.analyzeLine(line.rstrip("\n"))
+                if diagnosis is None and (diagnosis := watch.line(line)) is not None:
+                    _kill(proc)  # no write of the blown-up state
                 progress.update(task, completed=min(float(analyzer.getTime() or start_time), end_time),
                                 parcels=latest_parcels(analyzer))
         except BaseException:
-            proc.terminate()
+            _kill(proc)
             proc.wait()
             raise
-        code = proc.wait()
+        finally:
+            code = proc.wait()
+            with _running_lock:
+                _running.discard(proc)
+    if diagnosis is not None:
+        out_note = f"\nrun-case: stopped by the divergence watch: {diagnosis}\n"
+        with open(log, "a") as f:
+            f.write(out_note)
+        raise Diverged(f"{run_dir}: {diagnosis}; the last good time {latest_time(run_dir):g} s is kept "
+                       f"(log: {log})")
+    reached = latest_time(run_dir)
+    if STOP.is_set() and reached < end_time - 1e-9:
+        raise Interrupted(f"{run_dir}: stopped on request at t = {reached:g} s (written); "
+                          f"continue with: run-case run --resume {run_dir}")
     if code != 0:
         tail = "".join(log.read_text(errors="replace").splitlines(keepends=True)[-30:])
         raise RunError(f"{foamenv.SOLVER} failed (exit {code}); see {log}:\n{tail}")
@@ -101,9 +373,16 @@ def run_solver(run_dir: Path, n_procs: int, end_time: float, quiet: bool = False
 
 
 def run_case(run_dir: Path, quiet: bool = False) -> dict:
-    """Mesh (once), solve to the configured end time, reconstruct.  Returns timings."""
+    """Mesh (once), solve to the configured end time, reconstruct (also after
+    an interruption, so the written times are all in the run directory).
+    Holds the run directory's lock throughout.  Returns timings."""
     foamenv.check_built()
     run_dir = Path(run_dir)
+    with run_lock(run_dir):
+        return _run_case(run_dir, quiet)
+
+
+def _run_case(run_dir: Path, quiet: bool) -> dict:
     cfg = read_config(run_dir)
     timings = {}
     t0 = time.monotonic()
@@ -113,7 +392,11 @@ def run_case(run_dir: Path, quiet: bool = False) -> dict:
     timings["mesh_s"] = time.monotonic() - t0
     if cfg.n_procs > 1 and not (run_dir / "processor0").exists():
         run_tool(run_dir, ["decomposePar", "-force"])
-    timings["solver_s"] = run_solver(run_dir, cfg.n_procs, cfg.timing.end_time, quiet=quiet)
-    if cfg.n_procs > 1:
-        run_tool(run_dir, ["reconstructPar", "-newTimes"])
+    set_aside_incomplete_times(run_dir)
+    try:
+        timings["solver_s"] = run_solver(run_dir, cfg, quiet=quiet)
+    finally:
+        if cfg.n_procs > 1 and (run_dir / "processor0").exists():
+            set_aside_incomplete_times(run_dir)
+            run_tool(run_dir, ["reconstructPar", "-newTimes"])
     return timings

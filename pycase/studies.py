@@ -27,6 +27,14 @@ from .post import post_process
 LIFT_STUDY_DP = 2.32e-3
 LIFT_STUDY_MODELS = ("none", "saffman-magnus", "loth")
 
+# Single-phase check (issue 7): the paper's three conveying velocities, water alone
+SINGLE_PHASE_SPEEDS = (1.5, 3.0, 4.5)
+SINGLE_PHASE_END_TIME = 3.0  # s: 1.8 flow-throughs at 1.5 m/s; steady at the planes well before
+# Water alone has no DEM step to follow: a CFD step of 1 ms keeps the Courant
+# number below 0.4 on the paper mesh at 4.5 m/s (12.5 mm cells) and reaches the
+# steady state five times sooner than the particle runs' 0.2 ms
+SINGLE_PHASE_DT_CFD = 1e-3
+
 # The Table 2 groups: which rows vary which parameter (paper Figs. 4-14)
 TABLE2_GROUPS = {
     "cv": ((1, 2, 3), "inlet solids fraction C_v (%)", lambda cfg: cfg.cv * 100),
@@ -47,9 +55,14 @@ class PlannedRun:
 class RunResult:
     run: PlannedRun
     directory: Path
-    status: str  # "done", "skipped" (finished before), "failed"
+    status: str  # "done", "skipped" (finished before), "failed", "interrupted" (resumable)
     reason: str = ""
     summary: dict = field(default_factory=dict)
+
+    @property
+    def ok(self) -> bool:
+        """Finished, now or before: its results exist."""
+        return self.status in ("done", "skipped")
 
 
 def is_finished(run_dir: Path, cfg: CaseConfig) -> bool:
@@ -123,6 +136,9 @@ def run_plan(plan: list[PlannedRun], folder: Path, jobs: int = 1, quiet: bool = 
         try:
             log(f"run-case: {run.name}: {run.label} ({'resuming' if out.exists() else 'starting'})")
             summary, _ = run_or_resume(run.cfg, out, quiet=quiet)
+        except runner.Interrupted as e:
+            log(f"run-case: {run.name}: interrupted: {e}")
+            return RunResult(run, out, "interrupted", str(e).splitlines()[0])
         except (runner.RunError, ConfigError, OSError, ValueError) as e:
             reason = str(e).splitlines()[0]
             log(f"run-case: {run.name}: FAILED: {reason}")
@@ -186,7 +202,7 @@ def table2(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None,
     paths = [write_summary(folder, results, by_row=True)]
     by_row = {row: res for res in results for row in res.run.rows}
     for group, (rows, xlabel, value) in TABLE2_GROUPS.items():
-        runs = [by_row[row] for row in rows if by_row[row].status != "failed"]
+        runs = [by_row[row] for row in rows if by_row[row].ok]
         if runs:
             title = f"Table 2 rows {', '.join(map(str, rows))} (preset {preset}): {xlabel}"
             paths += plots.compare_runs(folder / "figures", f"table2-{group}", title,
@@ -199,7 +215,7 @@ def lift_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = N
                uf: float | None = None, quiet: bool = True, log=print) -> tuple[list[RunResult], list[Path]]:
     results = run_plan(lift_plan(preset, n_procs, cv, uf), folder, jobs, quiet, log)
     paths = [write_summary(folder, results, by_row=False)]
-    runs = [r for r in results if r.status != "failed"]
+    runs = [r for r in results if r.ok]
     if runs:
         cfg = runs[0].run.cfg
         title = (f"Lift models, ceramic spheres d {cfg.dp * 1e3:g} mm, C_v {cfg.cv * 100:g} %, "
@@ -207,3 +223,58 @@ def lift_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = N
         paths += plots.compare_runs(folder / "figures", "lift-study", title,
                                     [(r.run.label, r.directory) for r in runs])
     return results, paths
+
+
+def single_phase_plan(preset: str, wall_function: str = "standard", end_time: float | None = None,
+                      n_procs: int | None = None) -> list[PlannedRun]:
+    """Water alone at each of SINGLE_PHASE_SPEEDS."""
+    end = SINGLE_PHASE_END_TIME if end_time is None else end_time
+    return [PlannedRun(f"uf{uf:g}", make_config(preset, cv=0.0, uf=uf, end_time=end, n_procs=n_procs,
+                                                 dt_cfd=SINGLE_PHASE_DT_CFD, wall_function=wall_function), (),
+                       f"water, U_f {uf:g} m/s") for uf in SINGLE_PHASE_SPEEDS]
+
+
+SINGLE_PHASE_COLUMNS = ["run", "status", "reason", "wall_function", "uf_m_s", "Re", "frictional_gradient_Pa_m",
+                        "frictional_gradient_Pa_m_stderr", "colebrook_gradient_Pa_m", "f", "f_colebrook",
+                        "error_vs_colebrook", "u_tau_m_s", "Re_tau", "y_plus_first_cell", "log_law_rms_u_plus",
+                        "bulk_over_centre", "bulk_over_centre_nikuradse", "n_cells", "simulated_time_s"]
+
+
+def single_phase(preset: str, folder: Path, wall_function: str = "standard", end_time: float | None = None,
+                 jobs: int = 1, n_procs: int | None = None, quiet: bool = True,
+                 log=print) -> tuple[list[dict], list[Path]]:
+    """Run (or resume) water alone at the three speeds; compare with Colebrook,
+    the log law and Nikuradse's profiles (pycase.validation); write
+    single_phase.csv and the figure."""
+    from . import validation
+    from .mesh import ogrid
+
+    results = run_plan(single_phase_plan(preset, wall_function, end_time, n_procs), folder, jobs, quiet, log)
+    lines, profiles = [], []
+    for res in results:
+        cfg = res.run.cfg
+        line = {"run": res.run.name, "status": res.status, "reason": res.reason, "wall_function": wall_function,
+                "uf_m_s": cfg.uf, "n_cells": ogrid(cfg.mesh).n_cells}
+        if res.ok:
+            fr = validation.friction(res.summary, cfg)
+            prof = validation.wall_profile(res.directory, cfg, fr["u_tau_m_s"])
+            n, ratio = validation.nikuradse(fr["Re"])
+            line.update({k: v for k, v in fr.items() if k in SINGLE_PHASE_COLUMNS})
+            line.update(y_plus_first_cell=prof["y_plus_first_cell"],
+                        log_law_rms_u_plus=validation.log_law_deviation(prof, fr["Re_tau"]),
+                        bulk_over_centre=res.summary["pressure"]["Uz_fluid_mean_plane_m_s"] / prof["u_centre_m_s"],
+                        bulk_over_centre_nikuradse=ratio, simulated_time_s=res.summary.get("simulated_time_s"))
+            profiles.append((res.run.label, prof, fr))
+        lines.append(line)
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=SINGLE_PHASE_COLUMNS)
+    writer.writeheader()
+    for line in lines:
+        writer.writerow({k: ("" if v is None or (isinstance(v, float) and not math.isfinite(v)) else
+                             (f"{v:.6g}" if isinstance(v, float) else v)) for k, v in line.items()})
+    paths = [Path(folder) / "single_phase.csv"]
+    atomic_write(paths[0], buf.getvalue())
+    if profiles:
+        paths.append(plots.single_phase_figure(Path(folder) / "figures", f"Water alone, wall functions "
+                                               f"'{wall_function}' (preset {preset})", profiles))
+    return lines, paths

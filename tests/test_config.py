@@ -171,3 +171,57 @@ def test_case_json_round_trip():
     cfg = make_config("quick", table2_row=8)
     assert CaseConfig.from_dict(cfg.to_dict()) == cfg
     assert math.isclose(cfg.dp, 1.5e-3)
+
+
+BAD_CONFIG_FILES = [
+    ('colour = "red"\n', "colour"),                                  # unknown key
+    ('[material]\nhardness = 3\n', "material.hardness"),             # unknown key in a table
+    ('material = 5\n', "material"),                                  # a table expected
+    ('cv = "high"\n', "cv"),
+    ('cv = 0.45\n', "cv"),                                           # beyond what the inlet can place
+    ('[mesh]\nn_core = 8.5\n', "mesh.n_core"),
+    ('[timing]\ndt_cfd = 2.5e-4\n', "timing.dt_dem"),                # not a whole multiple of 2e-5
+    ('[timing]\ndt_dem = 1e-4\n', "timing.dt_dem"),                  # beyond the Rayleigh limit (2 mm)
+    ('[sampling]\nz_profile = 3.0\n', "sampling.z_profile"),         # the quick pipe is 2.5 m
+    ('[timing]\naverage_start = 0.7\n', "timing.average_start"),     # after the 0.6 s end
+    ('preset = "huge"\n', "preset"),
+    ('cv = 0.01\nuf = 4.5 m/s\n', "config"),                         # not TOML
+]
+
+
+@pytest.mark.parametrize("text,field", BAD_CONFIG_FILES)
+def test_bad_config_file_fails_before_writing(text, field, tmp_path, capsys):
+    path = tmp_path / "case.toml"
+    path.write_text(text)
+    out = tmp_path / "run"
+    assert cli.main(["run", "--config", str(path), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert f"{field} = " in err and "allowed:" in err
+    assert [p.name for p in tmp_path.iterdir()] == ["case.toml"]
+
+
+@pytest.mark.parametrize("argv,field", [
+    (["--config", "case.toml", "--cv", "1"], "cv"),          # the file sets the case
+    (["--resume", "nowhere"], "resume"),                      # not a run directory
+    (["--resume", "nowhere", "--dp", "2"], "dp"),
+    (["--config", "missing.toml"], "config"),
+])
+def test_config_and_resume_options(argv, field, tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "case.toml").write_text("cv = 0.01\n")
+    assert cli.main(["run", "--out", "run", *argv]) == 2
+    err = capsys.readouterr().err
+    assert f"{field} = " in err and "allowed:" in err
+    assert [p.name for p in tmp_path.iterdir()] == ["case.toml"]
+
+
+def test_config_file_round_trip(tmp_path):
+    """A file with a few fields: the rest from its preset, the same case as
+    the CLI makes."""
+    from pycase.config import load_config_file
+    path = tmp_path / "case.toml"
+    path.write_text('preset = "smoke"\ncv = 0.01\ndp = 0.0015\n[material]\nrestitution_pp = 0.9\n')
+    cfg = load_config_file(path)
+    ref = make_config("smoke", cv=0.01, dp=1.5e-3)
+    ref.material.restitution_pp = 0.9
+    assert cfg == ref

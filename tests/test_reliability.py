@@ -1,0 +1,102 @@
+"""Interruption, divergence watch, run locks and half-written times
+(pycase.runner), on synthetic input; the real interrupted runs are in
+test_smoke_run.py."""
+import os
+import subprocess
+
+import pytest
+
+from pycase import runner
+from pycase.runner import LOCK_NAME, RunError, SolverWatch
+
+DIVIDER = b"\n// ************************************************************************* //\n"
+
+
+def watch_lines(lines, uf=4.5, dt=2e-4):
+    watch = SolverWatch(uf, dt)
+    for line in lines:
+        if (diagnosis := watch.line(line)) is not None:
+            return diagnosis
+    return None
+
+
+SOUND = ["Time = 0.3", "Courant Number mean: 0.047 max: 0.10",
+         "smoothSolver:  Solving for U.waterx, Initial residual = 0.41, Final residual = 3.8e-08, No Iterations 3",
+         "GAMG:  Solving for p, Initial residual = 0.65, Final residual = 0.0064, No Iterations 12",
+         "time step continuity errors : sum local = 2.29e-05, global = 4.4e-06, cumulative = -4.5e-05",
+         "    Current mass in system          = 0.024219585",
+         "    Linear kinetic energy           = 0.24547547"]
+
+
+def test_a_sound_log_passes():
+    assert watch_lines(SOUND) is None
+
+
+@pytest.mark.parametrize("bad, words", [
+    ("GAMG:  Solving for p, Initial residual = nan, Final residual = nan, No Iterations 1000", ["p", "nan", "0.3"]),
+    ("Courant Number mean: 3.1 max: 57.2", ["Courant", "57.2", "CFD step", "0.0002"]),
+    ("Courant Number mean: nan max: nan", ["Courant", "NaN"]),
+    ("time step continuity errors : sum local = 0.53, global = 0.1, cumulative = 0.2", ["continuity", "0.53"]),
+    ("    Linear kinetic energy           = 300", ["speed", "157", "DEM"]),  # sqrt(2*300/0.0242) = 157 m/s > 20 U_f
+    ("    Linear kinetic energy           = inf", ["kinetic", "inf"]),
+])
+def test_divergence_is_diagnosed(bad, words):
+    diagnosis = watch_lines(SOUND + [bad])
+    assert diagnosis is not None
+    for word in words:
+        assert word in diagnosis, (word, diagnosis)
+    assert "at t = 0.3 s" in diagnosis
+
+
+def test_second_run_on_a_directory_is_refused(tmp_path):
+    with runner.run_lock(tmp_path):
+        assert (tmp_path / LOCK_NAME).read_text().split()[1] == str(os.getpid())
+        with pytest.raises(RunError, match="in use by process"):
+            with runner.run_lock(tmp_path):
+                pass
+    assert not (tmp_path / LOCK_NAME).exists()  # released
+
+
+def test_lock_of_a_dead_process_is_taken_over(tmp_path):
+    dead = subprocess.Popen(["true"])
+    dead.wait()
+    (tmp_path / LOCK_NAME).write_text(f"run-case {dead.pid} 2026-12-13T00:00:00\n")
+    with runner.run_lock(tmp_path):
+        assert (tmp_path / LOCK_NAME).read_text().split()[1] == str(os.getpid())
+
+
+def test_a_living_solver_keeps_the_lock(tmp_path):
+    dead, alive = subprocess.Popen(["true"]), subprocess.Popen(["sleep", "30"])
+    dead.wait()
+    try:
+        (tmp_path / LOCK_NAME).write_text(f"run-case {dead.pid} 2026\nsolver {alive.pid}\n")
+        with pytest.raises(RunError, match=str(alive.pid)):
+            with runner.run_lock(tmp_path):
+                pass
+    finally:
+        alive.kill()
+        alive.wait()
+
+
+def _write_time(case, name, fields, cut=None):
+    tdir = case / name
+    (tdir / "uniform").mkdir(parents=True)
+    for field in fields:
+        body = b"FoamFile {}\n" + b"\0" * 1000 + DIVIDER
+        (tdir / field).write_bytes(body[:cut] if cut and field == fields[-1] else body)
+    (tdir / "uniform" / "time").write_bytes(b"value 0;" + DIVIDER)
+
+
+def test_half_written_times_are_set_aside(tmp_path):
+    fields = ["U.water", "p", "k.water"]
+    (tmp_path / "0").mkdir()
+    for field in fields:
+        (tmp_path / "0" / field).write_text("FoamFile {}\n")
+    _write_time(tmp_path, "0.05", fields)
+    _write_time(tmp_path, "0.1", fields)
+    _write_time(tmp_path, "0.15", fields, cut=500)   # killed while writing k.water
+    _write_time(tmp_path, "0.2", fields[:2])          # killed before k.water
+    moved = runner.set_aside_incomplete_times(tmp_path)
+    assert sorted(p.name for p in moved) == ["0.15.incomplete", "0.2.incomplete"]
+    assert runner.latest_time(tmp_path) == pytest.approx(0.1)
+    assert runner.set_aside_incomplete_times(tmp_path) == []  # nothing more to do
