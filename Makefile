@@ -4,7 +4,7 @@ VENV  := .venv
 PY    := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: deps build test run bench clean
+.PHONY: deps build test run bench reference clean
 
 deps: $(STAMP)
 	@bash openfoam/deps.sh
@@ -25,6 +25,10 @@ test: build
 
 run: build
 	@$(VENV)/bin/run-case run --preset quick $(RUN_ARGS)
+
+# Regenerate the CI's reference data (tests/reference/): deliberate, review the diff
+reference: build
+	@$(PY) tests/make_reference.py
 
 bench: build
 	@echo "make bench: the stock-DPMFoam comparison benchmark is issue 8; not built yet." >&2; exit 1

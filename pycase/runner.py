@@ -104,7 +104,7 @@ def run_lock(run_dir: Path):
             fd = os.open(path, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o644)
             break
         except FileExistsError:
-            alive = [pid for pid in _lock_pids(path) if _alive(pid)]
+            alive = lock_holders(run_dir)
             if alive:
                 raise RunError(f"{run_dir} is in use by process {alive[0]} (lock {path}): another run-case "
                                f"is running this directory; wait for it or stop it first") from None
@@ -139,13 +139,22 @@ def _lock_pids(path: Path) -> list[int]:
 
 
 def _alive(pid: int) -> bool:
+    """Does the process exist (a zombie, exited but not yet reaped, does not)?"""
     try:
         os.kill(pid, 0)
     except ProcessLookupError:
         return False
     except PermissionError:
         return True
+    with contextlib.suppress(OSError, IndexError):
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
     return True
+
+
+def lock_holders(run_dir: Path) -> list[int]:
+    """The living processes named in run_dir's lock (empty: free)."""
+    path = Path(run_dir) / LOCK_NAME
+    return [pid for pid in _lock_pids(path) if _alive(pid)] if path.exists() else []
 
 
 # ---- watching the solver for divergence -----------------------------------

@@ -3,36 +3,62 @@ conservation and physical sanity.  These are the CI's OpenFOAM runs."""
 import csv
 import json
 import math
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
 
 import numpy as np
 import pytest
-from scipy.optimize import brentq
 
-from pycase import cli
+from pycase import cli, runner
 from pycase.config import WATER_DENSITY, WATER_VISCOSITY
+from pycase.validation import colebrook_friction_factor
+from reference_runs import FLOORS, N_SIGMA, RUNS, differences, make_run, read_reference, read_run
 
 pytestmark = pytest.mark.solver
 G = 9.81
+RUN_CASE = Path(sys.executable).parent / "run-case"
 
 
 def run(tmp_path_factory, name, *argv):
     out = tmp_path_factory.mktemp(name) / "run"
     assert cli.main(["run", "--preset", "smoke", "--quiet", "--out", str(out), *argv]) == 0
-    summary = json.loads((out / "results" / "summary.json").read_text())
-    with open(out / "results" / "profiles.csv") as f:
-        rows = list(csv.DictReader(f))
-    profiles = {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
-    return out, summary, profiles
+    return out, *read_run(out)
 
 
 @pytest.fixture(scope="module")
 def particles(tmp_path_factory, built):
-    return run(tmp_path_factory, "smoke")
+    return make_run(tmp_path_factory.mktemp("smoke") / "run", "smoke")
 
 
 @pytest.fixture(scope="module")
 def water(tmp_path_factory, built):
-    return run(tmp_path_factory, "water", "--cv", "0", "--end-time", "0.1")
+    return make_run(tmp_path_factory.mktemp("water") / "run", "water")
+
+
+@pytest.mark.parametrize("name", list(RUNS))
+def test_matches_the_stored_reference(name, request):
+    """The CI's smoke runs against tests/reference/ (tolerances there)."""
+    out, summary, prof = request.getfixturevalue({"smoke": "particles", "water": "water"}[name])
+    problems = differences((summary, prof), read_reference(name))
+    assert not problems, "\n".join(problems) + "\n(if the change is intended: make reference, review the diff)"
+
+
+def test_reference_comparison_catches_a_change(particles):
+    """The comparison itself: the run against itself passes; a profile value
+    moved by 5 of its tolerances, or I_total by 5, is reported."""
+    _, summary, prof = particles
+    assert differences((summary, prof), (summary, prof)) == []
+    moved = {k: v.copy() for k, v in prof.items()}
+    tol = N_SIGMA * math.sqrt(2) * prof["Uz_fluid_m_s_stderr"][0] + FLOORS["Uz_fluid_m_s"]
+    moved["Uz_fluid_m_s"][0] += 5 * tol
+    assert [p.split(" ring")[0] for p in differences((summary, moved), (summary, prof))] == ["Uz_fluid_m_s"]
+    shifted = json.loads(json.dumps(summary))
+    shifted["pressure"]["I_total"] += 5 * N_SIGMA * math.sqrt(2) * summary["pressure"]["I_total_stderr"]
+    assert [p.split(":")[0] for p in differences((shifted, prof), (summary, prof))] == ["I_total"]
 
 
 def test_contract_files(particles):
@@ -120,17 +146,12 @@ def test_pressure_drop_exceeds_water_column(particles, water):
         assert p["I_excess"] > 0
 
 
-def colebrook_friction_factor(re: float) -> float:
-    """Smooth pipe: 1/sqrt(f) = -2 log10(2.51/(Re sqrt(f)))."""
-    return brentq(lambda f: 1 / math.sqrt(f) + 2 * math.log10(2.51 / (re * math.sqrt(f))), 1e-3, 0.1)
-
-
 def test_single_phase_friction_near_colebrook(water):
     # PHYSICS.md 7: 4.5 m/s in D = 30.4 mm, Re = 1.37e5, f = 0.0169, ~5.6 kPa/m.
     _, summary, _ = water
     d, u = 0.0304, summary["inputs"]["uf_m_s"]
     re = WATER_DENSITY * u * d / WATER_VISCOSITY
-    f = colebrook_friction_factor(re)
+    f = colebrook_friction_factor(re)  # pinned to the Moody chart in test_validation.py
     assert f == pytest.approx(0.0169, abs=3e-4)
     expected = f / d * WATER_DENSITY * u**2 / 2
     p = summary["pressure"]
@@ -160,22 +181,75 @@ def test_profiles_directions(particles, water):
 
 def test_parallel_run_matches_serial(particles, tmp_path_factory, built):
     """The smoke case on 2 processes (cut at z = 0.3 m, between the pressure
-    planes) against the serial run: the same particles injected (the
-    injection is exact), escaped counts within Poisson noise (3 sigma), and
-    the profiles within 4 combined standard errors (batch means; plus 2 % of
-    the velocity scale for the water's profiles, whose batch errors of a
-    0.1 s window understate the run-to-run spread)."""
+    planes) has the serial run's statistics (assert_same_statistics)."""
     out, summary, prof = run(tmp_path_factory, "smoke_np2", "--np", "2")
-    _, serial, serial_prof = particles
     assert (out / "processor1").exists() and (out / "log.reconstructPar").exists()
-    p, q = summary["particles"], serial["particles"]
+    assert_same_statistics((summary, prof), particles[1:])
+
+
+def assert_same_statistics(run_a, run_b):
+    """Two runs of one case that differ only in their random draws: the same
+    particles injected (the injection is exact), escaped counts within
+    Poisson noise (3 sigma), and the profiles within 4 combined standard
+    errors (batch means; plus 2 % of the velocity scale for the water's
+    profiles, whose batch errors of a 0.1 s window understate the run-to-run
+    spread)."""
+    (summary, prof), (other, other_prof) = run_a, run_b
+    p, q = summary["particles"], other["particles"]
     assert p["balance_error"] == 0
     assert p["injected"] == q["injected"]
     assert abs(p["escaped"] - q["escaped"]) <= 3 * math.sqrt(p["escaped"] + q["escaped"])
     assert summary["pressure"]["Uz_fluid_mean_plane_m_s"] == pytest.approx(4.5, rel=0.01)
     for name, floor in (("alpha_p", 0.0), ("Uz_fluid_m_s", 0.09), ("u_rms_m_s", 0.01)):
-        err = np.hypot(prof[f"{name}_stderr"], serial_prof[f"{name}_stderr"])
-        assert np.all(np.abs(prof[name] - serial_prof[name]) <= 4 * err + floor), name
+        err = np.hypot(prof[f"{name}_stderr"], other_prof[f"{name}_stderr"])
+        assert np.all(np.abs(prof[name] - other_prof[name]) <= 4 * err + floor), name
+
+
+def _solver_time(log):
+    times = re.findall(r"^Time = ([0-9.e+-]+)$", log.read_text(errors="replace"), re.M) if log.exists() else []
+    return float(times[-1]) if times else 0.0
+
+
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL], ids=["SIGTERM", "SIGKILL"])
+def test_interrupted_run_resumes_to_the_same_result(sig, particles, tmp_path_factory):
+    """run-case killed at a random time (SIGTERM: the solver writes the time
+    it reached and stops; SIGKILL: nothing is written, the solver dies with
+    its pipe) and resumed with --resume: the result matches the uninterrupted
+    run's statistics (assert_same_statistics)."""
+    out = tmp_path_factory.mktemp(f"interrupted_{sig.name}") / "run"
+    t_stop = np.random.default_rng().uniform(0.06, 0.14)
+    proc = subprocess.Popen([str(RUN_CASE), "run", "--preset", "smoke", "--quiet", "--out", str(out)],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    log = out / "log.denseParticleFoamLoth"
+    deadline = time.monotonic() + 300
+    while _solver_time(log) < t_stop and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.2)
+    assert proc.poll() is None, proc.communicate()[0]
+    proc.send_signal(sig)
+    text = proc.communicate(timeout=300)[0]
+    stopped = runner.latest_time(out)
+    if sig == signal.SIGTERM:
+        assert proc.returncode == 130, text
+        assert "stopped on request" in text and "--resume" in text
+        assert stopped >= t_stop - 1e-9  # written where it stopped, not at the last 0.05 s
+    else:
+        assert proc.returncode == -signal.SIGKILL
+        assert stopped < t_stop  # only the regular writes
+        # The orphaned solver dies at its next write to the closed pipe; until
+        # then it holds the directory's lock (a resume is refused meanwhile)
+        deadline = time.monotonic() + 60
+        while runner.lock_holders(out) and time.monotonic() < deadline:
+            time.sleep(0.2)
+        assert not runner.lock_holders(out)
+    assert stopped < 0.2
+    assert cli.main(["run", "--resume", str(out), "--quiet"]) == 0
+    summary = json.loads((out / "results" / "summary.json").read_text())
+    assert summary["simulated_time_s"] == pytest.approx(0.2)
+    with open(out / "results" / "profiles.csv") as f:
+        rows = list(csv.DictReader(f))
+    prof = {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+    assert_same_statistics((summary, prof), particles[1:])
+    assert not (out / runner.LOCK_NAME).exists()
 
 
 def test_rerun_resumes_without_recomputing(water, capsys):
@@ -192,3 +266,19 @@ def test_rerun_resumes_without_recomputing(water, capsys):
     assert again["dp_Pa"] == summary["dp_Pa"] and again["particles"] == summary["particles"]
     # A different case in the same directory is refused before anything runs.
     assert cli.main(argv[:-4] + ["--cv", "1", "--end-time", "0.1"]) == 2
+
+
+def test_unstable_run_is_stopped_with_a_diagnosis(tmp_path, capsys, built):
+    """A CFD step 50 x too large (1e-2 s instead of 2e-4 s): the divergence
+    watch stops the run with the time, the quantity and the likely cause —
+    an error exit, not a hang or a traceback — and no blown-up time is left."""
+    config = tmp_path / "unstable.toml"
+    config.write_text('preset = "smoke"\n[timing]\ndt_cfd = 0.01\n')
+    out = tmp_path / "run"
+    assert cli.main(["run", "--config", str(config), "--out", str(out), "--quiet"]) == 1
+    err = capsys.readouterr().err
+    assert "run-case: error:" in err and "Traceback" not in err
+    assert "at t = " in err and "likely causes" in err and "CFD step 0.01 s" in err
+    assert "stopped by the divergence watch" in (out / "log.denseParticleFoamLoth").read_text()
+    assert runner.latest_time(out) < 0.2
+    assert not (out / runner.LOCK_NAME).exists()

@@ -1,0 +1,77 @@
+"""The smoke runs that CI makes and compares with the stored reference data
+(tests/reference/), in one place for the tests and for `make reference`."""
+from __future__ import annotations
+
+import csv
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+
+from pycase import cli
+
+REFERENCE = Path(__file__).parent / "reference"
+
+# name -> run-case run options after "--preset smoke"
+RUNS = {
+    "smoke": [],                                   # particles: C_v 0.5 %, U_f 4.5 m/s, d 2 mm, 0.2 s
+    "water": ["--cv", "0", "--end-time", "0.1"],   # water alone, 0.1 s
+}
+PROFILES = ("alpha_p", "Uz_fluid_m_s", "u_rms_m_s", "Uz_particle_m_s")
+# Each compared value may move by 4 combined standard errors (batch means)
+# plus a floor: the batch errors of a 0.1 s window of 2-3 samples understate
+# the run-to-run spread (floors as in the serial/parallel comparison)
+N_SIGMA = 4.0
+FLOORS = {"alpha_p": 0.0, "Uz_fluid_m_s": 0.09, "u_rms_m_s": 0.01, "Uz_particle_m_s": 0.1, "I_total": 0.0}
+
+
+def make_run(out: Path, name: str) -> tuple[Path, dict, dict]:
+    assert cli.main(["run", "--preset", "smoke", "--quiet", "--out", str(out), *RUNS[name]]) == 0
+    return out, *read_run(out)
+
+
+def read_run(out: Path) -> tuple[dict, dict]:
+    summary = json.loads((out / "results" / "summary.json").read_text())
+    with open(out / "results" / "profiles.csv") as f:
+        rows = list(csv.DictReader(f))
+    profiles = {k: np.array([float(r[k]) if r[k] not in ("", "nan") else math.nan for r in rows]) for k in rows[0]}
+    return summary, profiles
+
+
+def read_reference(name: str) -> tuple[dict, dict]:
+    """The stored summary numbers and profiles of a reference run."""
+    summary = json.loads((REFERENCE / f"{name}.json").read_text())
+    with open(REFERENCE / f"{name}_profiles.csv") as f:
+        rows = list(csv.DictReader(f))
+    profiles = {k: np.array([float(r[k]) if r[k] not in ("", "nan") else math.nan for r in rows]) for k in rows[0]}
+    return summary, profiles
+
+
+def differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -> list[str]:
+    """What lies outside its tolerance: one line per quantity and ring."""
+    (summary, prof), (ref, ref_prof) = run, reference
+    out = []
+    if not np.allclose(prof["r_over_R"], ref_prof["r_over_R"]):
+        return ["the radial bins differ from the reference's"]
+    for name in PROFILES:
+        both = np.isfinite(prof[name]) & np.isfinite(ref_prof[name])
+        if (np.isfinite(prof[name]) != np.isfinite(ref_prof[name])).any():
+            out.append(f"{name}: rings with data differ from the reference's")
+        err = np.hypot(np.nan_to_num(prof[f"{name}_stderr"]), np.nan_to_num(ref_prof[f"{name}_stderr"]))
+        tol = N_SIGMA * err + FLOORS[name]
+        for i in np.flatnonzero(both & (np.abs(prof[name] - ref_prof[name]) > tol)):
+            out.append(f"{name} ring {i} (r/R {prof['r_over_R'][i]:.3f}): {prof[name][i]:.5g}, reference "
+                       f"{ref_prof[name][i]:.5g} +- {tol[i]:.3g}")
+    p, q = summary["pressure"], ref["pressure"]
+    tol = N_SIGMA * math.hypot(p["I_total_stderr"], q["I_total_stderr"]) + FLOORS["I_total"]
+    if abs(p["I_total"] - q["I_total"]) > tol:
+        out.append(f"I_total: {p['I_total']:.5g}, reference {q['I_total']:.5g} +- {tol:.3g}")
+    return out
+
+
+def reference_record(summary: dict) -> dict:
+    """The summary numbers stored beside the profiles."""
+    return {"inputs": summary["inputs"], "git_commit": summary["git_commit"],
+            "simulated_time_s": summary["simulated_time_s"], "pressure": summary["pressure"],
+            "particles": summary["particles"]}
