@@ -30,7 +30,7 @@ def main() -> int:
              "| files | run | command |", "|---|---|---|"]
     for name, argv in RUNS.items():
         lines.append(f"| `{name}.json`, `{name}_profiles.csv` | {name} | "
-                     f"`run-case run --preset smoke {' '.join(argv)}` |")
+                     f"`{' '.join(['run-case run --preset smoke', *argv])}` |")
     lines += ["", "`<name>_profiles.csv` is the run's `results/profiles.csv`; `<name>.json` holds its",
               "`summary.json` pressure and particle figures. `tests/test_smoke_run.py` runs the same",
               "cases (`tests/reference_runs.py`) and fails when a profile value or I_total moves by more",
