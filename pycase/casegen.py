@@ -58,6 +58,7 @@ def case_parameters(cfg: CaseConfig) -> dict:
         "demTimeStep": t.dt_dem,
         "endTime": t.end_time,
         "writeInterval": t.write_interval,
+        "keepTimes": t.keep_times,
         "zProfile": cell_centre_z(s.z_profile, m),
         "zPressureLow": cell_centre_z(s.z_pressure_low, m),
         "zPressureHigh": cell_centre_z(s.z_pressure_high, m),
@@ -77,6 +78,41 @@ def insertion_radius(cfg: CaseConfig) -> float:
     """Radius of the disc of injected particle centres: the faceted wall's
     inscribed radius less d/2 (1 + gap), so that no particle touches the wall."""
     return ogrid(cfg.mesh).inscribed_radius - 0.5 * cfg.dp * (1 + INSERTION_GAP)
+
+
+# Bytes on disk, measured on quick runs (binary fields): a written time takes
+# 128 B per cell (U, p, k, epsilon, nut, alpha, phi, the cloud's sources) and
+# 290 B per parcel (its fields and contact records), the mesh 111 B per cell;
+# the function objects about 300 B per CFD step (pressure planes, collision
+# counts) and 250 B per profile-plane face per write; the solver log 2.4 kB
+# per step; results and figures about 0.5 MB.
+BYTES_PER_CELL, BYTES_PER_PARCEL, BYTES_MESH_PER_CELL = 128, 290, 111
+BYTES_PER_STEP, BYTES_PER_PLANE_FACE, BYTES_LOG_PER_STEP, BYTES_RESULTS = 300, 250, 2400, 5e5
+
+
+def disk_estimate(cfg: CaseConfig) -> dict:
+    """Expected disk use of a finished run (bytes): the mesh and the kept
+    field times (twice while decomposed: the processor directories and the
+    reconstruction), with the pipe filling at U_f, and the function-object
+    output, the log and the results.  Measured against finished runs (every
+    time kept): 144 MB for 138 (quick, C_v 5 %, U_f 1.5 m/s, 0.6 s, 2
+    processes), 132 for 130 (quick, C_v 1 %), 14.0 for 14.4 (smoke, C_v 1 %)."""
+    m, t = cfg.mesh, cfg.timing
+    grid = ogrid(m)
+    writes = round(t.end_time / t.write_interval)
+    kept = writes if t.keep_times == 0 else min(writes, t.keep_times)
+    times = [t.write_interval * i for i in range(writes - kept + 1, writes + 1)]
+    parcels = [cfg.injection_rate * min(time, m.length / cfg.uf) for time in times]
+    fields = sum(BYTES_PER_CELL * grid.n_cells + BYTES_PER_PARCEL * n for n in parcels)
+    copies = 2 if cfg.n_procs > 1 else 1
+    plane_faces = grid.n_cells / m.n_axial
+    steps = t.end_time / t.dt_cfd
+    functions = BYTES_PER_STEP * steps + BYTES_PER_PLANE_FACE * plane_faces * writes
+    stored = (fields + BYTES_MESH_PER_CELL * grid.n_cells) * copies
+    other = BYTES_LOG_PER_STEP * steps + BYTES_RESULTS
+    return {"times_kept": kept, "per_time_last": BYTES_PER_CELL * grid.n_cells + BYTES_PER_PARCEL * parcels[-1],
+            "fields_and_mesh": stored, "function_objects": functions, "logs_and_results": other,
+            "total": stored + functions + other}
 
 
 def git_commit() -> str:

@@ -11,7 +11,7 @@ import sys
 from pathlib import Path
 
 from . import foamenv, models, report, runner, studies
-from .casegen import read_config
+from .casegen import disk_estimate, read_config
 from .config import LIFT_MODELS, PRESETS, TABLE2, WALL_FUNCTIONS, ConfigError, load_config_file, make_config
 from .models import MODELS
 from .post import post_process
@@ -143,6 +143,10 @@ def cmd_run(args) -> int:
     else:
         print(f"run-case: {out}: C_v {cfg.cv * 100:g} %, U_f {cfg.uf:g} m/s, d {cfg.dp * 1000:g} mm, "
               f"preset {cfg.preset}, {cfg.injection_rate:.1f} particles/s")
+        disk = disk_estimate(cfg)
+        kept = "every field time" if cfg.timing.keep_times == 0 else f"the last {disk['times_kept']} field times"
+        print(f"run-case: expected disk use {disk['total'] / 1e6:.0f} MB ({kept}, "
+              f"{disk['per_time_last'] / 1e6:.1f} MB each once the pipe is full; timing.keep_times sets how many)")
     summary, _ = studies.run_or_resume(cfg, out, quiet=args.quiet)
     p = summary["pressure"]
     print(f"run-case: done in {summary['wall_time_s']['solver_s']:.0f} s: dp = {p['dp_Pa']:.0f} +- "

@@ -84,6 +84,10 @@ class Timing:
     write_interval: float = 0.05  # s: fields and sampling
     average_start: float = 2.0  # s
     average_end: float = 4.0  # s
+    # Field times kept on disk (OpenFOAM's purgeWrite: older ones are deleted
+    # as new ones are written); 0 keeps every one.  Post-processing needs only
+    # the function-object output and the last time; restarts need the last.
+    keep_times: int = 4
 
 
 @dataclass
@@ -272,6 +276,8 @@ class CaseConfig:
         sub_steps = t.dt_cfd / t.dt_dem
         need(abs(sub_steps - round(sub_steps)) < 1e-6 * sub_steps, "timing.dt_dem", t.dt_dem,
              "the CFD step must be a whole multiple of the DEM step", f"dt_cfd / k, e.g. {t.dt_cfd / 10:g} s")
+        need(isinstance(t.keep_times, int) and t.keep_times >= 0, "timing.keep_times", t.keep_times,
+             "number of field times to keep", "integer >= 0 (0 keeps all)")
         steps = t.write_interval / t.dt_cfd
         need(abs(steps - round(steps)) < 1e-6 * steps, "timing.write_interval", t.write_interval,
              "must be a whole multiple of the CFD step", f"k x {t.dt_cfd} s")
@@ -347,7 +353,7 @@ PRESETS = {
     "smoke": dict(
         cv=0.005, n_procs=1,
         mesh=dict(length=0.6, n_core=8, n_radial=6, n_axial=60),
-        timing=dict(end_time=0.2, average_start=0.1, average_end=0.2),
+        timing=dict(end_time=0.2, average_start=0.1, average_end=0.2, keep_times=0),
         sampling=dict(z_profile=0.5, z_pressure_low=0.3, z_pressure_high=0.5, n_bins=5),
     ),
     # The real pipe and physics on a coarse mesh, short simulated time;

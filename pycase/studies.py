@@ -34,6 +34,9 @@ SINGLE_PHASE_END_TIME = 3.0  # s: 1.8 flow-throughs at 1.5 m/s; steady at the pl
 # number below 0.4 on the paper mesh at 4.5 m/s (12.5 mm cells) and reaches the
 # steady state five times sooner than the particle runs' 0.2 ms
 SINGLE_PHASE_DT_CFD = 1e-3
+# Averaged over the last 0.5 s at most (the paper preset's 2 s window would
+# reach back into the start-up at 1.5 m/s: the water needs 1.5 s to reach z = 2.2 m)
+SINGLE_PHASE_WINDOW = 0.5
 
 # The Table 2 groups: which rows vary which parameter (paper Figs. 4-14)
 TABLE2_GROUPS = {
@@ -229,9 +232,14 @@ def single_phase_plan(preset: str, wall_function: str = "standard", end_time: fl
                       n_procs: int | None = None) -> list[PlannedRun]:
     """Water alone at each of SINGLE_PHASE_SPEEDS."""
     end = SINGLE_PHASE_END_TIME if end_time is None else end_time
-    return [PlannedRun(f"uf{uf:g}", make_config(preset, cv=0.0, uf=uf, end_time=end, n_procs=n_procs,
-                                                 dt_cfd=SINGLE_PHASE_DT_CFD, wall_function=wall_function), (),
-                       f"water, U_f {uf:g} m/s") for uf in SINGLE_PHASE_SPEEDS]
+    plan = []
+    for uf in SINGLE_PHASE_SPEEDS:
+        cfg = make_config(preset, cv=0.0, uf=uf, end_time=end, n_procs=n_procs, dt_cfd=SINGLE_PHASE_DT_CFD,
+                          wall_function=wall_function)
+        t = cfg.timing
+        t.average_start = max(t.average_start, t.average_end - SINGLE_PHASE_WINDOW)
+        plan.append(PlannedRun(f"uf{uf:g}", cfg.validate(), (), f"water, U_f {uf:g} m/s"))
+    return plan
 
 
 SINGLE_PHASE_COLUMNS = ["run", "status", "reason", "wall_function", "uf_m_s", "Re", "frictional_gradient_Pa_m",

@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 from pycase import cli, runner
+from pycase.casegen import disk_estimate, read_config
 from pycase.config import WATER_DENSITY, WATER_VISCOSITY
 from pycase.validation import colebrook_friction_factor
 from reference_runs import FLOORS, N_SIGMA, RUNS, differences, make_run, read_reference, read_run
@@ -70,6 +71,10 @@ def test_contract_files(particles):
         assert key in summary
     assert list(profiles)[:3] == ["r_over_R", "alpha_p", "alpha_p_stderr"]
     assert (out / "Allrun").exists() and (out / "log.checkMesh").exists()
+    # The disk use announced before the run (casegen.disk_estimate) against
+    # the finished directory: 25 %
+    used = sum(p.stat().st_size for p in out.rglob("*") if p.is_file())
+    assert disk_estimate(read_config(out))["total"] == pytest.approx(used, rel=0.25)
     # Every figure of a run, with its pixel size (matplotlib's figure size at
     # 110 dpi; the pyvista window), read from the PNG header
     sizes = {"profiles": (1430, 440), "pressure_drop": (880, 396), "particles": (1210, 550),
@@ -84,7 +89,7 @@ def test_contract_files(particles):
 def test_slab_sampler_matches_the_written_cloud(particles):
     """The slabSampler's particles at each 0.05 s are exactly the written
     cloud's particles within the slab round the profile plane."""
-    from pycase.casegen import case_parameters, read_config
+    from pycase.casegen import case_parameters
     from pycase.post.readers import cloud_at_times, slab_samples
 
     out, _, _ = particles
