@@ -66,6 +66,20 @@ def _parser() -> argparse.ArgumentParser:
     sp.add_argument("--np", type=int, dest="n_procs", help="MPI processes per run (default: the preset's)")
     sp.add_argument("--out", type=Path, help="study folder (default runs/single-phase-<preset>-<wall function>)")
 
+    for name, text in (("mesh-study", "one case on the paper's three meshes (about 6e4, 9e4, 1.1e5 cells on paper)"),
+                       ("time-study", "one case averaged over windows ending at 1, 1.25 and 1.5 x the end time "
+                                      "(paper: 4, 5, 6 s)")):
+        conv = sub.add_parser(name, help=text)
+        conv.add_argument("--preset", default="quick", help=f"one of {', '.join(PRESETS)} (default quick)")
+        conv.add_argument("--case", type=int, metavar="N", help="paper Table 2 row (default: the preset's case)")
+        conv.add_argument("--cv", type=float, metavar="PERCENT", help="inlet solids fraction in %%")
+        conv.add_argument("--uf", type=float, metavar="M_S", help="inlet water velocity in m/s")
+        conv.add_argument("--dp", type=float, metavar="MM", help="particle diameter in mm")
+        if name == "mesh-study":
+            conv.add_argument("--jobs", type=int, default=1, metavar="J", help="runs at a time (default 1)")
+        conv.add_argument("--np", type=int, dest="n_procs", help="MPI processes per run (default: the preset's)")
+        conv.add_argument("--out", type=Path, help=f"study folder (default runs/{name}-<preset>)")
+
     post = sub.add_parser("post", help="post-process a run directory again")
     post.add_argument("run_dir", type=Path)
 
@@ -187,6 +201,28 @@ def cmd_single_phase(args) -> int:
     return 1 if any(line["status"] not in ("done", "skipped") for line in lines) else 0
 
 
+def cmd_convergence(args) -> int:
+    folder = args.out or Path("runs") / f"{args.command}-{args.preset}"
+    if args.case is not None and any(v is not None for v in (args.cv, args.uf, args.dp)):
+        raise ConfigError("case", args.case, "a Table 2 row sets C_v, U_f and d itself",
+                          "either --case N or --cv/--uf/--dp")
+    case = dict(table2_row=args.case, cv=None if args.cv is None else args.cv / 100.0, uf=args.uf,
+                dp=None if args.dp is None else args.dp / 1000.0)
+    if args.command == "mesh-study":
+        lines, paths = studies.mesh_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs, **case)
+    else:
+        lines, paths = studies.time_study(args.preset, folder, n_procs=args.n_procs, **case)
+    for line in lines:
+        if line["status"] in ("done", "skipped"):
+            print(f"run-case: {line['run']} ({line['n_cells']} cells, to {line['end_time_s']} s): I_total "
+                  f"{line['I_total']}; largest difference from the reference: alpha_p {line['d_alpha_p']}, "
+                  f"water U_z {line['d_Uz_fluid_m_s']}, I_total {line['d_I_total']} (+- {line['d_I_total_stderr']})")
+        else:
+            print(f"run-case: {line['run']}: {line['status']}: {line['reason']}")
+    print("run-case: wrote " + ", ".join(str(p) for p in paths))
+    return 0 if all(line["status"] in ("done", "skipped") for line in lines) else 1
+
+
 def cmd_post(args) -> int:
     if not (args.run_dir / "case.json").exists():
         raise ConfigError("run_dir", str(args.run_dir), "not a run directory (no case.json)", "a directory made by run-case run")
@@ -221,7 +257,8 @@ def main(argv: list[str] | None = None) -> int:
         with runner.stop_on_signals():
             return {"run": cmd_run, "post": cmd_post, "models": cmd_models, "table2": cmd_study,
                     "lift-study": cmd_study, "report": cmd_report,
-                    "single-phase": cmd_single_phase}[args.command](args)
+                    "single-phase": cmd_single_phase, "mesh-study": cmd_convergence,
+                    "time-study": cmd_convergence}[args.command](args)
     except runner.Interrupted as e:
         print(f"run-case: {e}", file=sys.stderr)
         return 130

@@ -5,7 +5,6 @@ the particles are (Figs. 3, 7, 11 type: a side
 view of the pipe and the cross-section slab at the profile plane)."""
 from __future__ import annotations
 
-import csv
 from pathlib import Path
 
 import matplotlib
@@ -16,6 +15,7 @@ import numpy as np  # noqa: E402
 from scipy.ndimage import uniform_filter1d  # noqa: E402
 
 from .atomic import atomic_path  # noqa: E402
+from .post.readers import read_columns  # noqa: E402
 
 
 def _save(fig, path: Path) -> None:
@@ -30,9 +30,7 @@ def _label(cfg) -> str:
 
 
 def profiles_figure(run_dir: Path, cfg) -> Path:
-    with open(run_dir / "results" / "profiles.csv") as f:
-        rows = list(csv.DictReader(f))
-    col = {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+    col = read_columns(run_dir / "results" / "profiles.csv")
     r = col["r_over_R"]
     fig, axes = plt.subplots(1, 3, figsize=(13, 4))
     panels = [
@@ -126,12 +124,6 @@ def collisions_figure(run_dir: Path, cfg, collisions: dict) -> Path:
     return path
 
 
-def _read_csv(path: Path) -> dict[str, np.ndarray]:
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    return {k: np.array([float(r[k]) if r[k] != "" else np.nan for r in rows]) for k in rows[0]} if rows else {}
-
-
 def compare_runs(folder: Path, stem: str, title: str, runs: list[tuple[str, Path]],
                  parameter: tuple[str, list[float]] | None = None) -> list[Path]:
     """Cross-run figures: radial profiles of every run (paper Figs. 2, 5, 9,
@@ -144,7 +136,7 @@ def compare_runs(folder: Path, stem: str, title: str, runs: list[tuple[str, Path
     panels = [("alpha_p", "solids volume fraction α_p (–)"), ("Uz_fluid_m_s", "water axial velocity (m/s)"),
               ("Uz_particle_m_s", "particle axial velocity (m/s)"), ("u_rms_m_s", "u_RMS = √(2k/3) (m/s)")]
     for i, (label, run_dir) in enumerate(runs):
-        col = _read_csv(Path(run_dir) / "results" / "profiles.csv")
+        col = read_columns(Path(run_dir) / "results" / "profiles.csv")
         for ax, (name, ylabel) in zip(axes, panels):
             ax.errorbar(col["r_over_R"], col[name], yerr=col[f"{name}_stderr"], marker="os^vD<>"[i % 7], ms=4,
                         capsize=3, color=f"C{i}", label=label)
@@ -161,7 +153,7 @@ def compare_runs(folder: Path, stem: str, title: str, runs: list[tuple[str, Path
     for i, (label, run_dir) in enumerate(runs):
         path = Path(run_dir) / "results" / "collisions.csv"
         if path.exists():
-            col = _read_csv(path)
+            col = read_columns(path)
             if col:
                 t = 0.5 * (col["t_start_s"] + col["t_end_s"])
                 pp.plot(t, col["pp_window"], marker="o", ms=3, color=f"C{i}", label=label)
@@ -169,7 +161,10 @@ def compare_runs(folder: Path, stem: str, title: str, runs: list[tuple[str, Path
     for ax, what in ((pp, "particle–particle"), (pw, "particle–wall")):
         ax.set(xlabel="time t (s)", ylabel=f"{what} collisions per interval (–)", title=what)
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=7)
+        else:
+            ax.text(0.5, 0.5, "no collision counts in these runs", ha="center", transform=ax.transAxes)
     fig.suptitle(f"Collisions in the counting window: {title}", fontsize=9)
     fig.tight_layout()
     paths.append(Path(folder) / f"{stem}-collisions.png")

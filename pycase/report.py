@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from .atomic import atomic_write
+from .post.readers import read_columns
 from .studies import TABLE2_GROUPS
 
 SIGMAS = 2.0  # a difference counts when it exceeds this many combined standard errors
@@ -55,9 +56,7 @@ def greater(a: Quantity, b: Quantity) -> str:
 
 
 def _profiles(run_dir: Path) -> dict[str, np.ndarray]:
-    with open(run_dir / "results" / "profiles.csv") as f:
-        rows = list(csv.DictReader(f))
-    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+    return read_columns(run_dir / "results" / "profiles.csv")
 
 
 def _summary(run_dir: Path) -> dict:
@@ -232,7 +231,23 @@ def report(path: Path) -> Path:
         lines += _table(["conclusion", "these results", "verdict"], [list(c) for c in checks]) + [""]
         lines += _figures(path / "figures", path)
         out = path / "report.md"
+    elif (path / "convergence.csv").exists():
+        with open(path / "convergence.csv") as f:
+            table = list(csv.DictReader(f))
+        kind = "Mesh" if table and table[0]["run"].startswith("mesh") else "Simulated-time"
+        lines += [f"# {kind} study: {path.name}", "",
+                  "Each run against the last (the finest mesh / the longest time): the largest difference over "
+                  "the rings of each profile relative to the reference profile's largest value, and of I "
+                  "relative to the reference's I, with the combined standard error on the same scale. The "
+                  "paper reports differences below 3 %.", ""]
+        keys = ["run", "status", "n_cells", "end_time_s", "averaging_window_s", "I_total", "I_total_stderr",
+                "d_I_total", "d_I_total_stderr", "d_alpha_p", "d_Uz_fluid_m_s", "d_Uz_particle_m_s",
+                "d_u_rms_m_s", "within_paper_3_percent"]
+        lines += _table(keys, [[line[k] for k in keys] for line in table]) + [""]
+        lines += _figures(path / "figures", path)
+        out = path / "report.md"
     else:
-        raise FileNotFoundError(f"{path} is neither a run directory (case.json) nor a study folder (summary.csv)")
+        raise FileNotFoundError(f"{path} is neither a run directory (case.json) nor a study folder "
+                                f"(summary.csv or convergence.csv)")
     atomic_write(out, "\n".join(lines) + "\n")
     return out

@@ -18,6 +18,8 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
+
 from . import casegen, foamenv, plots, runner
 from .atomic import atomic_write
 from .config import TABLE2, CaseConfig, ConfigError, make_config
@@ -286,3 +288,161 @@ def single_phase(preset: str, folder: Path, wall_function: str = "standard", end
         paths.append(plots.single_phase_figure(Path(folder) / "figures", f"Water alone, wall functions "
                                                f"'{wall_function}' (preset {preset})", profiles))
     return lines, paths
+
+
+# ---- convergence: mesh and simulated time (issue 7) -------------------------
+# The paper's three meshes (about 6e4, 9e4 and 1.1e5 cells): the preset's
+# radial and axial cell counts scaled, the core square kept.  On the paper
+# mesh (8 core, 12 radial, 200 axial): 65,280, 89,600 and 112,640 cells.
+MESH_STUDY = (("coarse", 10 / 12, 170 / 200), ("medium", 1.0, 1.0), ("fine", 14 / 12, 220 / 200))
+# Simulated times of the time study, as multiples of the preset's end time
+# (paper: 4, 5 and 6 s, each averaged over the 2 s before it)
+TIME_STUDY_FACTORS = (1.0, 1.25, 1.5)
+PAPER_DIFFERENCE = 0.03  # the paper: profiles and I differ by less than 3 % between meshes
+
+
+def _case_config(preset, table2_row=None, cv=None, uf=None, dp=None, n_procs=None, end_time=None):
+    return make_config(preset, table2_row=table2_row, cv=cv, uf=uf, dp=dp, n_procs=n_procs, end_time=end_time)
+
+
+def mesh_plan(preset: str, **case) -> list[PlannedRun]:
+    """One case on the three meshes of MESH_STUDY."""
+    from .mesh import ogrid
+
+    base = _case_config(preset, **case)
+    plan = []
+    for name, radial, axial in MESH_STUDY:
+        cfg = CaseConfig.from_dict(base.to_dict())
+        cfg.mesh.n_radial = max(2, round(base.mesh.n_radial * radial))
+        cfg.mesh.n_axial = max(2, round(base.mesh.n_axial * axial))
+        plan.append(PlannedRun(f"mesh-{name}", cfg.validate(), (), f"{name} mesh, {ogrid(cfg.mesh).n_cells} cells"))
+    return plan
+
+
+def relative_differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -> dict:
+    """How far a run's results lie from the reference run's: the largest
+    difference over the rings of each profile relative to the reference
+    profile's largest magnitude, and of I_total and I_excess relative to the
+    reference's; with the combined standard error of I on the same scale."""
+    (summary, prof), (ref, ref_prof) = run, reference
+    out = {}
+    for name in ("alpha_p", "Uz_fluid_m_s", "Uz_particle_m_s", "u_rms_m_s"):
+        a, b = np.asarray(prof[name], float), np.asarray(ref_prof[name], float)
+        both = np.isfinite(a) & np.isfinite(b)
+        scale = np.nanmax(np.abs(b)) if both.any() else math.nan
+        out[f"d_{name}"] = float(np.max(np.abs(a[both] - b[both])) / scale) if both.any() and scale > 0 else math.nan
+    p, q = summary["pressure"], ref["pressure"]
+    for key in ("I_total", "I_excess"):
+        out[f"d_{key}"] = abs(p[key] - q[key]) / abs(q[key]) if q[key] else math.nan
+        out[f"d_{key}_stderr"] = math.hypot(p[f"{key}_stderr"], q[f"{key}_stderr"]) / abs(q[key]) if q[key] else math.nan
+    return out
+
+
+CONVERGENCE_COLUMNS = ["run", "status", "reason", "n_cells", "end_time_s", "averaging_window_s", "I_total",
+                       "I_total_stderr", "I_excess", "d_I_total", "d_I_total_stderr", "d_I_excess",
+                       "d_I_excess_stderr", "d_alpha_p", "d_Uz_fluid_m_s", "d_Uz_particle_m_s", "d_u_rms_m_s",
+                       "within_paper_3_percent"]
+
+
+def _write_convergence(folder: Path, lines: list[dict]) -> Path:
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=CONVERGENCE_COLUMNS)
+    writer.writeheader()
+    for line in lines:
+        writer.writerow({k: ("" if v is None or (isinstance(v, float) and not math.isfinite(v)) else
+                             (f"{v:.6g}" if isinstance(v, float) else v)) for k, v in line.items()})
+    path = Path(folder) / "convergence.csv"
+    atomic_write(path, buf.getvalue())
+    return path
+
+
+def _convergence_lines(entries: list[tuple[str, str, str, dict]], reference: tuple[dict, dict] | None,
+                       extra: list[dict]) -> list[dict]:
+    """entries: (name, status, reason, results) with results {'summary', 'profiles'} or {}."""
+    lines = []
+    for (name, status, reason, results), more in zip(entries, extra):
+        line = {"run": name, "status": status, "reason": reason, **more}
+        if results and reference is not None:
+            s = results["summary"]
+            line.update(I_total=s["pressure"]["I_total"], I_total_stderr=s["pressure"]["I_total_stderr"],
+                        I_excess=s["pressure"]["I_excess"],
+                        averaging_window_s="-".join(f"{v:g}" for v in s["averaging_window_s"]))
+            diff = relative_differences((s, results["profiles"]), reference)
+            line.update(diff)
+            worst = [diff[k] for k in ("d_alpha_p", "d_Uz_fluid_m_s", "d_Uz_particle_m_s", "d_I_total")
+                     if math.isfinite(diff[k])]
+            line["within_paper_3_percent"] = "yes" if worst and max(worst) < PAPER_DIFFERENCE else "no"
+        lines.append(line)
+    return lines
+
+
+def _results_of(run_dir: Path) -> dict:
+    from .post.readers import read_results
+
+    summary, profiles = read_results(run_dir)
+    return {"summary": summary, "profiles": profiles}
+
+
+def mesh_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = True,
+               log=print, **case) -> tuple[list[dict], list[Path]]:
+    """The case on three meshes; each compared with the finest (convergence.csv, figures)."""
+    from .mesh import ogrid
+
+    plan = mesh_plan(preset, n_procs=n_procs, **case)
+    results = run_plan(plan, folder, jobs, quiet, log)
+    done = {r.run.name: _results_of(r.directory) for r in results if r.ok}
+    finest = done.get(plan[-1].name)
+    reference = (finest["summary"], finest["profiles"]) if finest else None
+    entries = [(r.run.name, r.status, r.reason, done.get(r.run.name, {})) for r in results]
+    extra = [{"n_cells": ogrid(r.run.cfg.mesh).n_cells, "end_time_s": r.run.cfg.timing.end_time} for r in results]
+    paths = [_write_convergence(folder, _convergence_lines(entries, reference, extra))]
+    runs = [r for r in results if r.ok]
+    if runs:
+        cfg = plan[1].cfg
+        title = (f"Mesh study: C_v {cfg.cv * 100:g} %, U_f {cfg.uf:g} m/s, d {cfg.dp * 1e3:g} mm (preset {preset})")
+        paths += plots.compare_runs(Path(folder) / "figures", "mesh-study", title,
+                                    [(r.run.label, r.directory) for r in runs],
+                                    parameter=("cells (–)", [ogrid(r.run.cfg.mesh).n_cells for r in runs]))
+    return _read_convergence(folder), paths
+
+
+def time_study(preset: str, folder: Path, n_procs: int | None = None, quiet: bool = True, log=print,
+               **case) -> tuple[list[dict], list[Path]]:
+    """The case run once to 1.5 x the preset's end time and averaged over the
+    preset's window length ending at 1, 1.25 and 1.5 x (paper: 2-4, 3-5 and
+    4-6 s; a run continued to 6 s passes through the 4 and 5 s runs' states);
+    each window compared with the longest (convergence.csv, figures)."""
+    from .mesh import ogrid
+    from .post.results import window_results
+
+    base = _case_config(preset, n_procs=n_procs, **case)
+    ends = [base.timing.end_time * f for f in TIME_STUDY_FACTORS]
+    cfg = _case_config(preset, n_procs=n_procs, end_time=ends[-1], **case)
+    [res] = run_plan([PlannedRun("run", cfg, (), f"to {ends[-1]:g} s")], folder, 1, quiet, log)
+    entries, extra, dirs = [], [], []
+    for end in ends:
+        name = f"window-{end:g}s"
+        if res.ok:
+            window = CaseConfig.from_dict(cfg.to_dict())
+            length = base.timing.average_end - base.timing.average_start
+            window.timing.end_time, window.timing.average_end = end, end
+            window.timing.average_start = end - length
+            dirs.append((f"averaged {end - length:g}-{end:g} s", window_results(res.directory, window.validate(),
+                                                                                 Path(folder) / name)))
+            entries.append((name, "done", "", _results_of(dirs[-1][1])))
+        else:
+            entries.append((name, res.status, res.reason, {}))
+        extra.append({"n_cells": ogrid(cfg.mesh).n_cells, "end_time_s": end})
+    last = entries[-1][3]
+    reference = (last["summary"], last["profiles"]) if last else None
+    paths = [_write_convergence(folder, _convergence_lines(entries, reference, extra))]
+    if dirs:
+        title = (f"Time study: C_v {cfg.cv * 100:g} %, U_f {cfg.uf:g} m/s, d {cfg.dp * 1e3:g} mm (preset {preset})")
+        paths += plots.compare_runs(Path(folder) / "figures", "time-study", title, dirs,
+                                    parameter=("end of the averaging window (s)", ends[:len(dirs)]))
+    return _read_convergence(folder), paths
+
+
+def _read_convergence(folder: Path) -> list[dict]:
+    with open(Path(folder) / "convergence.csv") as f:
+        return list(csv.DictReader(f))

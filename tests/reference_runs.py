@@ -2,7 +2,6 @@
 (tests/reference/), in one place for the tests and for `make reference`."""
 from __future__ import annotations
 
-import csv
 import json
 import math
 from pathlib import Path
@@ -10,6 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from pycase import cli
+from pycase.post.readers import read_columns, read_results
 
 REFERENCE = Path(__file__).parent / "reference"
 
@@ -32,20 +32,12 @@ def make_run(out: Path, name: str) -> tuple[Path, dict, dict]:
 
 
 def read_run(out: Path) -> tuple[dict, dict]:
-    summary = json.loads((out / "results" / "summary.json").read_text())
-    with open(out / "results" / "profiles.csv") as f:
-        rows = list(csv.DictReader(f))
-    profiles = {k: np.array([float(r[k]) if r[k] not in ("", "nan") else math.nan for r in rows]) for k in rows[0]}
-    return summary, profiles
+    return read_results(out)
 
 
 def read_reference(name: str) -> tuple[dict, dict]:
     """The stored summary numbers and profiles of a reference run."""
-    summary = json.loads((REFERENCE / f"{name}.json").read_text())
-    with open(REFERENCE / f"{name}_profiles.csv") as f:
-        rows = list(csv.DictReader(f))
-    profiles = {k: np.array([float(r[k]) if r[k] not in ("", "nan") else math.nan for r in rows]) for k in rows[0]}
-    return summary, profiles
+    return json.loads((REFERENCE / f"{name}.json").read_text()), read_columns(REFERENCE / f"{name}_profiles.csv")
 
 
 def differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -> list[str]:

@@ -248,11 +248,8 @@ def test_interrupted_run_resumes_to_the_same_result(sig, particles, tmp_path_fac
         assert not runner.lock_holders(out)
     assert stopped < 0.2
     assert cli.main(["run", "--resume", str(out), "--quiet"]) == 0
-    summary = json.loads((out / "results" / "summary.json").read_text())
+    summary, prof = read_run(out)
     assert summary["simulated_time_s"] == pytest.approx(0.2)
-    with open(out / "results" / "profiles.csv") as f:
-        rows = list(csv.DictReader(f))
-    prof = {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
     assert_same_statistics((summary, prof), particles[1:])
     assert not (out / runner.LOCK_NAME).exists()
 
@@ -287,3 +284,19 @@ def test_unstable_run_is_stopped_with_a_diagnosis(tmp_path, capsys, built):
     assert "stopped by the divergence watch" in (out / "log.denseParticleFoamLoth").read_text()
     assert runner.latest_time(out) < 0.2
     assert not (out / runner.LOCK_NAME).exists()
+
+
+def test_window_results_of_a_finished_run(particles, tmp_path):
+    """The time study's re-averaging: over the run's own window it gives the
+    run's own profiles and I; over a shorter one, other numbers of the same run."""
+    from pycase.post.results import window_results
+    out, summary, prof = particles
+    cfg = read_config(out)
+    again = read_run(window_results(out, cfg, tmp_path / "same"))
+    assert again[0]["pressure"]["I_total"] == pytest.approx(summary["pressure"]["I_total"], rel=1e-12)
+    for name in prof:
+        np.testing.assert_allclose(again[1][name], prof[name], rtol=1e-7, equal_nan=True)
+    cfg.timing.average_start = 0.15
+    shorter = read_run(window_results(out, cfg.validate(), tmp_path / "shorter"))
+    assert shorter[0]["averaging_window_s"] == [0.15, 0.2]
+    assert shorter[0]["pressure"]["n_samples"] < summary["pressure"]["n_samples"]

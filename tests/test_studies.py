@@ -161,3 +161,69 @@ def test_report_of_matrix_and_run(tmp_path, fake):
     assert cli.main(["report", str(folder / "row1")]) == 0
     assert "I_total" in (folder / "row1" / "results" / "report.md").read_text()
     assert cli.main(["report", str(tmp_path)]) == 2
+
+
+def test_mesh_study_meshes_are_the_papers():
+    # The paper's meshes: about 6e4, 9e4 and 1.1e5 cells
+    from pycase.mesh import ogrid
+    cells = [ogrid(run.cfg.mesh).n_cells for run in studies.mesh_plan("paper", table2_row=2)]
+    assert cells == [65_280, 89_600, 112_640]
+    assert all(run.cfg.table2_row == 2 for run in studies.mesh_plan("paper", table2_row=2))
+
+
+def test_relative_differences_hand_numbers():
+    import numpy as np
+    ref = ({"pressure": {"I_total": 1.5, "I_total_stderr": 0.03, "I_excess": 0.5, "I_excess_stderr": 0.03}},
+           {"alpha_p": np.array([0.02, 0.04]), "Uz_fluid_m_s": np.array([5.0, 4.0]),
+            "Uz_particle_m_s": np.array([np.nan, 3.0]), "u_rms_m_s": np.array([0.2, 0.4])})
+    run = ({"pressure": {"I_total": 1.53, "I_total_stderr": 0.04, "I_excess": 0.53, "I_excess_stderr": 0.04}},
+           {"alpha_p": np.array([0.021, 0.038]), "Uz_fluid_m_s": np.array([5.1, 4.0]),
+            "Uz_particle_m_s": np.array([2.0, 3.3]), "u_rms_m_s": np.array([0.2, 0.4])})
+    d = studies.relative_differences(run, ref)
+    assert d["d_alpha_p"] == pytest.approx(0.002 / 0.04)       # largest ring difference / largest value
+    assert d["d_Uz_fluid_m_s"] == pytest.approx(0.1 / 5.0)
+    assert d["d_Uz_particle_m_s"] == pytest.approx(0.3 / 3.0)  # only rings with both values
+    assert d["d_u_rms_m_s"] == 0
+    assert d["d_I_total"] == pytest.approx(0.02) and d["d_I_excess"] == pytest.approx(0.06)
+    assert d["d_I_total_stderr"] == pytest.approx(0.05 / 1.5)
+
+
+def test_mesh_study_cli_and_report(tmp_path, fake, capsys):
+    fake()
+    out = tmp_path / "mesh"
+    assert cli.main(["mesh-study", "--preset", "smoke", "--out", str(out)]) == 0
+    with open(out / "convergence.csv") as f:
+        lines = list(csv.DictReader(f))
+    assert [line["run"] for line in lines] == ["mesh-coarse", "mesh-medium", "mesh-fine"]
+    assert [int(line["n_cells"]) for line in lines] == [11_424, 15_360, 19_008]
+    assert float(lines[-1]["d_I_total"]) == 0 and lines[-1]["within_paper_3_percent"] == "yes"
+    for stem in ("profiles", "collisions", "I"):
+        assert (out / "figures" / f"mesh-study-{stem}.png").exists()
+    assert cli.main(["report", str(out)]) == 0
+    text = (out / "report.md").read_text()
+    assert "# Mesh study" in text and "mesh-study-I" in text
+
+
+def test_time_study_windows_of_one_run(tmp_path, fake, monkeypatch):
+    """One run to 1.5 x the end time, three windows of the preset's length."""
+    solver = fake()
+    windows = []
+
+    def window_results(run_dir, cfg, dest):
+        windows.append((cfg.timing.average_start, cfg.timing.average_end))
+        (Path(dest) / "results").mkdir(parents=True)
+        summary = solver.post_process(run_dir)
+        summary["pressure"]["I_total"] += cfg.timing.average_end  # a different I per window
+        summary["averaging_window_s"] = [cfg.timing.average_start, cfg.timing.average_end]
+        (Path(dest) / "results" / "summary.json").write_text(json.dumps(summary))
+        (Path(dest) / "results" / "profiles.csv").write_text((Path(run_dir) / "results" / "profiles.csv").read_text())
+        return Path(dest)
+
+    import pycase.post.results
+    monkeypatch.setattr(pycase.post.results, "window_results", window_results)
+    lines, paths = studies.time_study("smoke", tmp_path / "time", log=lambda *_: None)
+    assert solver.calls == ["run"]
+    assert windows == [pytest.approx((0.1, 0.2)), pytest.approx((0.15, 0.25)), pytest.approx((0.2, 0.3))]
+    assert [line["run"] for line in lines] == ["window-0.2s", "window-0.25s", "window-0.3s"]
+    assert float(lines[0]["d_I_total"]) > 0 and float(lines[-1]["d_I_total"]) == 0
+    assert (tmp_path / "time" / "figures" / "time-study-I.png").exists()

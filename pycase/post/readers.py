@@ -137,3 +137,22 @@ def cloud_at_times(run_dir: Path, times: list[float], cloud: str = "kinematicClo
             out[t] = {"points": np.asarray(c.points), "U": np.asarray(c.point_data["U"]),
                       "d": np.asarray(c.point_data["d"])}
     return out
+
+
+def read_columns(path: Path) -> dict[str, np.ndarray]:
+    """A CSV file of numbers (profiles.csv, collisions.csv) as columns; empty values as NaN."""
+    import csv
+
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        return {}
+    return {k: np.array([float(r[k]) if r[k] not in ("", "nan") else np.nan for r in rows]) for k in rows[0]}
+
+
+def read_results(run_dir: Path) -> tuple[dict, dict[str, np.ndarray]]:
+    """A post-processed run's results/summary.json and results/profiles.csv."""
+    import json
+
+    results = Path(run_dir) / "results"
+    return json.loads((results / "summary.json").read_text()), read_columns(results / "profiles.csv")

@@ -212,11 +212,7 @@ def post_process(run_dir: Path, timings: dict | None = None) -> dict:
         "collisions": collision_rates(collisions, cfg) if collisions is not None else None,
         "wall_time_s": dict(timings or {}, solver_execution_time_s=log["execution_time_s"]),
     }
-    buf = io.StringIO()
-    writer = csv.writer(buf)
-    writer.writerow(header)
-    writer.writerows([[f"{v:.8g}" for v in row] for row in rows])
-    atomic_write(run_dir / "results" / "profiles.csv", buf.getvalue())
+    _write_profiles(run_dir / "results" / "profiles.csv", header, rows)
     if collisions is not None:
         buf = io.StringIO()
         writer = csv.writer(buf)
@@ -228,6 +224,28 @@ def post_process(run_dir: Path, timings: dict | None = None) -> dict:
     atomic_write(run_dir / "results" / "summary.json", json.dumps(_clean(summary), indent=2) + "\n")
     figures(run_dir, cfg, dict(series, **pressure), collisions)
     return summary
+
+
+def _write_profiles(path: Path, header: list[str], rows: list[list[float]]) -> None:
+    buf = io.StringIO()
+    writer = csv.writer(buf)
+    writer.writerow(header)
+    writer.writerows([[f"{v:.8g}" for v in row] for row in rows])
+    atomic_write(path, buf.getvalue())
+
+
+def window_results(run_dir: Path, cfg, dest: Path) -> Path:
+    """The profiles and pressure figures of a finished run over another
+    averaging window (cfg's, within the run's simulated time), written as
+    dest/results/{profiles.csv,summary.json}: for the time study."""
+    header, rows = radial_profiles(run_dir, cfg)
+    pressure = pressure_drop(run_dir, cfg)
+    pressure.pop("series")
+    _write_profiles(Path(dest) / "results" / "profiles.csv", header, rows)
+    summary = {"source_run": str(run_dir), "averaging_window_s": [cfg.timing.average_start, cfg.timing.average_end],
+               "pressure": pressure}
+    atomic_write(Path(dest) / "results" / "summary.json", json.dumps(_clean(summary), indent=2) + "\n")
+    return Path(dest)
 
 
 def figures(run_dir: Path, cfg, pressure_series: dict, collisions: dict | None = None) -> list[Path]:
