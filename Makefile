@@ -30,8 +30,10 @@ run: build
 reference: build
 	@$(PY) tests/make_reference.py
 
+# Stock DPMFoam against denseParticleFoamLoth on the same pre-filled pipe:
+# bench/latest.json (issue 8; about 10 minutes)
 bench: build
-	@echo "make bench: the stock-DPMFoam comparison benchmark is issue 8; not built yet." >&2; exit 1
+	@$(PY) -m pycase.bench
 
 clean:
 	rm -rf openfoam/platforms openfoam/src/*/Make/linux64* openfoam/src/*/lnInclude runs

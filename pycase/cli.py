@@ -53,6 +53,9 @@ def _parser() -> argparse.ArgumentParser:
         study.add_argument("--jobs", type=int, default=1, metavar="J", help="runs at a time (default 1)")
         study.add_argument("--np", type=int, dest="n_procs", help="MPI processes per run (default: the preset's)")
         study.add_argument("--out", type=Path, help=f"study folder (default runs/{name}-<preset>)")
+        study.add_argument("--resume", action="store_true",
+                           help="continue the study folder (it must exist); the same command without it "
+                                "resumes too, but would also start a new folder")
         if name == "lift-study":
             study.add_argument("--cv", type=float, metavar="PERCENT", help="inlet solids fraction in %% (default: the preset's)")
             study.add_argument("--uf", type=float, metavar="M_S", help="inlet water velocity in m/s (default: the preset's)")
@@ -171,6 +174,9 @@ def cmd_run(args) -> int:
 
 def cmd_study(args) -> int:
     folder = args.out or Path("runs") / f"{args.command}-{args.preset}"
+    if args.resume and not (folder / "summary.csv").exists():
+        raise ConfigError("resume", str(folder), "no study to continue there (no summary.csv)",
+                          f"a folder written by run-case {args.command}")
     if args.command == "table2":
         results, paths = studies.table2(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs)
     else:

@@ -230,6 +230,8 @@ def test_interrupted_run_resumes_to_the_same_result(sig, particles, tmp_path_fac
     while _solver_time(log) < t_stop and proc.poll() is None and time.monotonic() < deadline:
         time.sleep(0.2)
     assert proc.poll() is None, proc.communicate()[0]
+    # A second run on the directory is refused while the first holds it
+    assert cli.main(["run", "--resume", str(out), "--quiet"]) == 1
     proc.send_signal(sig)
     text = proc.communicate(timeout=300)[0]
     stopped = runner.latest_time(out)

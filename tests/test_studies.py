@@ -132,6 +132,7 @@ def test_study_bad_inputs_fail_before_anything_is_written(tmp_path, fake):
     fake()
     assert cli.main(["table2", "--preset", "huge", "--out", str(tmp_path / "a")]) == 2
     assert cli.main(["table2", "--preset", "smoke", "--jobs", "0", "--out", str(tmp_path / "b")]) == 2
+    assert cli.main(["table2", "--preset", "smoke", "--resume", "--out", str(tmp_path / "c")]) == 2
     assert not list(tmp_path.iterdir())
 
 

@@ -1,0 +1,261 @@
+"""`make bench` (issue 8): stock DPMFoam against denseParticleFoamLoth on the
+same pre-filled pipe, written to bench/latest.json.
+
+Both solvers start from the same parcels, placed at random without overlaps in
+the paper's pipe (89,600 cells) and moving at U_f, with no further injection,
+and run the same CFD steps.  Stock DPMFoam gets OpenFOAM's nearest models
+(spring-slider-dashpot contacts sub-cycled by the fastest parcel, sphere drag,
+pressure gradient, virtual mass, Saffman-Mei lift, stochastic dispersion,
+plain k-epsilon, the particle volume in the cell holding its centre); ours the
+paper's physics (Hertz-Mindlin at the 2e-5 s DEM step, Di Felice drag, Loth
+lift, the divided fluid fraction, Crowe modulation, the paper's random walk).
+
+Per solver: seconds per CFD step (median over the measured steps, the
+solver's ExecutionTime differences), parcels, cells, DEM sub-steps per CFD
+step, the fluid-fraction share (ours prints it), max RSS; the ratio ours/stock,
+the np = 2 speed-up and the projected wall time of the paper preset's 4 s.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+import platform
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from foamlib import FoamFile
+from scipy.spatial import cKDTree
+
+from . import casegen, foamenv
+from .atomic import atomic_write
+from .config import make_config
+from .mesh import ogrid
+
+WARMUP_STEPS = 3  # the first steps: parcels injected, contact lists built, solvers settling
+MEASURED_STEPS = 20
+
+
+def prefill(cfg, n: int, seed: int = 1, batch: int = 20000) -> np.ndarray:
+    """n non-overlapping centres, uniform in the pipe with a clearance of
+    0.1 % of d from the faceted wall and each other, 1 cm from the ends
+    (random sequential addition)."""
+    rng = np.random.default_rng(seed)
+    d = cfg.dp * (1 + casegen.INSERTION_GAP)
+    radius = casegen.insertion_radius(cfg)
+    z_lo, z_hi = 0.01, cfg.mesh.length - 0.01
+    accepted = np.zeros((0, 3))
+    while len(accepted) < n:
+        r, phi = radius * np.sqrt(rng.random(batch)), 2 * math.pi * rng.random(batch)
+        cand = np.column_stack([r * np.cos(phi), r * np.sin(phi), rng.uniform(z_lo, z_hi, batch)])
+        if len(accepted):
+            dist, _ = cKDTree(accepted).query(cand, distance_upper_bound=d)
+            cand = cand[dist >= d]
+        clash = {j for _, j in cKDTree(cand).query_pairs(d)}
+        cand = cand[[i for i in range(len(cand)) if i not in clash]]
+        accepted = np.vstack([accepted, cand[: n - len(accepted)]])
+    return accepted
+
+
+def _write_positions(case: Path, positions: np.ndarray) -> None:
+    lines = ["FoamFile { version 2.0; format ascii; class vectorField; object kinematicCloudPositions; }",
+             f"{len(positions)}", "("] + [f"({x:.9g} {y:.9g} {z:.9g})" for x, y, z in positions] + [")"]
+    (case / "constant" / "kinematicCloudPositions").write_text("\n".join(lines) + "\n")
+
+
+def _manual_injection(cfg) -> dict:
+    return {"manualInjection": {
+        "type": "manualInjection", "parcelBasisType": "fixed", "nParticle": 1, "massTotal": 0, "SOI": 0,
+        "positionsFile": "kinematicCloudPositions", "U0": [0.0, 0.0, cfg.uf],
+        "sizeDistribution": {"type": "fixedValue", "fixedValueDistribution": {"value": cfg.dp}}}}
+
+
+def our_case(folder: Path, cfg, positions: np.ndarray, steps: int) -> Path:
+    """The run directory of ours: the generated case, the parcels injected at
+    t = 0 with the manual injection, `steps` CFD steps, one write at the end."""
+    case = casegen.generate(cfg, folder / "denseParticleFoamLoth")
+    with FoamFile(case / "system" / "caseParameters") as f:
+        f["endTime"] = steps * cfg.timing.dt_cfd
+        f["writeInterval"] = steps * cfg.timing.dt_cfd
+    with FoamFile(case / "constant" / "kinematicCloudProperties") as f:
+        f["subModels"]["injectionModels"] = _manual_injection(cfg)
+    _write_positions(case, positions)
+    subprocess.run(["blockMesh"], cwd=case, env=foamenv.environment(), capture_output=True, check=True)
+    return case
+
+
+def stock_case(folder: Path, ours: Path, cfg) -> Path:
+    """The same case for stock DPMFoam: the mesh, fields, parcels and steps of
+    ours; OpenFOAM's own models (module docstring) and no project library."""
+    case = folder / "DPMFoam"
+    shutil.copytree(ours, case)
+    with FoamFile(case / "system" / "controlDict") as f:
+        f["application"] = "DPMFoam"
+        del f["libs"]
+        f["functions"] = {}
+    with FoamFile(case / "constant" / "turbulenceProperties.water") as f:
+        f["RAS"] = {"RASModel": "kEpsilon", "turbulence": True, "printCoeffs": False}
+    # e = 0.85 is alpha = 0.1155 in the spring-slider-dashpot (OPENFOAM-NOTES.md)
+    with FoamFile(case / "constant" / "kinematicCloudProperties") as f:
+        sub = f["subModels"]
+        sub["particleForces"] = {"sphereDrag": None, "gravity": None,
+                                 "pressureGradient": {"U": "U.water"},
+                                 "virtualMass": {"U": "U.water", "Cvm": 0.5},
+                                 "SaffmanMeiLiftForce": {"U": "U.water"}}
+        sub["dispersionModel"] = "stochasticDispersionRAS"
+        sub["pairCollisionCoeffs"] = {
+            "maxInteractionDistance": cfg.dp, "writeReferredParticleCloud": False,
+            "pairModel": "pairSpringSliderDashpot",
+            "pairSpringSliderDashpotCoeffs": {"useEquivalentSize": False, "alpha": 0.1155, "b": 1.5,
+                                              "mu": cfg.material.friction_pp, "cohesionEnergyDensity": 0,
+                                              "collisionResolutionSteps": cfg.timing.collision_resolution_steps},
+            "wallModel": "wallSpringSliderDashpot",
+            "wallSpringSliderDashpotCoeffs": {"useEquivalentSize": False,
+                                              "collisionResolutionSteps": cfg.timing.collision_resolution_steps,
+                                              "youngsModulus": cfg.material.wall_e,
+                                              "poissonsRatio": cfg.material.wall_nu, "alpha": 0.1155, "b": 1.5,
+                                              "mu": cfg.material.friction_pw, "cohesionEnergyDensity": 0},
+            "U": "U.water"}
+        f["cloudFunctions"] = {}
+    return case
+
+
+_EXEC = re.compile(r"^ExecutionTime = ([0-9.eE+-]+) s")
+_FRACTION = re.compile(r"^Fluid fraction \(64 parts\): ([0-9.eE+-]+) s CPU this step")
+_SUBCYCLES = re.compile(r"^\s*(\d+) move-collide subCycles")
+_PARCELS = re.compile(r"^\s*Current number of parcels\s*=\s*(\d+)")
+
+
+def run_timed(case: Path, solver: str, n_procs: int = 1) -> dict:
+    """Run `solver` on `case` (decomposed axially when n_procs > 1); the
+    per-step figures from its log and its max RSS (the process tree's, from
+    wait4)."""
+    env = foamenv.environment()
+    if n_procs > 1:
+        with FoamFile(case / "system" / "decomposeParDict") as f:
+            f["numberOfSubdomains"] = n_procs
+            f["simpleCoeffs"]["n"] = [1, 1, n_procs]
+        subprocess.run(["decomposePar", "-force"], cwd=case, env=env, capture_output=True, check=True)
+        args = ["mpirun", "--oversubscribe", "-np", str(n_procs), solver, "-parallel"]
+    else:
+        args = [solver]
+    log_path = case / f"log.{solver}.np{n_procs}"
+    t0 = time.monotonic()
+    with open(log_path, "w") as log:
+        proc = subprocess.Popen(args, cwd=case, env=env, stdout=log, stderr=subprocess.STDOUT)
+        _, status, usage = os.wait4(proc.pid, 0)
+    proc.returncode = os.waitstatus_to_exitcode(status)
+    wall = time.monotonic() - t0
+    text = log_path.read_text(errors="replace")
+    if proc.returncode != 0:
+        raise RuntimeError(f"{solver} failed on {case} (exit {proc.returncode}); see {log_path}:\n{text[-2000:]}")
+    lines = text.splitlines()
+    exec_times = [float(m.group(1)) for line in lines if (m := _EXEC.match(line))]
+    step_times = np.diff([0.0, *exec_times])
+    measured = step_times[WARMUP_STEPS:]
+    fractions = [float(m.group(1)) for line in lines if (m := _FRACTION.match(line))][WARMUP_STEPS:]
+    subcycles = [int(m.group(1)) for line in lines if (m := _SUBCYCLES.match(line))][WARMUP_STEPS:]
+    parcels = [int(m.group(1)) for line in lines if (m := _PARCELS.match(line))]
+    return {
+        "n_procs": n_procs, "steps": len(step_times), "measured_steps": len(measured),
+        "s_per_step_median": float(statistics.median(measured)) if len(measured) else math.nan,
+        "s_per_step_min": float(measured.min()) if len(measured) else math.nan,
+        "s_per_step_max": float(measured.max()) if len(measured) else math.nan,
+        "parcels_start": parcels[WARMUP_STEPS] if len(parcels) > WARMUP_STEPS else None,
+        "parcels_end": parcels[-1] if parcels else None,
+        "dem_substeps_per_step_median": float(statistics.median(subcycles)) if subcycles else None,
+        "fluid_fraction_s_per_step_median": float(statistics.median(fractions)) if fractions else None,
+        "max_rss_mb": usage.ru_maxrss / 1024, "wall_s": wall, "log": str(log_path),
+    }
+
+
+def machine() -> dict:
+    model = ""
+    with open("/proc/cpuinfo") as f:
+        for line in f:
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    mem = 0
+    with open("/proc/meminfo") as f:
+        for line in f:
+            if line.startswith("MemTotal"):
+                mem = int(line.split()[1]) / 1024**2
+    return {"cpu": model, "cores": os.cpu_count(), "memory_gib": round(mem, 1), "os": platform.platform(),
+            "python": platform.python_version()}
+
+
+def benchmark(out: Path, small: bool = False, log=print) -> dict:
+    """Run the benchmark into out/ (work folders) and return its record.
+    small: the smoke pipe with a few hundred parcels (a check of the
+    machinery, seconds instead of minutes)."""
+    foamenv.check_built()
+    out = Path(out)
+    shutil.rmtree(out / "work", ignore_errors=True)
+    steps = WARMUP_STEPS + (5 if small else MEASURED_STEPS)
+    preset = "smoke" if small else "paper"
+    cases = {"2mm": (2e-3, 300 if small else 11_000)} if small else \
+        {"2mm": (2e-3, 11_000), "1mm": (1e-3, 88_000)}
+    record = {"machine": machine(), "command": " ".join(sys.argv), "git_commit": casegen.git_commit(),
+              "date": time.strftime("%Y-%m-%dT%H:%M:%S"), "preset": preset, "cases": {}}
+    for name, (dp, n) in cases.items():
+        cfg = make_config(preset, table2_row=None, cv=0.025, uf=4.5, dp=dp, n_procs=1)
+        work = out / "work" / name
+        positions = prefill(cfg, n)
+        ours = our_case(work, cfg, positions, steps)
+        entry = {"dp_m": dp, "parcels": n, "cells": ogrid(cfg.mesh).n_cells, "cfd_steps": steps,
+                 "dt_cfd_s": cfg.timing.dt_cfd, "dt_dem_s": cfg.timing.dt_dem}
+        if name == "2mm":
+            stock = stock_case(work, ours, cfg)
+            log(f"bench: {name}: DPMFoam, {n} parcels, {steps} steps")
+            entry["DPMFoam"] = run_timed(stock, "DPMFoam")
+        log(f"bench: {name}: denseParticleFoamLoth, {n} parcels, {steps} steps")
+        entry["denseParticleFoamLoth"] = run_timed(ours, foamenv.SOLVER)
+        if name == "2mm":
+            log(f"bench: {name}: denseParticleFoamLoth on 2 processes")
+            parallel = work / "np2"
+            shutil.copytree(ours, parallel, ignore=shutil.ignore_patterns("log.*", "[1-9]*", "0.*"))
+            entry["denseParticleFoamLoth_np2"] = run_timed(parallel, foamenv.SOLVER, n_procs=2)
+            ours_s = entry["denseParticleFoamLoth"]["s_per_step_median"]
+            entry["ratio_vs_dpmfoam"] = ours_s / entry["DPMFoam"]["s_per_step_median"]
+            entry["np2_speedup"] = ours_s / entry["denseParticleFoamLoth_np2"]["s_per_step_median"]
+            paper = make_config("paper")
+            entry["projected_paper_baseline_h_np2"] = (entry["denseParticleFoamLoth_np2"]["s_per_step_median"]
+                                                       * paper.timing.end_time / paper.timing.dt_cfd / 3600)
+        record["cases"][name] = entry
+    out.mkdir(parents=True, exist_ok=True)
+    atomic_write(out / ("smoke.json" if small else "latest.json"), json.dumps(record, indent=2) + "\n")
+    return record
+
+
+def main(argv: list[str] | None = None) -> int:
+    import argparse
+
+    p = argparse.ArgumentParser(prog="python -m pycase.bench", description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--out", type=Path, default=foamenv.ROOT / "bench")
+    p.add_argument("--small", action="store_true", help="the smoke pipe, a few hundred parcels (a quick check)")
+    args = p.parse_args(argv)
+    record = benchmark(args.out, small=args.small)
+    for name, entry in record["cases"].items():
+        for solver in ("DPMFoam", "denseParticleFoamLoth", "denseParticleFoamLoth_np2"):
+            if solver in entry:
+                e = entry[solver]
+                print(f"bench: {name} {solver}: {e['s_per_step_median']:.3f} s per CFD step "
+                      f"({e['parcels_start']} parcels, {e['dem_substeps_per_step_median']} DEM sub-steps, "
+                      f"max RSS {e['max_rss_mb']:.0f} MB)")
+        if "ratio_vs_dpmfoam" in entry:
+            print(f"bench: {name}: ours/stock {entry['ratio_vs_dpmfoam']:.2f}, np=2 speed-up "
+                  f"{entry['np2_speedup']:.2f}, paper baseline (4 s) projected "
+                  f"{entry['projected_paper_baseline_h_np2']:.1f} h on 2 cores")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,39 @@
+"""The benchmark's machinery (pycase.bench) on the smoke pipe: both solvers
+run the same pre-filled parcels and the record has every figure.  Timings
+are only recorded, never asserted (`make bench` measures them)."""
+import json
+
+import numpy as np
+import pytest
+from scipy.spatial import cKDTree
+
+from pycase import bench, casegen
+from pycase.config import make_config
+
+pytestmark = pytest.mark.solver
+
+
+def test_prefill_places_parcels_without_overlap():
+    cfg = make_config("smoke", dp=2e-3)
+    pts = bench.prefill(cfg, 2000)
+    assert len(pts) == 2000
+    dist, _ = cKDTree(pts).query(pts, k=2)
+    assert dist[:, 1].min() >= cfg.dp * (1 + casegen.INSERTION_GAP)
+    assert np.hypot(pts[:, 0], pts[:, 1]).max() <= casegen.insertion_radius(cfg)
+    assert pts[:, 2].min() >= 0.01 and pts[:, 2].max() <= cfg.mesh.length - 0.01
+
+
+def test_small_benchmark_record(tmp_path, built):
+    record = bench.benchmark(tmp_path, small=True, log=lambda *_: None)
+    assert json.loads((tmp_path / "smoke.json").read_text()) == record
+    assert record["machine"]["cores"] >= 1 and record["git_commit"]
+    entry = record["cases"]["2mm"]
+    for solver in ("DPMFoam", "denseParticleFoamLoth", "denseParticleFoamLoth_np2"):
+        e = entry[solver]
+        assert e["measured_steps"] == 5 and e["s_per_step_median"] > 0 and e["max_rss_mb"] > 10
+        assert e["parcels_start"] <= 300 and e["parcels_start"] > 250  # a few may leave through the ends
+    # Ours sub-steps at the DEM step (2e-4 / 2e-5 = 10); stock follows the fastest parcel
+    assert entry["denseParticleFoamLoth"]["dem_substeps_per_step_median"] == 10
+    assert entry["DPMFoam"]["dem_substeps_per_step_median"] >= 1
+    assert entry["denseParticleFoamLoth"]["fluid_fraction_s_per_step_median"] is not None
+    assert entry["ratio_vs_dpmfoam"] > 0 and entry["np2_speedup"] > 0
