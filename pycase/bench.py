@@ -38,6 +38,9 @@ from .atomic import atomic_write
 from .config import make_config
 from .mesh import ogrid
 
+# Stock contacts resolve each collision in this many sub-steps (the value of
+# OpenFOAM's DPMFoam tutorial; the sub-cycle count then follows the fastest parcel)
+STOCK_RESOLUTION_STEPS = 12
 WARMUP_STEPS = 3  # the first steps: parcels injected, contact lists built, solvers settling
 MEASURED_STEPS = 20
 
@@ -114,10 +117,10 @@ def stock_case(folder: Path, ours: Path, cfg) -> Path:
             "pairModel": "pairSpringSliderDashpot",
             "pairSpringSliderDashpotCoeffs": {"useEquivalentSize": False, "alpha": 0.1155, "b": 1.5,
                                               "mu": cfg.material.friction_pp, "cohesionEnergyDensity": 0,
-                                              "collisionResolutionSteps": cfg.timing.collision_resolution_steps},
+                                              "collisionResolutionSteps": STOCK_RESOLUTION_STEPS},
             "wallModel": "wallSpringSliderDashpot",
             "wallSpringSliderDashpotCoeffs": {"useEquivalentSize": False,
-                                              "collisionResolutionSteps": cfg.timing.collision_resolution_steps,
+                                              "collisionResolutionSteps": STOCK_RESOLUTION_STEPS,
                                               "youngsModulus": cfg.material.wall_e,
                                               "poissonsRatio": cfg.material.wall_nu, "alpha": 0.1155, "b": 1.5,
                                               "mu": cfg.material.friction_pw, "cohesionEnergyDensity": 0},

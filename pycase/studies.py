@@ -75,10 +75,24 @@ def is_finished(run_dir: Path, cfg: CaseConfig) -> bool:
         runner.latest_time(run_dir) >= cfg.timing.end_time - 1e-9
 
 
+# Settings that do not change the case's results: a run directory may be
+# resumed with others (e.g. one written before the setting existed)
+NOT_THE_CASE = (("timing", "keep_times"),)
+
+
+def same_case(a: CaseConfig, b: CaseConfig) -> bool:
+    def identity(cfg):
+        data = cfg.to_dict()
+        for group, key in NOT_THE_CASE:
+            data[group].pop(key, None)
+        return data
+    return identity(a) == identity(b)
+
+
 def check_same_case(cfg: CaseConfig, out: Path) -> None:
     """An existing run directory may only be resumed with its own inputs."""
     existing = casegen.read_config(out) if (Path(out) / "case.json").exists() else None
-    if existing is None or existing.to_dict() != cfg.to_dict():
+    if existing is None or not same_case(existing, cfg):
         raise ConfigError("out", str(out), "directory exists and holds another case",
                           "a new directory, or the same inputs to resume this one")
 
@@ -135,7 +149,7 @@ def run_plan(plan: list[PlannedRun], folder: Path, jobs: int = 1, quiet: bool = 
 
     def one(run: PlannedRun) -> RunResult:
         out = folder / run.name
-        if is_finished(out, run.cfg) and casegen.read_config(out).to_dict() == run.cfg.to_dict():
+        if is_finished(out, run.cfg) and same_case(casegen.read_config(out), run.cfg):
             log(f"run-case: {run.name}: finished before, skipped")
             return RunResult(run, out, "skipped", summary=json.loads((out / "results" / "summary.json").read_text()))
         try:

@@ -228,3 +228,12 @@ def test_time_study_windows_of_one_run(tmp_path, fake, monkeypatch):
     assert [line["run"] for line in lines] == ["window-0.2s", "window-0.25s", "window-0.3s"]
     assert float(lines[0]["d_I_total"]) > 0 and float(lines[-1]["d_I_total"]) == 0
     assert (tmp_path / "time" / "figures" / "time-study-I.png").exists()
+
+
+def test_same_case_ignores_what_does_not_change_results():
+    from pycase.config import make_config
+    a, b = make_config("smoke"), make_config("smoke")
+    b.timing.keep_times = 7  # disk retention: a run written before or with another value resumes
+    assert studies.same_case(a, b)
+    b.cv = 0.02
+    assert not studies.same_case(a, b)
