@@ -174,7 +174,9 @@ def run_timed(case: Path, solver: str, n_procs: int = 1) -> dict:
         "parcels_end": parcels[-1] if parcels else None,
         "dem_substeps_per_step_median": float(statistics.median(subcycles)) if subcycles else None,
         "fluid_fraction_s_per_step_median": float(statistics.median(fractions)) if fractions else None,
-        "max_rss_mb": usage.ru_maxrss / 1024, "wall_s": wall, "log": str(log_path),
+        # wait4's maximum resident set: the largest single process (one rank on np > 1)
+        "max_rss_mb": usage.ru_maxrss / 1024, "wall_s": wall,
+        "log": str(log_path.relative_to(case.parent.parent.parent)),
     }
 
 
@@ -194,7 +196,7 @@ def machine() -> dict:
             "python": platform.python_version()}
 
 
-def benchmark(out: Path, small: bool = False, log=print) -> dict:
+def benchmark(out: Path, small: bool = False, log=print, command: str = "python -m pycase.bench") -> dict:
     """Run the benchmark into out/ (work folders) and return its record.
     small: the smoke pipe with a few hundred parcels (a check of the
     machinery, seconds instead of minutes)."""
@@ -205,7 +207,10 @@ def benchmark(out: Path, small: bool = False, log=print) -> dict:
     preset = "smoke" if small else "paper"
     cases = {"2mm": (2e-3, 300 if small else 11_000)} if small else \
         {"2mm": (2e-3, 11_000), "1mm": (1e-3, 88_000)}
-    record = {"machine": machine(), "command": " ".join(sys.argv), "git_commit": casegen.git_commit(),
+    dirty = subprocess.run(["git", "-C", str(foamenv.ROOT), "status", "--porcelain", "--untracked-files=no"],
+                           capture_output=True, text=True).stdout.strip()
+    record = {"machine": machine(), "command": command, "git_commit": casegen.git_commit(),
+              "uncommitted_changes": bool(dirty),
               "date": time.strftime("%Y-%m-%dT%H:%M:%S"), "preset": preset, "cases": {}}
     for name, (dp, n) in cases.items():
         cfg = make_config(preset, table2_row=None, cv=0.025, uf=4.5, dp=dp, n_procs=1)
@@ -245,7 +250,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, default=foamenv.ROOT / "bench")
     p.add_argument("--small", action="store_true", help="the smoke pipe, a few hundred parcels (a quick check)")
     args = p.parse_args(argv)
-    record = benchmark(args.out, small=args.small)
+    record = benchmark(args.out, small=args.small,
+                       command=" ".join(["python -m pycase.bench", *(argv if argv is not None else sys.argv[1:])]))
     for name, entry in record["cases"].items():
         for solver in ("DPMFoam", "denseParticleFoamLoth", "denseParticleFoamLoth_np2"):
             if solver in entry:
