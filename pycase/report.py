@@ -241,8 +241,8 @@ def report(path: Path) -> Path:
                   "relative to the reference's I, with the combined standard error on the same scale. The "
                   "paper reports differences below 3 %.", ""]
         keys = ["run", "status", "n_cells", "end_time_s", "averaging_window_s", "I_total", "I_total_stderr",
-                "d_I_total", "d_I_total_stderr", "d_alpha_p", "d_Uz_fluid_m_s", "d_Uz_particle_m_s",
-                "d_u_rms_m_s", "within_paper_3_percent"]
+                "d_I_total", "d_I_total_stderr", "d_alpha_p", "d_alpha_p_stderr", "d_Uz_fluid_m_s",
+                "d_Uz_fluid_m_s_stderr", "d_Uz_particle_m_s", "d_u_rms_m_s", "within_paper_3_percent"]
         lines += _table(keys, [[line[k] for k in keys] for line in table]) + [""]
         lines += _figures(path / "figures", path)
         out = path / "report.md"

@@ -336,15 +336,21 @@ def mesh_plan(preset: str, **case) -> list[PlannedRun]:
 def relative_differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -> dict:
     """How far a run's results lie from the reference run's: the largest
     difference over the rings of each profile relative to the reference
-    profile's largest magnitude, and of I_total and I_excess relative to the
-    reference's; with the combined standard error of I on the same scale."""
+    profile's largest magnitude (with the combined standard error at that
+    ring on the same scale: a difference below it is noise, not the mesh),
+    and of I_total and I_excess relative to the reference's, with theirs."""
     (summary, prof), (ref, ref_prof) = run, reference
     out = {}
     for name in ("alpha_p", "Uz_fluid_m_s", "Uz_particle_m_s", "u_rms_m_s"):
         a, b = np.asarray(prof[name], float), np.asarray(ref_prof[name], float)
         both = np.isfinite(a) & np.isfinite(b)
         scale = np.nanmax(np.abs(b)) if both.any() else math.nan
-        out[f"d_{name}"] = float(np.max(np.abs(a[both] - b[both])) / scale) if both.any() and scale > 0 else math.nan
+        out[f"d_{name}"] = out[f"d_{name}_stderr"] = math.nan
+        if both.any() and scale > 0:
+            i = np.flatnonzero(both)[np.argmax(np.abs(a[both] - b[both]))]  # the ring of the largest difference
+            err = math.hypot(*(float(np.nan_to_num(p.get(f"{name}_stderr", np.zeros_like(a))[i]))
+                               for p in (prof, ref_prof)))
+            out[f"d_{name}"], out[f"d_{name}_stderr"] = float(abs(a[i] - b[i]) / scale), err / scale
     p, q = summary["pressure"], ref["pressure"]
     for key in ("I_total", "I_excess"):
         out[f"d_{key}"] = abs(p[key] - q[key]) / abs(q[key]) if q[key] else math.nan
@@ -354,8 +360,9 @@ def relative_differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -
 
 CONVERGENCE_COLUMNS = ["run", "status", "reason", "n_cells", "end_time_s", "averaging_window_s", "I_total",
                        "I_total_stderr", "I_excess", "d_I_total", "d_I_total_stderr", "d_I_excess",
-                       "d_I_excess_stderr", "d_alpha_p", "d_Uz_fluid_m_s", "d_Uz_particle_m_s", "d_u_rms_m_s",
-                       "within_paper_3_percent"]
+                       "d_I_excess_stderr", "d_alpha_p", "d_alpha_p_stderr", "d_Uz_fluid_m_s",
+                       "d_Uz_fluid_m_s_stderr", "d_Uz_particle_m_s", "d_Uz_particle_m_s_stderr", "d_u_rms_m_s",
+                       "d_u_rms_m_s_stderr", "within_paper_3_percent"]
 
 
 def _write_convergence(folder: Path, lines: list[dict]) -> Path:

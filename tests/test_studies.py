@@ -180,8 +180,10 @@ def test_relative_differences_hand_numbers():
     run = ({"pressure": {"I_total": 1.53, "I_total_stderr": 0.04, "I_excess": 0.53, "I_excess_stderr": 0.04}},
            {"alpha_p": np.array([0.021, 0.038]), "Uz_fluid_m_s": np.array([5.1, 4.0]),
             "Uz_particle_m_s": np.array([2.0, 3.3]), "u_rms_m_s": np.array([0.2, 0.4])})
+    ref[1]["alpha_p_stderr"], run[1]["alpha_p_stderr"] = np.array([0.001, 0.003]), np.array([0.001, 0.004])
     d = studies.relative_differences(run, ref)
     assert d["d_alpha_p"] == pytest.approx(0.002 / 0.04)       # largest ring difference / largest value
+    assert d["d_alpha_p_stderr"] == pytest.approx(0.005 / 0.04)  # hypot(0.003, 0.004) at that ring
     assert d["d_Uz_fluid_m_s"] == pytest.approx(0.1 / 5.0)
     assert d["d_Uz_particle_m_s"] == pytest.approx(0.3 / 3.0)  # only rings with both values
     assert d["d_u_rms_m_s"] == 0
