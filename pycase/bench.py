@@ -12,7 +12,9 @@ lift, the divided fluid fraction, Crowe modulation, the paper's random walk).
 
 Per solver: seconds per CFD step (median over the measured steps, the
 solver's ExecutionTime differences), parcels, cells, DEM sub-steps per CFD
-step, the fluid-fraction share (ours prints it), max RSS; the ratio ours/stock,
+step, max RSS; for ours the split of a step (cloud, sources, fluid fraction,
+fluid: its "Step CPU split" line) and the cloud's cost per parcel and DEM
+sub-step; the ratio ours/stock,
 the np = 2 speed-up and the projected wall time of the paper preset's 4 s.
 """
 from __future__ import annotations
@@ -133,6 +135,8 @@ _EXEC = re.compile(r"^ExecutionTime = ([0-9.eE+-]+) s")
 _FRACTION = re.compile(r"^Fluid fraction \(64 parts\): ([0-9.eE+-]+) s CPU this step")
 _SUBCYCLES = re.compile(r"^\s*(\d+) move-collide subCycles")
 _PARCELS = re.compile(r"^\s*Current number of parcels\s*=\s*(\d+)")
+_SPLIT = re.compile(r"^Step CPU split \(s\): cloud (\S+) sources (\S+) fluidFraction (\S+) fluid (\S+)")
+SPLIT_PARTS = ("cloud", "sources", "fluid_fraction", "fluid")
 
 
 def run_timed(case: Path, solver: str, n_procs: int = 1) -> dict:
@@ -165,6 +169,15 @@ def run_timed(case: Path, solver: str, n_procs: int = 1) -> dict:
     fractions = [float(m.group(1)) for line in lines if (m := _FRACTION.match(line))][WARMUP_STEPS:]
     subcycles = [int(m.group(1)) for line in lines if (m := _SUBCYCLES.match(line))][WARMUP_STEPS:]
     parcels = [int(m.group(1)) for line in lines if (m := _PARCELS.match(line))]
+    # ours prints the split of every step (cloud, sources, fluid fraction, fluid)
+    splits = np.array([[float(v) for v in m.groups()] for line in lines if (m := _SPLIT.match(line))])
+    split = None
+    if len(splits) > WARMUP_STEPS:
+        medians = np.median(splits[WARMUP_STEPS:], axis=0)
+        split = {f"{part}_s": float(v) for part, v in zip(SPLIT_PARTS, medians)}
+        if subcycles and len(parcels) > WARMUP_STEPS:
+            split["cloud_us_per_parcel_substep"] = (1e6 * split["cloud_s"]
+                                                    / (parcels[WARMUP_STEPS] * statistics.median(subcycles)))
     return {
         "n_procs": n_procs, "steps": len(step_times), "measured_steps": len(measured),
         "s_per_step_median": float(statistics.median(measured)) if len(measured) else math.nan,
@@ -174,6 +187,7 @@ def run_timed(case: Path, solver: str, n_procs: int = 1) -> dict:
         "parcels_end": parcels[-1] if parcels else None,
         "dem_substeps_per_step_median": float(statistics.median(subcycles)) if subcycles else None,
         "fluid_fraction_s_per_step_median": float(statistics.median(fractions)) if fractions else None,
+        "split_median_s": split,
         # wait4's maximum resident set: the largest single process (one rank on np > 1)
         "max_rss_mb": usage.ru_maxrss / 1024, "wall_s": wall,
         "log": str(log_path.relative_to(case.parent.parent.parent)),
@@ -259,6 +273,8 @@ def main(argv: list[str] | None = None) -> int:
                 print(f"bench: {name} {solver}: {e['s_per_step_median']:.3f} s per CFD step "
                       f"({e['parcels_start']} parcels, {e['dem_substeps_per_step_median']} DEM sub-steps, "
                       f"max RSS {e['max_rss_mb']:.0f} MB)")
+                if e["split_median_s"]:
+                    print("bench:     split (median s): " + ", ".join(f"{k} {v:.3g}" for k, v in e["split_median_s"].items()))
         if "ratio_vs_dpmfoam" in entry:
             print(f"bench: {name}: ours/stock {entry['ratio_vs_dpmfoam']:.2f}, np=2 speed-up "
                   f"{entry['np2_speedup']:.2f}, paper baseline (4 s) projected "

@@ -36,4 +36,10 @@ def test_small_benchmark_record(tmp_path, built):
     assert entry["denseParticleFoamLoth"]["dem_substeps_per_step_median"] == 10
     assert entry["DPMFoam"]["dem_substeps_per_step_median"] >= 1
     assert entry["denseParticleFoamLoth"]["fluid_fraction_s_per_step_median"] is not None
+    split = entry["denseParticleFoamLoth"]["split_median_s"]
+    assert set(split) == {"cloud_s", "sources_s", "fluid_fraction_s", "fluid_s", "cloud_us_per_parcel_substep"}
+    # The parts are the step: their sum is the step's time within the print's rounding
+    assert sum(split[k] for k in ("cloud_s", "sources_s", "fluid_fraction_s", "fluid_s")) == \
+        pytest.approx(entry["denseParticleFoamLoth"]["s_per_step_median"], abs=0.03)
+    assert entry["DPMFoam"]["split_median_s"] is None
     assert entry["ratio_vs_dpmfoam"] > 0 and entry["np2_speedup"] > 0

@@ -135,6 +135,7 @@ const scalar alphacMin
 
 // CPU time of the fluid-fraction step (reported each step: its share of the run)
 cpuTime fluidFractionTimer;
+cpuTime stepTimer;  // the step's split (denseParticleFoamLoth.C)
 scalar fluidFractionCpu = 0;
 
 #include "updateFluidFraction.H"

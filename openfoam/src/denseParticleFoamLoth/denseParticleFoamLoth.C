@@ -81,13 +81,23 @@ int main(int argc, char *argv[])
         carrierTransport.correct();
         muc = rhoc*carrierTransport.nu();
 
+        // CPU time of the parts of a step, printed once per step (make bench
+        // reads the line): the cloud (injection, forces, motion, contacts,
+        // cloud functions), the sources' redistribution, the fluid fraction,
+        // and the fluid (momentum, pressure, turbulence)
+        stepTimer.cpuTimeIncrement();
+
         Info<< "Evolving " << cloud.name() << endl;
         coupling.beginStep(runTime.deltaTValue());
         cloud.evolve();
+        const scalar cloudCpu = stepTimer.cpuTimeIncrement();
         coupling.finishSources(cloud.UTrans().field(), cloud.UCoeff().field());
+        scalar sourcesCpu = stepTimer.cpuTimeIncrement();
 
         #include "updateFluidFraction.H"
+        const scalar fractionCpu = stepTimer.cpuTimeIncrement();
         #include "cloudMomentumSource.H"
+        sourcesCpu += stepTimer.cpuTimeIncrement();
 
         // --- Pressure-velocity PIMPLE corrector loop
         while (pimple.loop())
@@ -104,6 +114,10 @@ int main(int argc, char *argv[])
                 carrierTurbulence->correct();
             }
         }
+
+        const scalar fluidCpu = stepTimer.cpuTimeIncrement();
+        Info<< "Step CPU split (s): cloud " << cloudCpu << " sources " << sourcesCpu
+            << " fluidFraction " << fractionCpu << " fluid " << fluidCpu << endl;
 
         runTime.write();
         runTime.printExecutionTime(Info);
