@@ -202,16 +202,20 @@ def summary_rows(results: list[RunResult], by_row: bool) -> list[dict]:
     return sorted(lines, key=lambda line: (line["row"] == "", line["row"] or 0, line["run"]))
 
 
-def write_summary(folder: Path, results: list[RunResult], by_row: bool) -> Path:
+def write_csv(path: Path, columns: list[str], lines: list[dict]) -> Path:
+    """A study table, atomically: floats to 6 figures, missing or non-finite values empty."""
     buf = io.StringIO()
-    writer = csv.DictWriter(buf, fieldnames=SUMMARY_COLUMNS)
+    writer = csv.DictWriter(buf, fieldnames=columns)
     writer.writeheader()
-    for line in summary_rows(results, by_row):
+    for line in lines:
         writer.writerow({k: ("" if v is None or (isinstance(v, float) and not math.isfinite(v)) else
                              (f"{v:.6g}" if isinstance(v, float) else v)) for k, v in line.items()})
-    path = Path(folder) / "summary.csv"
-    atomic_write(path, buf.getvalue())
-    return path
+    atomic_write(Path(path), buf.getvalue())
+    return Path(path)
+
+
+def write_summary(folder: Path, results: list[RunResult], by_row: bool) -> Path:
+    return write_csv(Path(folder) / "summary.csv", SUMMARY_COLUMNS, summary_rows(results, by_row))
 
 
 def table2(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = True,
@@ -290,14 +294,7 @@ def single_phase(preset: str, folder: Path, wall_function: str = "standard", end
                         bulk_over_centre_nikuradse=ratio, simulated_time_s=res.summary.get("simulated_time_s"))
             profiles.append((res.run.label, prof, fr))
         lines.append(line)
-    buf = io.StringIO()
-    writer = csv.DictWriter(buf, fieldnames=SINGLE_PHASE_COLUMNS)
-    writer.writeheader()
-    for line in lines:
-        writer.writerow({k: ("" if v is None or (isinstance(v, float) and not math.isfinite(v)) else
-                             (f"{v:.6g}" if isinstance(v, float) else v)) for k, v in line.items()})
-    paths = [Path(folder) / "single_phase.csv"]
-    atomic_write(paths[0], buf.getvalue())
+    paths = [write_csv(Path(folder) / "single_phase.csv", SINGLE_PHASE_COLUMNS, lines)]
     if profiles:
         paths.append(plots.single_phase_figure(Path(folder) / "figures", f"Water alone, wall functions "
                                                f"'{wall_function}' (preset {preset})", profiles))
@@ -366,15 +363,7 @@ CONVERGENCE_COLUMNS = ["run", "status", "reason", "n_cells", "end_time_s", "aver
 
 
 def _write_convergence(folder: Path, lines: list[dict]) -> Path:
-    buf = io.StringIO()
-    writer = csv.DictWriter(buf, fieldnames=CONVERGENCE_COLUMNS)
-    writer.writeheader()
-    for line in lines:
-        writer.writerow({k: ("" if v is None or (isinstance(v, float) and not math.isfinite(v)) else
-                             (f"{v:.6g}" if isinstance(v, float) else v)) for k, v in line.items()})
-    path = Path(folder) / "convergence.csv"
-    atomic_write(path, buf.getvalue())
-    return path
+    return write_csv(Path(folder) / "convergence.csv", CONVERGENCE_COLUMNS, lines)
 
 
 def _convergence_lines(entries: list[tuple[str, str, str, dict]], reference: tuple[dict, dict] | None,
