@@ -40,9 +40,6 @@ from .atomic import atomic_write
 from .config import make_config
 from .mesh import ogrid
 
-# Stock contacts resolve each collision in this many sub-steps (the value of
-# OpenFOAM's DPMFoam tutorial; the sub-cycle count then follows the fastest parcel)
-STOCK_RESOLUTION_STEPS = 12
 WARMUP_STEPS = 3  # the first steps: parcels injected, contact lists built, solvers settling
 MEASURED_STEPS = 20
 
@@ -74,13 +71,6 @@ def _write_positions(case: Path, positions: np.ndarray) -> None:
     (case / "constant" / "kinematicCloudPositions").write_text("\n".join(lines) + "\n")
 
 
-def _manual_injection(cfg) -> dict:
-    return {"manualInjection": {
-        "type": "manualInjection", "parcelBasisType": "fixed", "nParticle": 1, "massTotal": 0, "SOI": 0,
-        "positionsFile": "kinematicCloudPositions", "U0": [0.0, 0.0, cfg.uf],
-        "sizeDistribution": {"type": "fixedValue", "fixedValueDistribution": {"value": cfg.dp}}}}
-
-
 def our_case(folder: Path, cfg, positions: np.ndarray, steps: int) -> Path:
     """The run directory of ours: the generated case, the parcels injected at
     t = 0 with the manual injection, `steps` CFD steps, one write at the end."""
@@ -88,46 +78,31 @@ def our_case(folder: Path, cfg, positions: np.ndarray, steps: int) -> Path:
     with FoamFile(case / "system" / "caseParameters") as f:
         f["endTime"] = steps * cfg.timing.dt_cfd
         f["writeInterval"] = steps * cfg.timing.dt_cfd
-    with FoamFile(case / "constant" / "kinematicCloudProperties") as f:
-        f["subModels"]["injectionModels"] = _manual_injection(cfg)
+        f["injectionModel"] = "manual"
+        f["manualInjectionUz"] = cfg.uf
     _write_positions(case, positions)
     subprocess.run(["blockMesh"], cwd=case, env=foamenv.environment(), capture_output=True, check=True)
     return case
 
 
-def stock_case(folder: Path, ours: Path, cfg) -> Path:
-    """The same case for stock DPMFoam: the mesh, fields, parcels and steps of
-    ours; OpenFOAM's own models (module docstring) and no project library."""
+# The stock solver's dictionaries (its cloud and plain k-epsilon), with the
+# case's parameters by #include
+STOCK_TEMPLATE = foamenv.ROOT / "openfoam" / "bench" / "DPMFoam"
+
+
+def stock_case(folder: Path, ours: Path) -> Path:
+    """The same case for stock DPMFoam: the mesh, fields, parcels, injection
+    and steps of ours; OpenFOAM's own models (openfoam/bench/DPMFoam) and no
+    project library."""
     case = folder / "DPMFoam"
     shutil.copytree(ours, case)
+    for path in STOCK_TEMPLATE.rglob("*"):
+        if path.is_file():
+            shutil.copy(path, case / path.relative_to(STOCK_TEMPLATE))
     with FoamFile(case / "system" / "controlDict") as f:
         f["application"] = "DPMFoam"
         del f["libs"]
         f["functions"] = {}
-    with FoamFile(case / "constant" / "turbulenceProperties.water") as f:
-        f["RAS"] = {"RASModel": "kEpsilon", "turbulence": True, "printCoeffs": False}
-    # e = 0.85 is alpha = 0.1155 in the spring-slider-dashpot (OPENFOAM-NOTES.md)
-    with FoamFile(case / "constant" / "kinematicCloudProperties") as f:
-        sub = f["subModels"]
-        sub["particleForces"] = {"sphereDrag": None, "gravity": None,
-                                 "pressureGradient": {"U": "U.water"},
-                                 "virtualMass": {"U": "U.water", "Cvm": 0.5},
-                                 "SaffmanMeiLiftForce": {"U": "U.water"}}
-        sub["dispersionModel"] = "stochasticDispersionRAS"
-        sub["pairCollisionCoeffs"] = {
-            "maxInteractionDistance": cfg.dp, "writeReferredParticleCloud": False,
-            "pairModel": "pairSpringSliderDashpot",
-            "pairSpringSliderDashpotCoeffs": {"useEquivalentSize": False, "alpha": 0.1155, "b": 1.5,
-                                              "mu": cfg.material.friction_pp, "cohesionEnergyDensity": 0,
-                                              "collisionResolutionSteps": STOCK_RESOLUTION_STEPS},
-            "wallModel": "wallSpringSliderDashpot",
-            "wallSpringSliderDashpotCoeffs": {"useEquivalentSize": False,
-                                              "collisionResolutionSteps": STOCK_RESOLUTION_STEPS,
-                                              "youngsModulus": cfg.material.wall_e,
-                                              "poissonsRatio": cfg.material.wall_nu, "alpha": 0.1155, "b": 1.5,
-                                              "mu": cfg.material.friction_pw, "cohesionEnergyDensity": 0},
-            "U": "U.water"}
-        f["cloudFunctions"] = {}
     return case
 
 
@@ -234,7 +209,7 @@ def benchmark(out: Path, small: bool = False, log=print, command: str = "python 
         entry = {"dp_m": dp, "parcels": n, "cells": ogrid(cfg.mesh).n_cells, "cfd_steps": steps,
                  "dt_cfd_s": cfg.timing.dt_cfd, "dt_dem_s": cfg.timing.dt_dem}
         if name == "2mm":
-            stock = stock_case(work, ours, cfg)
+            stock = stock_case(work, ours)
             log(f"bench: {name}: DPMFoam, {n} parcels, {steps} steps")
             entry["DPMFoam"] = run_timed(stock, "DPMFoam")
         log(f"bench: {name}: denseParticleFoamLoth, {n} parcels, {steps} steps")

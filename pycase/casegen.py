@@ -34,6 +34,7 @@ def case_parameters(cfg: CaseConfig) -> dict:
         "cloudCoupled": True,
         "liftModel": cfg.lift,
         "injectionModel": "inletPatch",
+        "manualInjectionUz": 0.0,  # m/s, the manual injection's particle velocity
         "dispersionModel": "paperRandomWalk",
         "turbulenceModulation": cfg.turbulence_modulation,
         "nutWallFunction": WALL_FUNCTIONS[cfg.wall_function][0],
