@@ -218,6 +218,8 @@ def benchmark(out: Path, small: bool = False, log=print, command: str = "python 
             log(f"bench: {name}: denseParticleFoamLoth on 2 processes")
             parallel = work / "np2"
             shutil.copytree(ours, parallel, ignore=shutil.ignore_patterns("log.*", "[1-9]*", "0.*"))
+            with FoamFile(parallel / "system" / "caseParameters") as f:
+                f["pCoarsestCells"] = casegen.coarsest_cells(cfg.mesh, 2)
             entry["denseParticleFoamLoth_np2"] = run_timed(parallel, foamenv.SOLVER, n_procs=2)
             ours_s = entry["denseParticleFoamLoth"]["s_per_step_median"]
             entry["ratio_vs_dpmfoam"] = ours_s / entry["DPMFoam"]["s_per_step_median"]

@@ -35,6 +35,7 @@ def case_parameters(cfg: CaseConfig) -> dict:
         "liftModel": cfg.lift,
         "injectionModel": "inletPatch",
         "manualInjectionUz": 0.0,  # m/s, the manual injection's particle velocity
+        "collisionModel": "pipePairCollision",
         "dispersionModel": "paperRandomWalk",
         "turbulenceModulation": cfg.turbulence_modulation,
         "nutWallFunction": WALL_FUNCTIONS[cfg.wall_function][0],
@@ -60,6 +61,7 @@ def case_parameters(cfg: CaseConfig) -> dict:
         "endTime": t.end_time,
         "writeInterval": t.write_interval,
         "keepTimes": t.keep_times,
+        "pCoarsestCells": coarsest_cells(m, cfg.n_procs),
         "zProfile": cell_centre_z(s.z_profile, m),
         "zPressureLow": cell_centre_z(s.z_pressure_low, m),
         "zPressureHigh": cell_centre_z(s.z_pressure_high, m),
@@ -68,6 +70,14 @@ def case_parameters(cfg: CaseConfig) -> dict:
         "collisionZMin": s.collision_window[0],
         "collisionZMax": s.collision_window[1],
     }
+
+
+def coarsest_cells(mesh, n_procs: int) -> int:
+    """GAMG's coarsest level for the pressure, in cells per processor: 10 per
+    axial layer that the processor holds (the decomposition is axial).  The
+    slow mode of the pressure solve is along the pipe; GAMG's default of 10
+    cells in all stalls it (measured: system/fvSolution)."""
+    return max(10, 10 * mesh.n_axial // max(n_procs, 1))
 
 
 # Injected centres keep this relative clearance from the wall and from each

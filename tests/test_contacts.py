@@ -284,3 +284,38 @@ def test_injection_exact_rate_without_overlaps(tmp_path, built, cv, uf):
         assert nearest[:, 1].min() >= D * (1 - 1e-3)
         assert np.hypot(pts[:, 0], pts[:, 1]).max() <= casegen.insertion_radius(cfg) + 1e-9
     print(f"C_v {cv}, U_f {uf}: {len(states[-1][1])} particles, closest pair {nearest[:, 1].min() / D:.4f} d")
+
+
+@pytest.mark.parametrize("n_procs", [1, 2])
+def test_pipe_pair_collision_gives_openfoams_pair_collision_results(tmp_path, built, n_procs):
+    """pipePairCollision (the case's default) is OpenFOAM's pairCollision with
+    positions computed once per DEM sub-step and distance pre-checks (issue 8):
+    the same interaction lists, models and loop order.  The smoke case with all
+    the physics, C_v 5 %, 0.03 s: both give bit-identical particles (position,
+    velocity, spin, contact records) and the same collision counts, with particle-particle and
+    wall contacts in the run, on one process and on two (referred particles
+    across the cut)."""
+    from pycase import runner
+
+    written = {}
+    for model in ("pairCollision", "pipePairCollision"):
+        cfg = make_config("smoke", cv=0.05, uf=4.5, n_procs=n_procs)
+        cfg.timing.end_time = cfg.timing.write_interval = cfg.timing.average_end = 0.03
+        cfg.timing.average_start = 0.0
+        cfg.validate()
+        case = casegen.generate(cfg, tmp_path / model)
+        with FoamFile(case / "system" / "caseParameters") as f:
+            f["collisionModel"] = model
+        runner.run_case(case, quiet=True)
+        assert f"Selecting collision model {model}\n" in (case / "log.denseParticleFoamLoth").read_text()
+        cloud = case / "0.03" / "lagrangian" / "kinematicCloud"
+        written[model] = ({name: (cloud / name).read_bytes() for name in
+                           ("coordinates", "U", "angularMomentum", "collisionRecordsPairData",
+                            "collisionRecordsWallData")},
+                          contacts.collision_totals(case))
+    stock, ours = written["pairCollision"], written["pipePairCollision"]
+    for name in stock[0]:
+        assert ours[0][name] == stock[0][name], f"{name} differs"
+    assert ours[1] == stock[1]
+    assert stock[1]["pp_all"] > 50 and stock[1]["pw_all"] > 5, stock[1]
+    print(f"np {n_procs}: collisions {stock[1]}")
