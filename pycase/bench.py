@@ -196,8 +196,9 @@ def benchmark(out: Path, small: bool = False, log=print, command: str = "python 
     preset = "smoke" if small else "paper"
     cases = {"2mm": (2e-3, 300 if small else 11_000)} if small else \
         {"2mm": (2e-3, 11_000), "1mm": (1e-3, 88_000)}
-    dirty = subprocess.run(["git", "-C", str(foamenv.ROOT), "status", "--porcelain", "--untracked-files=no"],
-                           capture_output=True, text=True).stdout.strip()
+    # the bench's own earlier record does not count as a change to the code
+    dirty = subprocess.run(["git", "-C", str(foamenv.ROOT), "status", "--porcelain", "--untracked-files=no",
+                            "--", ".", ":(exclude)bench"], capture_output=True, text=True).stdout.strip()
     record = {"machine": machine(), "command": command, "git_commit": casegen.git_commit(),
               "uncommitted_changes": bool(dirty),
               "date": time.strftime("%Y-%m-%dT%H:%M:%S"), "preset": preset, "cases": {}}
