@@ -407,5 +407,8 @@ def _run_case(run_dir: Path, quiet: bool) -> dict:
     finally:
         if cfg.n_procs > 1 and (run_dir / "processor0").exists():
             set_aside_incomplete_times(run_dir)
-            run_tool(run_dir, ["reconstructPar", "-newTimes"])
+            # reconstructPar fails when there is nothing new (a run stopped
+            # before its first write)
+            if set(_time_dirs(run_dir / "processor0")) - set(_time_dirs(run_dir)):
+                run_tool(run_dir, ["reconstructPar", "-newTimes"])
     return timings

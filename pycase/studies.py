@@ -149,6 +149,8 @@ def run_plan(plan: list[PlannedRun], folder: Path, jobs: int = 1, quiet: bool = 
 
     def one(run: PlannedRun) -> RunResult:
         out = folder / run.name
+        if runner.STOP.is_set():  # a stop was requested: start nothing new
+            return RunResult(run, out, "interrupted", "not started (a stop was requested)")
         if is_finished(out, run.cfg) and same_case(casegen.read_config(out), run.cfg):
             log(f"run-case: {run.name}: finished before, skipped")
             return RunResult(run, out, "skipped", summary=json.loads((out / "results" / "summary.json").read_text()))

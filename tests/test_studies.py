@@ -118,6 +118,32 @@ def test_interrupted_matrix_resumes_without_redoing_finished_runs(tmp_path, fake
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
 
 
+def test_a_stop_request_starts_no_further_run(tmp_path, fake, monkeypatch):
+    """Ctrl-C during a study: the runs after the interrupted one are not
+    generated or started (measured before this was checked: the two runs
+    after it were meshed and decomposed, then failed), and stay resumable."""
+    solver = fake()
+    original = solver.run_case
+
+    def stopped_in_row3(run_dir, quiet=False):
+        if Path(run_dir).name == "row3":
+            runner.STOP.set()
+            raise runner.Interrupted(f"{run_dir}: stopped on request (fake)")
+        return original(run_dir, quiet)
+
+    monkeypatch.setattr(runner, "run_case", stopped_in_row3)
+    folder = tmp_path / "table2"
+    try:
+        results, _ = studies.table2("smoke", folder, log=lambda *_: None)
+    finally:
+        runner.STOP.clear()
+    status = {r.run.name: r.status for r in results}
+    assert status == {"row1": "done", "row2": "done", "row3": "interrupted", "row4": "interrupted",
+                      "row5": "interrupted", "row7": "interrupted", "row8": "interrupted"}
+    assert sorted(p.name for p in folder.iterdir() if p.name.startswith("row")) == ["row1", "row2", "row3"]
+    assert solver.calls == ["row1", "row2"]
+
+
 def test_lift_study_cli(tmp_path, fake, capsys):
     fake()
     out = tmp_path / "lift"
