@@ -6,6 +6,7 @@ import math
 import numpy as np
 import pytest
 from foamlib import FoamFile
+from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
 from pycase import casegen, runner
@@ -16,15 +17,21 @@ pytestmark = pytest.mark.solver
 G = 9.81
 
 
-def still_water_case(tmp_path, rho_p, z0=0.45, end_time=0.5):
+def still_water_case(tmp_path, rho_p, z0=0.45, end_time=0.5, fluid_forces=None, write_interval=None):
     """One particle at rest on the axis of a coarse, short pipe of still,
     laminar water; one-way coupled and without turbulent dispersion, so that
-    only the particle forces act."""
+    only the particle forces act.  fluid_forces: the cloud's fluidForces
+    (default: the case's)."""
     cfg = make_config("smoke", end_time=end_time)
     cfg.mesh.n_core, cfg.mesh.n_radial, cfg.mesh.n_axial = 4, 3, 30
     cfg.material.rho_p = rho_p
+    if write_interval:
+        cfg.timing.write_interval = write_interval
     cfg.validate()
-    case = casegen.generate(cfg, tmp_path / f"rho{rho_p:g}")
+    case = casegen.generate(cfg, tmp_path / f"rho{rho_p:g}{fluid_forces or ''}")
+    if fluid_forces:
+        with FoamFile(case / "constant" / "kinematicCloudProperties") as f:
+            f["solution"]["fluidForces"] = fluid_forces
     with FoamFile(case / "system" / "caseParameters") as f:
         f["Uf"] = 0.0
         f["injectionModel"] = "manual"
@@ -65,6 +72,39 @@ def test_terminal_settling_velocity(tmp_path, built):
         # the drag by under 1 %.
         assert abs(c["U"][0, 0]) < 1e-3 and abs(c["U"][0, 1]) < 1e-3
         assert -c["U"][0, 2] == pytest.approx(v_terminal, rel=0.02)
+
+
+def test_settling_from_rest_follows_the_drag_law(tmp_path, built):
+    # A 2 mm bead (rho 2450) released from rest in still water, integrated here:
+    #   (rho_p + C_vm rho_f) V dv/dt = (rho_p - rho_f) V g - (pi/8) rho_f d^2 C_d0 v^2
+    # with Dallavalle's C_d0 (Di Felice at eps = 1) and C_vm = 0.5 (the case's
+    # virtual mass).  It reaches 0.39, 0.76 and 0.96 of terminal at 0.02, 0.05
+    # and 0.1 s: the solver's velocity must follow within 2 % (the fluid
+    # fraction at the particle, as in the terminal test), with the fluid
+    # forces evaluated once per CFD step (the case's default) and at every
+    # DEM sub-step (OpenFOAM's way).  Measured: +0.9, +0.1 and -0.3 %; the
+    # early excess is what a head start of one CFD step (0.2 ms) gives
+    # (+1.9 % at 0.01 s).  The two ways differ by the change of the drag
+    # coefficient over one 2e-4 s step: measured under 0.05 %, asserted 0.1 %.
+    d, rho_p, cvm = 2e-3, 2450.0, 0.5
+    nu = WATER_VISCOSITY / WATER_DENSITY
+    volume = math.pi * d**3 / 6
+
+    def dvdt(_, v):
+        drag = math.pi / 8 * WATER_DENSITY * d**2 * (0.63 * v[0] + 4.8 * math.sqrt(max(v[0], 0) * nu / d)) ** 2
+        return [((rho_p - WATER_DENSITY) * volume * G - drag) / ((rho_p + cvm * WATER_DENSITY) * volume)]
+
+    times = [0.02, 0.05, 0.1]
+    reference = solve_ivp(dvdt, (0, 0.1), [0.0], t_eval=times, rtol=1e-10, atol=1e-12).y[0]
+    velocities = {}
+    for mode in ("perCfdStep", "perDemStep"):
+        case, _ = still_water_case(tmp_path, rho_p, end_time=0.1, fluid_forces=mode, write_interval=0.01)
+        clouds = cloud_at_times(case, times)
+        velocities[mode] = np.array([-clouds[t]["U"][0, 2] for t in times])
+        np.testing.assert_allclose(velocities[mode], reference, rtol=0.02)
+    np.testing.assert_allclose(velocities["perCfdStep"], velocities["perDemStep"], rtol=1e-3)
+    print("v/v_ref:", {m: np.round(v / reference, 5).tolist() for m, v in velocities.items()},
+          "reference (m/s):", np.round(reference, 4).tolist())
 
 
 def test_neutrally_buoyant_particle_stays_at_rest(tmp_path, built):

@@ -11,11 +11,13 @@ Description
     (dividedCoupling::locate): computed with the fluid fraction at the end
     of a CFD step, used by every tracking step of the next one, so the
     fluid fraction, the momentum source and the turbulence sources are
-    spread with the same weights.  In calc(), the momentum transfer and its
-    implicit coefficient that OpenFOAM's parcel puts in its own cell are
-    moved to the weighted cells, and the Crowe turbulence sources (PHYSICS.md
-    4) are accumulated the same way.  The weights are not written: a parcel
-    read from a restart or arriving from another processor recomputes them.
+    spread with the same weights.  calc() is OpenFOAM's parcel step with the
+    momentum transfer and its implicit coefficient put in the weighted cells
+    instead of the parcel's own, the Crowe turbulence sources (PHYSICS.md 4)
+    accumulated the same way, and optionally (the cloud's solution entry
+    fluidForces perCfdStep) the fluid forces evaluated once per CFD step.
+    The weights and held forces are not written: a parcel read from a
+    restart or arriving from another processor recomputes them.
 \*---------------------------------------------------------------------------*/
 
 #ifndef PipeParcel_H
@@ -25,6 +27,9 @@ Description
 #include "DynamicList.H"
 #include "dividedCoupling.H"
 #include "pipeCorrelations.H"
+#include "forceSuSp.H"
+#include "meshTools.H"
+#include "Time.H"
 
 namespace Foam
 {
@@ -38,6 +43,13 @@ class PipeParcel
     DynamicList<label> partCells_;
     DynamicList<scalar> partWeights_;
     bool partsValid_ = false;
+
+    //- The fluid forces held over a CFD step (fluidForces perCfdStep) and
+    //  the CFD step they belong to (-1: none)
+    forceSuSp coupledForce_;
+    forceSuSp nonCoupledForce_;
+    scalar massEff_ = 0;
+    label forcesStep_ = -1;
 
 public:
 
@@ -81,7 +93,11 @@ public:
         ParcelType(p),
         partCells_(p.partCells_),
         partWeights_(p.partWeights_),
-        partsValid_(p.partsValid_)
+        partsValid_(p.partsValid_),
+        coupledForce_(p.coupledForce_),
+        nonCoupledForce_(p.nonCoupledForce_),
+        massEff_(p.massEff_),
+        forcesStep_(p.forcesStep_)
     {}
 
     PipeParcel(const PipeParcel& p, const polyMesh& mesh)
@@ -89,7 +105,11 @@ public:
         ParcelType(p, mesh),
         partCells_(p.partCells_),
         partWeights_(p.partWeights_),
-        partsValid_(p.partsValid_)
+        partsValid_(p.partsValid_),
+        coupledForce_(p.coupledForce_),
+        nonCoupledForce_(p.nonCoupledForce_),
+        massEff_(p.massEff_),
+        forcesStep_(p.forcesStep_)
     {}
 
     virtual autoPtr<particle> clone() const
@@ -129,50 +149,113 @@ public:
     const DynamicList<label>& partCells() const { return partCells_; }
     const DynamicList<scalar>& partWeights() const { return partWeights_; }
 
-    //- OpenFOAM's parcel step, with its carrier sources spread by the parts
+    //- The CFD step a sub-step belongs to: the time index outside the
+    //  cloud's DEM sub-cycling
+    static label cfdStepIndex(const Time& time)
+    {
+        return time.subCycling() ? time.prevTimeState().timeIndex() : time.timeIndex();
+    }
+
+    //- The cloud's solution entry fluidForces: perCfdStep (the forces of a
+    //  CFD step evaluated at its first tracking step) or perDemStep
+    //  (OpenFOAM's: at every tracking step)
+    static bool fluidForcesPerCfdStep(const dictionary& solutionDict)
+    {
+        const word mode =
+            solutionDict.getOrDefault<word>("fluidForces", "perDemStep");
+        if (mode != "perCfdStep" && mode != "perDemStep")
+        {
+            FatalIOErrorInFunction(solutionDict)
+                << "fluidForces " << mode << ": expected perCfdStep or perDemStep"
+                << exit(FatalIOError);
+        }
+        return mode == "perCfdStep";
+    }
+
+    //- OpenFOAM's parcel step (KinematicParcel::calc and calcVelocity: the
+    //  fluid forces, the semi-implicit velocity update and the momentum
+    //  transfer), with two changes:
+    //  - the carrier sources are spread by the parts (PHYSICS.md 6);
+    //  - with fluidForces perCfdStep, the forces (the drag coefficient Sp,
+    //    the explicit forces Su, the effective mass) are those evaluated at
+    //    the CFD step's first tracking step, as in a CFD-DEM coupling that
+    //    hands the fluid forces to the DEM once per CFD step.  The drag stays
+    //    implicit in the particle velocity and uses the carrier velocity
+    //    (with its random-walk fluctuation) of the current tracking step;
+    //    only the coefficients are held over the step, whose 2e-4 s is
+    //    1/2700 of a 2 mm bead's response time.
     template<class TrackCloudType>
     void calc(TrackCloudType& cloud, trackingData& td, const scalar dt)
     {
-        if (!cloud.solution().coupled())
-        {
-            ParcelType::calc(cloud, td, dt);
-            return;
-        }
-        pipeCfdDem::dividedCoupling& coupling =
-            pipeCfdDem::dividedCoupling::New(cloud.mesh());
-        if (!partsValid_)
-        {
-            updateParts(coupling);
-        }
+        const bool coupled = cloud.solution().coupled();
+        const scalar np0 = this->nParticle();
+        const scalar mass0 = this->mass();
 
         // Crowe sources (PHYSICS.md 4) with the velocities of this step's start
-        const scalar np0 = this->nParticle();
-        const scalar d = this->d();
-        const vector ur(td.Uc() - this->U());
-        const scalar ur2 = magSqr(ur);
-        const scalar nuc = td.muc()/td.rhoc();
-        const scalar Rep = Foam::sqrt(ur2)*d/nuc;
-        const scalar fp = pipeCfdDem::correlations::croweFp(Rep);
-        const scalar kEnergy =
-            np0*3*constant::mathematical::pi*td.muc()*d*fp*ur2*dt;
-        const scalar epsEnergy =
-            np0*td.rhoc()*pipeCfdDem::correlations::croweCeps3(Rep)*sqr(nuc)
-           *fp*ur2/d*dt;
+        scalar kEnergy = 0, epsEnergy = 0;
+        if (coupled)
+        {
+            const scalar d = this->d();
+            const scalar ur2 = magSqr(td.Uc() - this->U());
+            const scalar nuc = td.muc()/td.rhoc();
+            const scalar Rep = Foam::sqrt(ur2)*d/nuc;
+            const scalar fp = pipeCfdDem::correlations::croweFp(Rep);
+            kEnergy = np0*3*constant::mathematical::pi*td.muc()*d*fp*ur2*dt;
+            epsEnergy =
+                np0*td.rhoc()*pipeCfdDem::correlations::croweCeps3(Rep)
+               *sqr(nuc)*fp*ur2/d*dt;
+        }
 
-        const label celli = this->cell();
-        const vector UTrans0(cloud.UTrans()[celli]);
-        const scalar UCoeff0(cloud.UCoeff()[celli]);
-        ParcelType::calc(cloud, td, dt);
-        const vector dUTrans(cloud.UTrans()[celli] - UTrans0);
-        const scalar dUCoeff(cloud.UCoeff()[celli] - UCoeff0);
-        cloud.UTrans()[celli] = UTrans0;
-        cloud.UCoeff()[celli] = UCoeff0;
+        const label step = cfdStepIndex(cloud.db().time());
+        if (forcesStep_ != step)
+        {
+            const typename TrackCloudType::parcelType& p =
+                static_cast<const typename TrackCloudType::parcelType&>(*this);
+            typename TrackCloudType::parcelType::trackingData& ttd =
+                static_cast<typename TrackCloudType::parcelType::trackingData&>(td);
+            const scalar Re = this->Re(td);
+            const typename TrackCloudType::forceType& forces = cloud.forces();
+            coupledForce_ = forces.calcCoupled(p, ttd, dt, mass0, Re, td.muc());
+            nonCoupledForce_ =
+                forces.calcNonCoupled(p, ttd, dt, mass0, Re, td.muc());
+            massEff_ = forces.massEff(p, ttd, mass0);
+            if (fluidForcesPerCfdStep(cloud.solution().dict()))
+            {
+                forcesStep_ = step;
+            }
+        }
 
-        coupling.depositSources
-        (
-            partCells_, partWeights_, dUTrans, dUCoeff, kEnergy, epsEnergy,
-            cloud.UTrans().field(), cloud.UCoeff().field()
-        );
+        // KinematicParcel::calcVelocity's integration (no implicit
+        // non-coupled force)
+        const vector acp =
+            (coupledForce_.Sp()*td.Uc() + coupledForce_.Su())/massEff_;
+        const vector ancp = nonCoupledForce_.Su()/massEff_;
+        const scalar bcp = coupledForce_.Sp()/massEff_;
+        const vector deltaU =
+            cloud.UIntegrator().delta(this->U(), dt, acp + ancp, bcp);
+        const vector deltaUcp = deltaU - ancp*dt;
+        vector Unew = this->U() + deltaU;
+        vector dUTrans = -massEff_*deltaUcp;
+        const scalar Spu = dt*coupledForce_.Sp();
+        const polyMesh& mesh = cloud.pMesh();
+        meshTools::constrainDirection(mesh, mesh.solutionD(), Unew);
+        meshTools::constrainDirection(mesh, mesh.solutionD(), dUTrans);
+        this->U() = Unew;
+
+        if (coupled)
+        {
+            pipeCfdDem::dividedCoupling& coupling =
+                pipeCfdDem::dividedCoupling::New(cloud.mesh());
+            if (!partsValid_)
+            {
+                updateParts(coupling);
+            }
+            coupling.depositSources
+            (
+                partCells_, partWeights_, np0*dUTrans, np0*Spu, kEnergy,
+                epsEnergy, cloud.UTrans().field(), cloud.UCoeff().field()
+            );
+        }
     }
 
     friend Ostream& operator<<(Ostream& os, const PipeParcel<ParcelType>& p)
