@@ -89,7 +89,8 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
     """(conclusion, evidence, verdict) for PHYSICS.md 8, items 2-4."""
     with open(folder / "summary.csv") as f:
         lines = {int(line["row"]): line for line in csv.DictReader(f)}
-    runs = {row: folder / line["run"] for row, line in lines.items() if line["status"] != "failed"}
+    # only runs with results (failed, interrupted or not started ones have none)
+    runs = {row: folder / line["run"] for row, line in lines.items() if line["status"] in ("done", "skipped")}
     checks = []
 
     def group(name):

@@ -142,6 +142,11 @@ def test_a_stop_request_starts_no_further_run(tmp_path, fake, monkeypatch):
                       "row5": "interrupted", "row7": "interrupted", "row8": "interrupted"}
     assert sorted(p.name for p in folder.iterdir() if p.name.startswith("row")) == ["row1", "row2", "row3"]
     assert solver.calls == ["row1", "row2"]
+    # The report of the stopped study: groups with a run that has no results
+    # are inconclusive (it used to fail on the interrupted run's missing results)
+    assert cli.main(["report", str(folder)]) == 0
+    text = (folder / "report.md").read_text()
+    assert "| C_v 1 → 2.5 → 5 %: trends | runs missing or failed | inconclusive |" in text
 
 
 def test_lift_study_cli(tmp_path, fake, capsys):
