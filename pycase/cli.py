@@ -17,6 +17,13 @@ from .models import MODELS
 from .post import post_process
 
 
+def _timing_options(parser, end_note: str = "") -> None:
+    parser.add_argument("--end-time", type=float, metavar="S",
+                        help=f"simulated time in s (default: the preset's; {end_note or 'the averaging window ends here'})")
+    parser.add_argument("--window", type=float, metavar="S",
+                        help="length of the averaging window in s (default: the preset's)")
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="run-case", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -35,7 +42,7 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--lift", choices=LIFT_MODELS,
                      help="lift set: Loth shear+spin (default), Saffman-Mei + Magnus, or none")
     run.add_argument("--np", type=int, dest="n_procs", help="MPI processes, axial decomposition (default: the preset's)")
-    run.add_argument("--end-time", type=float, metavar="S", help="simulated time in s (the averaging window keeps its length and ends here)")
+    _timing_options(run)
     run.add_argument("--dt-dem", type=float, metavar="S",
                      help="DEM step in s (default 2e-5; the 2e-4 s CFD step must be a whole multiple)")
     run.add_argument("--seed", type=int, help="seed of the random draws (injection positions, random walk; default 1)")
@@ -52,7 +59,8 @@ def _parser() -> argparse.ArgumentParser:
         study.add_argument("--preset", default="quick", help=f"one of {', '.join(PRESETS)} (default quick)")
         study.add_argument("--jobs", type=int, default=1, metavar="J", help="runs at a time (default 1)")
         study.add_argument("--np", type=int, dest="n_procs", help="MPI processes per run (default: the preset's)")
-        study.add_argument("--out", type=Path, help=f"study folder (default runs/{name}-<preset>)")
+        study.add_argument("--out", type=Path, help=f"study folder (default runs/{name}-<preset>[-<end>s-w<window>s])")
+        _timing_options(study)
         study.add_argument("--resume", action="store_true",
                            help="continue the study folder (it must exist); the same command without it "
                                 "resumes too, but would also start a new folder")
@@ -81,7 +89,8 @@ def _parser() -> argparse.ArgumentParser:
         if name == "mesh-study":
             conv.add_argument("--jobs", type=int, default=1, metavar="J", help="runs at a time (default 1)")
         conv.add_argument("--np", type=int, dest="n_procs", help="MPI processes per run (default: the preset's)")
-        conv.add_argument("--out", type=Path, help=f"study folder (default runs/{name}-<preset>)")
+        conv.add_argument("--out", type=Path, help=f"study folder (default runs/{name}-<preset>[-<end>s-w<window>s])")
+        _timing_options(conv, "the first averaging window ends at this time" if name == "time-study" else "")
 
     post = sub.add_parser("post", help="post-process a run directory again")
     post.add_argument("run_dir", type=Path)
@@ -105,7 +114,7 @@ def _parser() -> argparse.ArgumentParser:
 
 
 # Options that describe the case (not allowed with --config or --resume)
-CASE_OPTIONS = ("case", "cv", "uf", "dp", "preset", "lift", "n_procs", "end_time", "dt_dem", "seed",
+CASE_OPTIONS = ("case", "cv", "uf", "dp", "preset", "lift", "n_procs", "end_time", "window", "dt_dem", "seed",
                 "turbulence_modulation", "wall_function")
 
 
@@ -134,7 +143,7 @@ def _config_from_args(args):
         cv=None if args.cv is None else args.cv / 100.0,
         uf=args.uf,
         dp=None if args.dp is None else args.dp / 1000.0,
-        end_time=args.end_time, n_procs=args.n_procs, lift=args.lift, dt_dem=args.dt_dem, seed=args.seed,
+        end_time=args.end_time, window=args.window, n_procs=args.n_procs, lift=args.lift, dt_dem=args.dt_dem, seed=args.seed,
         turbulence_modulation=None if args.turbulence_modulation is None else args.turbulence_modulation == "on",
         wall_function=args.wall_function)
 
@@ -172,17 +181,25 @@ def cmd_run(args) -> int:
     return 0
 
 
+def _study_folder(args) -> Path:
+    """The default folder of a study: its name and preset, and the timing when not the preset's."""
+    timing = "".join(f"-{prefix}{value:g}s" for prefix, value in (("", args.end_time), ("w", args.window))
+                     if value is not None)
+    return args.out or Path("runs") / f"{args.command}-{args.preset}{timing}"
+
+
 def cmd_study(args) -> int:
-    folder = args.out or Path("runs") / f"{args.command}-{args.preset}"
+    folder = _study_folder(args)
     if args.resume and not (folder / "summary.csv").exists():
         raise ConfigError("resume", str(folder), "no study to continue there (no summary.csv)",
                           f"a folder written by run-case {args.command}")
     if args.command == "table2":
-        results, paths = studies.table2(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs)
+        results, paths = studies.table2(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs,
+                                        end_time=args.end_time, window=args.window)
     else:
         results, paths = studies.lift_study(
             args.preset, folder, jobs=args.jobs, n_procs=args.n_procs,
-            cv=None if args.cv is None else args.cv / 100.0, uf=args.uf)
+            cv=None if args.cv is None else args.cv / 100.0, uf=args.uf, end_time=args.end_time, window=args.window)
     unfinished = [r for r in results if not r.ok]
     print(f"run-case: {len(results) - len(unfinished)} of {len(results)} runs finished; wrote "
           + ", ".join(str(p) for p in paths))
@@ -208,12 +225,12 @@ def cmd_single_phase(args) -> int:
 
 
 def cmd_convergence(args) -> int:
-    folder = args.out or Path("runs") / f"{args.command}-{args.preset}"
+    folder = _study_folder(args)
     if args.case is not None and any(v is not None for v in (args.cv, args.uf, args.dp)):
         raise ConfigError("case", args.case, "a Table 2 row sets C_v, U_f and d itself",
                           "either --case N or --cv/--uf/--dp")
     case = dict(table2_row=args.case, cv=None if args.cv is None else args.cv / 100.0, uf=args.uf,
-                dp=None if args.dp is None else args.dp / 1000.0)
+                dp=None if args.dp is None else args.dp / 1000.0, end_time=args.end_time, window=args.window)
     if args.command == "mesh-study":
         lines, paths = studies.mesh_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs, **case)
     else:

@@ -383,7 +383,7 @@ def _merge(base: dict, over: dict) -> dict:
 def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: float | None = None,
                 uf: float | None = None, dp: float | None = None, end_time: float | None = None,
                 lift: str | None = None, n_procs: int | None = None, dt_dem: float | None = None,
-                dt_cfd: float | None = None,
+                dt_cfd: float | None = None, window: float | None = None,
                 seed: int | None = None, turbulence_modulation: bool | None = None,
                 wall_function: str | None = None) -> CaseConfig:
     """A validated config from a preset, optionally a Table 2 row, and overrides (SI)."""
@@ -410,16 +410,23 @@ def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: flo
     for name, value in (("cv", cv), ("uf", uf), ("dp", dp), ("lift", lift)):
         if value is not None:
             data[name] = value
-    if end_time is not None:
+    if end_time is not None or window is not None:
         timing = data.setdefault("timing", {})
         base = _merge(dataclasses.asdict(Timing()), timing)
-        if not (isinstance(end_time, (int, float)) and end_time > 0):
-            raise ConfigError("end_time", end_time, "must be a positive number", "> 0 s")
-        # Keep the averaging window's length, ending at the new end time.
-        window = base["average_end"] - base["average_start"]
-        timing["end_time"] = end_time
-        timing["average_end"] = end_time
-        timing["average_start"] = max(0.0, end_time - window)
+        for name, value in (("end_time", end_time), ("window", window)):
+            if value is not None and not (isinstance(value, (int, float)) and not isinstance(value, bool)
+                                          and math.isfinite(value) and value > 0):
+                raise ConfigError(name, value, "must be a positive number", "> 0 s")
+        end = base["end_time"] if end_time is None else end_time
+        # The averaging window ends at the end time; its length is kept unless
+        # given (cut at t = 0 for a run shorter than the preset's window).
+        length = base["average_end"] - base["average_start"] if window is None else window
+        if window is not None and window > end:
+            raise ConfigError("window", length, f"the averaging window is longer than the run ({end:g} s)",
+                              f"<= end time {end:g} s")
+        timing["end_time"] = end
+        timing["average_end"] = end
+        timing["average_start"] = max(0.0, end - length)
     return CaseConfig.from_dict(data).validate()
 
 

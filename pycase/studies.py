@@ -111,27 +111,31 @@ def run_or_resume(cfg: CaseConfig, out: Path, quiet: bool = False) -> tuple[dict
     return post_process(out, timings), resumed
 
 
-def table2_plan(preset: str, n_procs: int | None = None) -> list[PlannedRun]:
+def table2_plan(preset: str, n_procs: int | None = None, end_time: float | None = None,
+                window: float | None = None) -> list[PlannedRun]:
     """The nine rows of Table 2 as seven runs: rows with the same C_v, U_f and
-    d (2, 6 and 9) are one run."""
+    d (2, 6 and 9) are one run.  end_time and window (the averaging window's
+    length, ending at the end time) override the preset's."""
     plan: dict[tuple, PlannedRun] = {}
     for row, (cv, uf, dp) in sorted(TABLE2.items()):
         key = (cv, uf, dp)
         if key in plan:
             plan[key].rows += (row,)
             continue
-        cfg = make_config(preset, table2_row=row, n_procs=n_procs)
+        cfg = make_config(preset, table2_row=row, n_procs=n_procs, end_time=end_time, window=window)
         plan[key] = PlannedRun(f"row{row}", cfg, (row,),
                                f"C_v {cv * 100:g} %, U_f {uf:g} m/s, d {dp * 1e3:g} mm")
     return list(plan.values())
 
 
 def lift_plan(preset: str, n_procs: int | None = None, cv: float | None = None,
-              uf: float | None = None) -> list[PlannedRun]:
+              uf: float | None = None, end_time: float | None = None,
+              window: float | None = None) -> list[PlannedRun]:
     """Ceramic spheres, d = 2.32 mm, with each lift set (the preset's C_v and
     U_f unless given)."""
     return [PlannedRun(f"lift-{lift}", make_config(preset, cv=cv, uf=uf, dp=LIFT_STUDY_DP, lift=lift,
-                                                   n_procs=n_procs), (), f"lift {lift}")
+                                                   n_procs=n_procs, end_time=end_time, window=window),
+                        (), f"lift {lift}")
             for lift in LIFT_STUDY_MODELS]
 
 
@@ -221,9 +225,10 @@ def write_summary(folder: Path, results: list[RunResult], by_row: bool) -> Path:
 
 
 def table2(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = True,
-           log=print) -> tuple[list[RunResult], list[Path]]:
+           log=print, end_time: float | None = None,
+           window: float | None = None) -> tuple[list[RunResult], list[Path]]:
     """Run (or resume) the Table 2 matrix; write summary.csv and the figure sets."""
-    results = run_plan(table2_plan(preset, n_procs), folder, jobs, quiet, log)
+    results = run_plan(table2_plan(preset, n_procs, end_time, window), folder, jobs, quiet, log)
     paths = [write_summary(folder, results, by_row=True)]
     by_row = {row: res for res in results for row in res.run.rows}
     for group, (rows, xlabel, value) in TABLE2_GROUPS.items():
@@ -237,8 +242,9 @@ def table2(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None,
 
 
 def lift_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, cv: float | None = None,
-               uf: float | None = None, quiet: bool = True, log=print) -> tuple[list[RunResult], list[Path]]:
-    results = run_plan(lift_plan(preset, n_procs, cv, uf), folder, jobs, quiet, log)
+               uf: float | None = None, quiet: bool = True, log=print, end_time: float | None = None,
+               window: float | None = None) -> tuple[list[RunResult], list[Path]]:
+    results = run_plan(lift_plan(preset, n_procs, cv, uf, end_time, window), folder, jobs, quiet, log)
     paths = [write_summary(folder, results, by_row=False)]
     runs = [r for r in results if r.ok]
     if runs:
@@ -314,8 +320,9 @@ TIME_STUDY_FACTORS = (1.0, 1.25, 1.5)
 PAPER_DIFFERENCE = 0.03  # the paper: profiles and I differ by less than 3 % between meshes
 
 
-def _case_config(preset, table2_row=None, cv=None, uf=None, dp=None, n_procs=None, end_time=None):
-    return make_config(preset, table2_row=table2_row, cv=cv, uf=uf, dp=dp, n_procs=n_procs, end_time=end_time)
+def _case_config(preset, table2_row=None, cv=None, uf=None, dp=None, n_procs=None, end_time=None, window=None):
+    return make_config(preset, table2_row=table2_row, cv=cv, uf=uf, dp=dp, n_procs=n_procs, end_time=end_time,
+                       window=window)
 
 
 def mesh_plan(preset: str, **case) -> list[PlannedRun]:
@@ -420,23 +427,24 @@ def mesh_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = N
 
 def time_study(preset: str, folder: Path, n_procs: int | None = None, quiet: bool = True, log=print,
                **case) -> tuple[list[dict], list[Path]]:
-    """The case run once to 1.5 x the preset's end time and averaged over the
-    preset's window length ending at 1, 1.25 and 1.5 x (paper: 2-4, 3-5 and
+    """The case run once to 1.5 x the end time (the preset's, or case's
+    end_time) and averaged over the window length (the preset's, or case's
+    window) ending at 1, 1.25 and 1.5 x (paper: 2-4, 3-5 and
     4-6 s; a run continued to 6 s passes through the 4 and 5 s runs' states);
     each window compared with the longest (convergence.csv, figures)."""
     from .mesh import ogrid
     from .post.results import window_results
 
     base = _case_config(preset, n_procs=n_procs, **case)
+    length = base.timing.average_end - base.timing.average_start
     ends = [base.timing.end_time * f for f in TIME_STUDY_FACTORS]
-    cfg = _case_config(preset, n_procs=n_procs, end_time=ends[-1], **case)
+    cfg = _case_config(preset, n_procs=n_procs, **dict(case, end_time=ends[-1], window=length))
     [res] = run_plan([PlannedRun("run", cfg, (), f"to {ends[-1]:g} s")], folder, 1, quiet, log)
     entries, extra, dirs = [], [], []
     for end in ends:
         name = f"window-{end:g}s"
         if res.ok:
             window = CaseConfig.from_dict(cfg.to_dict())
-            length = base.timing.average_end - base.timing.average_start
             window.timing.end_time, window.timing.average_end = end, end
             window.timing.average_start = end - length
             dirs.append((f"averaged {end - length:g}-{end:g} s", window_results(res.directory, window.validate(),

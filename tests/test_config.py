@@ -89,6 +89,13 @@ def test_end_time_keeps_window_length():
     assert cfg.timing.average_end - cfg.timing.average_start == pytest.approx(0.1)
 
 
+def test_window_sets_the_averaging_length_ending_at_the_end_time():
+    cfg = make_config("quick", end_time=2.0, window=0.5)
+    assert (cfg.timing.average_start, cfg.timing.average_end) == pytest.approx((1.5, 2.0))
+    cfg = make_config("quick", window=0.3)  # the preset's end time, 0.6 s
+    assert (cfg.timing.average_start, cfg.timing.average_end, cfg.timing.end_time) == pytest.approx((0.3, 0.6, 0.6))
+
+
 BAD_INPUTS = [
     (["--dp", "0"], "dp"),
     (["--dp", "-2"], "dp"),
@@ -105,6 +112,9 @@ BAD_INPUTS = [
     (["--case", "2", "--cv", "1"], "case"),
     (["--end-time", "0"], "end_time"),
     (["--end-time", "-1"], "end_time"),
+    (["--window", "0"], "window"),
+    (["--window", "0.3"], "window"),                   # longer than the smoke run's 0.2 s
+    (["--end-time", "1", "--window", "1.5"], "window"),
     (["--np", "0"], "n_procs"),
     (["--end-time", "0.02"], "timing.average_end"),  # shorter than the 0.05 s write interval
     (["--dt-dem", "3e-5"], "timing.dt_dem"),          # 2e-4 s is not a whole multiple of it

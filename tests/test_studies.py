@@ -24,6 +24,14 @@ def test_table2_is_seven_runs_for_nine_rows():
         assert run.cfg.preset == "smoke"
 
 
+def test_study_timing_overrides_every_run():
+    for plan in (studies.table2_plan("quick", end_time=2.0, window=0.5),
+                 studies.lift_plan("quick", end_time=2.0, window=0.5),
+                 studies.mesh_plan("quick", end_time=2.0, window=0.5)):
+        assert {(r.cfg.timing.average_start, r.cfg.timing.average_end, r.cfg.timing.end_time)
+                for r in plan} == {(1.5, 2.0, 2.0)}
+
+
 def test_lift_plan():
     plan = studies.lift_plan("smoke")
     assert [run.cfg.lift for run in plan] == ["none", "saffman-magnus", "loth"]
@@ -261,6 +269,14 @@ def test_time_study_windows_of_one_run(tmp_path, fake, monkeypatch):
     assert [line["run"] for line in lines] == ["window-0.2s", "window-0.25s", "window-0.3s"]
     assert float(lines[0]["d_I_total"]) > 0 and float(lines[-1]["d_I_total"]) == 0
     assert (tmp_path / "time" / "figures" / "time-study-I.png").exists()
+
+    # Another end time and window from the command line: windows of that length
+    # ending at 1, 1.25 and 1.5 x it, in a folder named after them
+    windows.clear()
+    monkeypatch.chdir(tmp_path)
+    assert cli.main(["time-study", "--preset", "smoke", "--end-time", "0.4", "--window", "0.2"]) == 0
+    assert windows == [pytest.approx((0.2, 0.4)), pytest.approx((0.3, 0.5)), pytest.approx((0.4, 0.6))]
+    assert (tmp_path / "runs" / "time-study-smoke-0.4s-w0.2s" / "convergence.csv").exists()
 
 
 def test_same_case_ignores_what_does_not_change_results():
