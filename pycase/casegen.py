@@ -168,5 +168,30 @@ def generate(cfg: CaseConfig, run_dir: Path) -> Path:
     return run_dir
 
 
+def resume_warnings(run_dir: Path) -> list[str]:
+    """Why a run directory's own files may not be what a fresh run would get:
+    a resumed run keeps the dictionaries it was generated with, so a template
+    change (or a solver rebuild) since then is not in it.  Compared with a
+    case generated now from its case.json into a scratch directory."""
+    import tempfile
+
+    run_dir = Path(run_dir)
+    record = json.loads((run_dir / "case.json").read_text())
+    warnings = []
+    with tempfile.TemporaryDirectory() as tmp:
+        fresh = generate(CaseConfig.from_dict(record["config"]), Path(tmp) / "case")
+        changed = sorted(str(f.relative_to(fresh)) for f in fresh.rglob("*")
+                         if f.is_file() and f.name != "case.json"
+                         and not ((run_dir / f.relative_to(fresh)).is_file()
+                                  and (run_dir / f.relative_to(fresh)).read_bytes() == f.read_bytes()))
+    if changed:
+        warnings.append(f"{run_dir}: its case files differ from the current template's: {', '.join(changed)}; "
+                        "it resumes with its own (a new directory gets the current ones)")
+    if record.get("build_id") != foamenv.build_id():
+        warnings.append(f"{run_dir}: generated with solver build {record.get('build_id')}, resuming with "
+                        f"{foamenv.build_id()} (git {record.get('git_commit')} then)")
+    return warnings
+
+
 def read_config(run_dir: Path) -> CaseConfig:
     return CaseConfig.from_dict(json.loads((Path(run_dir) / "case.json").read_text())["config"])

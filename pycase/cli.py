@@ -173,7 +173,8 @@ def cmd_run(args) -> int:
         kept = "every field time" if cfg.timing.keep_times == 0 else f"the last {disk['times_kept']} field times"
         print(f"run-case: expected disk use {disk['total'] / 1e6:.0f} MB ({kept}, "
               f"{disk['per_time_last'] / 1e6:.1f} MB each once the pipe is full; timing.keep_times sets how many)")
-    summary, _ = studies.run_or_resume(cfg, out, quiet=args.quiet)
+    summary, _ = studies.run_or_resume(cfg, out, quiet=args.quiet,
+                                       log=lambda line: print(line, file=sys.stderr))
     p = summary["pressure"]
     print(f"run-case: done in {summary['wall_time_s']['solver_s']:.0f} s: dp = {p['dp_Pa']:.0f} +- "
           f"{p['dp_Pa_stderr']:.0f} Pa, I_total = {p['I_total']:.3f}, particles in pipe "

@@ -97,13 +97,16 @@ def check_same_case(cfg: CaseConfig, out: Path) -> None:
                           "a new directory, or the same inputs to resume this one")
 
 
-def run_or_resume(cfg: CaseConfig, out: Path, quiet: bool = False) -> tuple[dict, bool]:
+def run_or_resume(cfg: CaseConfig, out: Path, quiet: bool = False, log=print) -> tuple[dict, bool]:
     """Generate and run `out`, or resume it if it holds the same case; returns
-    (summary, resumed).  A directory holding another case is refused."""
+    (summary, resumed).  A directory holding another case is refused; one
+    whose files or solver build are not the current ones resumes with a warning."""
     out = Path(out)
     resumed = out.exists()
     if resumed:
         check_same_case(cfg, out)
+        for warning in casegen.resume_warnings(out):
+            log(f"run-case: warning: {warning}")
     else:
         foamenv.check_built()
         casegen.generate(cfg, out)
@@ -160,7 +163,7 @@ def run_plan(plan: list[PlannedRun], folder: Path, jobs: int = 1, quiet: bool = 
             return RunResult(run, out, "skipped", summary=json.loads((out / "results" / "summary.json").read_text()))
         try:
             log(f"run-case: {run.name}: {run.label} ({'resuming' if out.exists() else 'starting'})")
-            summary, _ = run_or_resume(run.cfg, out, quiet=quiet)
+            summary, _ = run_or_resume(run.cfg, out, quiet=quiet, log=log)
         except runner.Interrupted as e:
             log(f"run-case: {run.name}: interrupted: {e}")
             return RunResult(run, out, "interrupted", str(e).splitlines()[0])

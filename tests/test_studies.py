@@ -286,3 +286,23 @@ def test_same_case_ignores_what_does_not_change_results():
     assert studies.same_case(a, b)
     b.cv = 0.02
     assert not studies.same_case(a, b)
+
+
+def test_resume_warns_when_the_case_files_or_the_build_changed(tmp_path):
+    """A resumed run keeps the dictionaries it was generated with: a template
+    change since then (here fvSchemes edited) or another solver build is said."""
+    from pycase import casegen
+    from pycase.config import make_config
+    run = casegen.generate(make_config("smoke"), tmp_path / "run")
+    assert casegen.resume_warnings(run) == []
+    (run / "constant" / "polyMesh").mkdir()  # what the run itself adds is not a change
+    (run / "constant" / "polyMesh" / "owner").write_text("mesh\n")
+    assert casegen.resume_warnings(run) == []
+    with open(run / "system" / "fvSchemes", "a") as f:
+        f.write("// edited after generation\n")
+    record = json.loads((run / "case.json").read_text())
+    record["build_id"] = "0123456789abcdef"
+    (run / "case.json").write_text(json.dumps(record))
+    files, build = casegen.resume_warnings(run)
+    assert "system/fvSchemes" in files and "caseParameters" not in files
+    assert "0123456789abcdef" in build
