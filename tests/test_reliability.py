@@ -100,3 +100,30 @@ def test_half_written_times_are_set_aside(tmp_path):
     assert sorted(p.name for p in moved) == ["0.15.incomplete", "0.2.incomplete"]
     assert runner.latest_time(tmp_path) == pytest.approx(0.1)
     assert runner.set_aside_incomplete_times(tmp_path) == []  # nothing more to do
+
+
+@pytest.mark.parametrize("written", [(), ("0.05",)])
+def test_a_parallel_run_is_reconstructed_only_when_it_wrote_a_new_time(tmp_path, monkeypatch, written):
+    """reconstructPar -newTimes fails when processor0 holds no time that the
+    run directory lacks (a run stopped before its first write): it is then not
+    called, and the stop is reported as the stop, not as a reconstruct failure."""
+    from pycase import casegen
+    from pycase.config import make_config
+    run = casegen.generate(make_config("smoke", n_procs=2), tmp_path / "run")
+    (run / "constant" / "polyMesh").mkdir()
+    (run / "constant" / "polyMesh" / "owner").write_text("mesh\n")
+    (run / "processor0" / "0").mkdir(parents=True)  # decomposed before
+    calls = []
+    monkeypatch.setattr(runner.foamenv, "check_built", lambda: None)
+    monkeypatch.setattr(runner, "run_tool", lambda run_dir, args, log_name=None: calls.append(args[0]))
+
+    def stopped_solver(run_dir, cfg, quiet=False):
+        for t in written:
+            (run_dir / "processor0" / t).mkdir()
+            (run_dir / "processor0" / t / "U.water").write_text("FoamFile {}" + DIVIDER.decode())
+        raise runner.Interrupted("stopped on request (fake)")
+
+    monkeypatch.setattr(runner, "run_solver", stopped_solver)
+    with pytest.raises(runner.Interrupted):
+        runner.run_case(run, quiet=True)
+    assert calls == (["reconstructPar"] if written else [])
