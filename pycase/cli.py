@@ -24,6 +24,23 @@ def _timing_options(parser, end_note: str = "") -> None:
                         help="length of the averaging window in s (default: the preset's)")
 
 
+def _case_options(parser) -> None:
+    """The one case of a mesh, time or modulation study."""
+    parser.add_argument("--case", type=int, metavar="N", help="paper Table 2 row (default: the preset's case)")
+    parser.add_argument("--cv", type=float, metavar="PERCENT", help="inlet solids fraction in %%")
+    parser.add_argument("--uf", type=float, metavar="M_S", help="inlet water velocity in m/s")
+    parser.add_argument("--dp", type=float, metavar="MM", help="particle diameter in mm")
+
+
+def _study_case(args) -> dict:
+    """A study's case from --case or --cv/--uf/--dp, in SI."""
+    if args.case is not None and any(v is not None for v in (args.cv, args.uf, args.dp)):
+        raise ConfigError("case", args.case, "a Table 2 row sets C_v, U_f and d itself",
+                          "either --case N or --cv/--uf/--dp")
+    return dict(table2_row=args.case, cv=None if args.cv is None else args.cv / 100.0, uf=args.uf,
+                dp=None if args.dp is None else args.dp / 1000.0)
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="run-case", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -54,12 +71,13 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--quiet", action="store_true", help="no progress bar")
 
     for name, text in (("table2", "the paper's Table 2 matrix: nine rows as seven runs, then summary.csv and figures"),
-                       ("lift-study", "ceramic spheres d = 2.32 mm with lift off, Saffman-Mei + Magnus and Loth")):
+                       ("lift-study", "ceramic spheres d = 2.32 mm with lift off, Saffman-Mei + Magnus and Loth"),
+                       ("modulation-study", "one case with Crowe's turbulence modulation on and off")):
         study = sub.add_parser(name, help=text)
         study.add_argument("--preset", default="quick", help=f"one of {', '.join(PRESETS)} (default quick)")
         study.add_argument("--jobs", type=int, default=1, metavar="J", help="runs at a time (default 1)")
         study.add_argument("--np", type=int, dest="n_procs", help="MPI processes per run (default: the preset's)")
-        study.add_argument("--out", type=Path, help=f"study folder (default runs/{name}-<preset>[-<end>s-w<window>s])")
+        study.add_argument("--out", type=Path, help=f"study folder (default runs/{name}-<preset>[-<case>][-<end>s][-w<window>s])")
         _timing_options(study)
         study.add_argument("--resume", action="store_true",
                            help="continue the study folder (it must exist); the same command without it "
@@ -67,6 +85,8 @@ def _parser() -> argparse.ArgumentParser:
         if name == "lift-study":
             study.add_argument("--cv", type=float, metavar="PERCENT", help="inlet solids fraction in %% (default: the preset's)")
             study.add_argument("--uf", type=float, metavar="M_S", help="inlet water velocity in m/s (default: the preset's)")
+        if name == "modulation-study":
+            _case_options(study)
 
     sp = sub.add_parser("single-phase", help="water alone at 1.5, 3 and 4.5 m/s against Colebrook and the log law")
     sp.add_argument("--preset", default="quick", help=f"one of {', '.join(PRESETS)} (default quick)")
@@ -82,14 +102,11 @@ def _parser() -> argparse.ArgumentParser:
                                       "(paper: 4, 5, 6 s)")):
         conv = sub.add_parser(name, help=text)
         conv.add_argument("--preset", default="quick", help=f"one of {', '.join(PRESETS)} (default quick)")
-        conv.add_argument("--case", type=int, metavar="N", help="paper Table 2 row (default: the preset's case)")
-        conv.add_argument("--cv", type=float, metavar="PERCENT", help="inlet solids fraction in %%")
-        conv.add_argument("--uf", type=float, metavar="M_S", help="inlet water velocity in m/s")
-        conv.add_argument("--dp", type=float, metavar="MM", help="particle diameter in mm")
+        _case_options(conv)
         if name == "mesh-study":
             conv.add_argument("--jobs", type=int, default=1, metavar="J", help="runs at a time (default 1)")
         conv.add_argument("--np", type=int, dest="n_procs", help="MPI processes per run (default: the preset's)")
-        conv.add_argument("--out", type=Path, help=f"study folder (default runs/{name}-<preset>[-<end>s-w<window>s])")
+        conv.add_argument("--out", type=Path, help=f"study folder (default runs/{name}-<preset>[-<case>][-<end>s][-w<window>s])")
         _timing_options(conv, "the first averaging window ends at this time" if name == "time-study" else "")
 
     post = sub.add_parser("post", help="post-process a run directory again")
@@ -183,10 +200,17 @@ def cmd_run(args) -> int:
 
 
 def _study_folder(args) -> Path:
-    """The default folder of a study: its name and preset, and the timing when not the preset's."""
+    """The default folder of a study: its name and preset, then its case and
+    timing when they are not the preset's (runs/mesh-study-paper-row1-2s-w1s)."""
+    case = ""
+    if getattr(args, "case", None) is not None:
+        case = f"-row{args.case}"
+    elif any(getattr(args, name, None) is not None for name in ("cv", "uf", "dp")):
+        case = "-" + "_".join(f"{name}{getattr(args, name):g}" for name in ("cv", "uf", "dp")
+                              if getattr(args, name, None) is not None)
     timing = "".join(f"-{prefix}{value:g}s" for prefix, value in (("", args.end_time), ("w", args.window))
                      if value is not None)
-    return args.out or Path("runs") / f"{args.command}-{args.preset}{timing}"
+    return args.out or Path("runs") / f"{args.command}-{args.preset}{case}{timing}"
 
 
 def cmd_study(args) -> int:
@@ -197,6 +221,9 @@ def cmd_study(args) -> int:
     if args.command == "table2":
         results, paths = studies.table2(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs,
                                         end_time=args.end_time, window=args.window)
+    elif args.command == "modulation-study":
+        results, paths = studies.modulation_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs,
+                                                  end_time=args.end_time, window=args.window, **_study_case(args))
     else:
         results, paths = studies.lift_study(
             args.preset, folder, jobs=args.jobs, n_procs=args.n_procs,
@@ -227,11 +254,7 @@ def cmd_single_phase(args) -> int:
 
 def cmd_convergence(args) -> int:
     folder = _study_folder(args)
-    if args.case is not None and any(v is not None for v in (args.cv, args.uf, args.dp)):
-        raise ConfigError("case", args.case, "a Table 2 row sets C_v, U_f and d itself",
-                          "either --case N or --cv/--uf/--dp")
-    case = dict(table2_row=args.case, cv=None if args.cv is None else args.cv / 100.0, uf=args.uf,
-                dp=None if args.dp is None else args.dp / 1000.0, end_time=args.end_time, window=args.window)
+    case = dict(_study_case(args), end_time=args.end_time, window=args.window)
     if args.command == "mesh-study":
         lines, paths = studies.mesh_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs, **case)
     else:
@@ -280,7 +303,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         with runner.stop_on_signals():
             return {"run": cmd_run, "post": cmd_post, "models": cmd_models, "table2": cmd_study,
-                    "lift-study": cmd_study, "report": cmd_report,
+                    "lift-study": cmd_study, "modulation-study": cmd_study, "report": cmd_report,
                     "single-phase": cmd_single_phase, "mesh-study": cmd_convergence,
                     "time-study": cmd_convergence}[args.command](args)
     except runner.Interrupted as e:

@@ -1,5 +1,6 @@
 """`run-case report DIR`: a Markdown report (report.md beside its PNG figures)
-of one run, the Table 2 matrix or the lift study.  For a study it checks the
+of one run, the Table 2 matrix, the lift or modulation study, or a mesh or
+time study.  For a study it checks the
 paper's conclusions (PHYSICS.md 8) against the numbers: a trend counts as
 shown when each step of it exceeds twice the combined standard error, as
 contradicted when a step goes the other way by that much, and as
@@ -183,6 +184,39 @@ def lift_checks(folder: Path) -> list[tuple[str, str, str]]:
     ]
 
 
+def modulation_checks(folder: Path) -> list[tuple[str, str, str]]:
+    """What Crowe's modulation (PHYSICS.md 4) changes in one case: each
+    quantity with the modulation on against off, and whether the difference
+    exceeds SIGMAS combined standard errors.  The paper's u_RMS falling with
+    C_v (PHYSICS.md 8.2) needs the modulation to lower u_RMS."""
+    with open(folder / "summary.csv") as f:
+        lines = {line["turbulence_modulation"]: line for line in csv.DictReader(f)
+                 if line["status"] in ("done", "skipped")}
+    if set(lines) != {"on", "off"}:
+        return [("modulation on against off", "runs missing or failed", "inconclusive")]
+    data = {word: (_summary(folder / line["run"]), _profiles(folder / line["run"])) for word, line in lines.items()}
+
+    def compare(what, get, unit=""):
+        on, off = get(*data["on"]), get(*data["off"])
+        change = on.minus(off)
+        verdict = ("higher with modulation" if change.value > SIGMAS * change.error else
+                   "lower with modulation" if -change.value > SIGMAS * change.error else "same within the noise")
+        return (what, f"on {on.value:.4g} ± {on.error:.2g}{unit}, off {off.value:.4g} ± {off.error:.2g}{unit} "
+                      f"({change.value / off.value * 100 if off.value else math.nan:+.1f} %)", verdict)
+
+    return [
+        compare("u_RMS (area mean)", lambda s, p: _area_mean_q(p, "u_rms_m_s"), " m/s"),
+        compare("u_RMS at the centre ring", lambda s, p: _profile_q(p, "u_rms_m_s", 0), " m/s"),
+        compare("u_RMS at the wall ring", lambda s, p: _profile_q(p, "u_rms_m_s", -1), " m/s"),
+        compare("solids fraction at the centre ring", lambda s, p: _profile_q(p, "alpha_p", 0)),
+        compare("water axial velocity at the centre ring", lambda s, p: _profile_q(p, "Uz_fluid_m_s", 0), " m/s"),
+        compare("particle axial velocity (area mean)", lambda s, p: _area_mean_q(p, "Uz_particle_m_s"), " m/s"),
+        compare("I_total", lambda s, p: _pressure_q(s, "I_total")),
+        compare("particle-particle collisions", lambda s, p: _collision_q(s, "pp_window"), " /s"),
+        compare("particle-wall collisions", lambda s, p: _collision_q(s, "pw_window"), " /s"),
+    ]
+
+
 def _figures(folder: Path, base: Path) -> list[str]:
     return [f"![{p.stem}]({p.relative_to(base).as_posix()})" for p in sorted(folder.glob("*.png"))]
 
@@ -220,16 +254,24 @@ def report(path: Path) -> Path:
     elif (path / "summary.csv").exists():
         with open(path / "summary.csv") as f:
             table = list(csv.DictReader(f))
-        is_table2 = any(line["row"] for line in table)
-        lines += [f"# {'Table 2 matrix' if is_table2 else 'Lift study'}: {path.name}", "",
+        if any(line["row"] for line in table):
+            title, checks, heading = "Table 2 matrix", table2_checks(path), "The paper's conclusions (PHYSICS.md 8)"
+            columns = ["conclusion", "these results", "verdict"]
+        elif all(line["run"].startswith("modulation-") for line in table):
+            title, checks, heading = ("Turbulence modulation study", modulation_checks(path),
+                                      "What the modulation changes (on against off)")
+            columns = ["quantity", "these results", "difference"]
+        else:
+            title, checks, heading = "Lift study", lift_checks(path), "The paper's conclusions (PHYSICS.md 8)"
+            columns = ["conclusion", "these results", "verdict"]
+        lines += [f"# {title}: {path.name}", "",
                   f"SIGMAS = {SIGMAS:g}: a step of a trend counts when it exceeds {SIGMAS:g} combined standard "
                   "errors (batch means).", ""]
-        keys = ["row", "run", "status", "cv", "uf_m_s", "dp_mm", "lift", "I_total", "I_total_stderr",
-                "I_excess", "pp_window_per_s", "pw_window_per_s"]
-        lines += _table(keys, [[line[k] for k in keys] for line in table]) + [""]
-        checks = table2_checks(path) if is_table2 else lift_checks(path)
-        lines += ["## The paper's conclusions (PHYSICS.md 8)", ""]
-        lines += _table(["conclusion", "these results", "verdict"], [list(c) for c in checks]) + [""]
+        keys = ["row", "run", "status", "cv", "uf_m_s", "dp_mm", "lift", "turbulence_modulation", "I_total",
+                "I_total_stderr", "I_excess", "pp_window_per_s", "pw_window_per_s"]
+        lines += _table(keys, [[line.get(k, "") for k in keys] for line in table]) + [""]
+        lines += [f"## {heading}", ""]
+        lines += _table(columns, [list(c) for c in checks]) + [""]
         lines += _figures(path / "figures", path)
         out = path / "report.md"
     elif (path / "convergence.csv").exists():

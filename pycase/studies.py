@@ -142,6 +142,17 @@ def lift_plan(preset: str, n_procs: int | None = None, cv: float | None = None,
             for lift in LIFT_STUDY_MODELS]
 
 
+def modulation_plan(preset: str, n_procs: int | None = None, end_time: float | None = None,
+                    window: float | None = None, **case) -> list[PlannedRun]:
+    """One case (a Table 2 row or C_v/U_f/d; the preset's unless given) with
+    Crowe's turbulence modulation on and off (the paper's with / without
+    modulation comparison; PHYSICS.md 4)."""
+    return [PlannedRun(f"modulation-{word}", make_config(preset, n_procs=n_procs, end_time=end_time, window=window,
+                                                         turbulence_modulation=on, **case),
+                       (), f"turbulence modulation {word}")
+            for word, on in (("on", True), ("off", False))]
+
+
 def run_plan(plan: list[PlannedRun], folder: Path, jobs: int = 1, quiet: bool = True,
              log=print) -> list[RunResult]:
     """Run every planned run under `folder`, `jobs` at a time."""
@@ -179,7 +190,7 @@ def run_plan(plan: list[PlannedRun], folder: Path, jobs: int = 1, quiet: bool = 
 
 
 SUMMARY_COLUMNS = [
-    "row", "run", "status", "reason", "cv", "uf_m_s", "dp_mm", "lift",
+    "row", "run", "status", "reason", "cv", "uf_m_s", "dp_mm", "lift", "turbulence_modulation",
     "dp_Pa", "dp_Pa_stderr", "I_total", "I_total_stderr", "I_excess", "I_excess_stderr",
     "in_situ_solids_fraction", "mean_slip_velocity_m_s",
     "pp_window_per_s", "pp_window_per_s_stderr", "pw_window_per_s", "pw_window_per_s_stderr",
@@ -196,6 +207,7 @@ def summary_rows(results: list[RunResult], by_row: bool) -> list[dict]:
         base = {
             "run": res.run.name, "status": res.status, "reason": res.reason,
             "cv": cfg.cv, "uf_m_s": cfg.uf, "dp_mm": cfg.dp * 1e3, "lift": cfg.lift,
+            "turbulence_modulation": "on" if cfg.turbulence_modulation else "off",
             "dp_Pa": p.get("dp_Pa"), "dp_Pa_stderr": p.get("dp_Pa_stderr"),
             "I_total": p.get("I_total"), "I_total_stderr": p.get("I_total_stderr"),
             "I_excess": p.get("I_excess"), "I_excess_stderr": p.get("I_excess_stderr"),
@@ -255,6 +267,23 @@ def lift_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = N
         title = (f"Lift models, ceramic spheres d {cfg.dp * 1e3:g} mm, C_v {cfg.cv * 100:g} %, "
                  f"U_f {cfg.uf:g} m/s (preset {preset})")
         paths += plots.compare_runs(folder / "figures", "lift-study", title,
+                                    [(r.run.label, r.directory) for r in runs])
+    return results, paths
+
+
+def modulation_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = True,
+                     log=print, end_time: float | None = None, window: float | None = None,
+                     **case) -> tuple[list[RunResult], list[Path]]:
+    """The case with the modulation on and off: summary.csv and figures."""
+    plan = modulation_plan(preset, n_procs, end_time, window, **case)
+    results = run_plan(plan, folder, jobs, quiet, log)
+    paths = [write_summary(folder, results, by_row=False)]
+    runs = [r for r in results if r.ok]
+    if runs:
+        cfg = plan[0].cfg
+        title = (f"Turbulence modulation on and off: C_v {cfg.cv * 100:g} %, U_f {cfg.uf:g} m/s, "
+                 f"d {cfg.dp * 1e3:g} mm (preset {preset})")
+        paths += plots.compare_runs(folder / "figures", "modulation-study", title,
                                     [(r.run.label, r.directory) for r in runs])
     return results, paths
 

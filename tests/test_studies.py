@@ -306,3 +306,48 @@ def test_resume_warns_when_the_case_files_or_the_build_changed(tmp_path):
     files, build = casegen.resume_warnings(run)
     assert "system/fvSchemes" in files and "caseParameters" not in files
     assert "0123456789abcdef" in build
+
+
+def test_modulation_study_runs_the_case_on_and_off_and_reports_the_differences(tmp_path, fake, monkeypatch):
+    fake()
+    monkeypatch.chdir(tmp_path)
+    assert cli.main(["modulation-study", "--preset", "smoke", "--case", "3"]) == 0
+    folder = tmp_path / "runs" / "modulation-study-smoke-row3"
+    lines = read_summary(folder)
+    assert [(line["run"], line["turbulence_modulation"], float(line["cv"])) for line in lines] == \
+        [("modulation-off", "off", 0.05), ("modulation-on", "on", 0.05)]
+    assert studies.casegen.read_config(folder / "modulation-off").turbulence_modulation is False
+    assert (folder / "figures" / "modulation-study-profiles.png").exists()
+    # The fake gives both runs the same results: the same within the noise
+    # (u_RMS 0.05 (1 - r^2) on rings 0.3, 0.6, 0.9: mean 0.029, error
+    # sqrt(3) 0.001 / 3); then u_RMS made 0.01 m/s higher with the modulation
+    assert cli.main(["report", str(folder)]) == 0
+    text = (folder / "report.md").read_text()
+    assert "# Turbulence modulation study" in text
+    assert "| u_RMS (area mean) | on 0.029 ± 0.00058 m/s, off 0.029 ± 0.00058 m/s (+0.0 %) | " \
+           "same within the noise |" in text
+    on = folder / "modulation-on" / "results" / "profiles.csv"
+    rows = list(csv.DictReader(open(on)))
+    for row in rows:
+        row["u_rms_m_s"] = str(float(row["u_rms_m_s"]) + 0.01)
+    with open(on, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    assert cli.main(["report", str(folder)]) == 0
+    text = (folder / "report.md").read_text()
+    assert "| u_RMS (area mean) | on 0.039 ± 0.00058 m/s, off 0.029 ± 0.00058 m/s (+34.5 %) | " \
+           "higher with modulation |" in text
+    assert "| I_total | " in text and "| particle-wall collisions | " in text
+
+
+@pytest.mark.parametrize("argv,folder", [
+    (["table2"], "runs/table2-quick"),
+    (["table2", "--preset", "paper", "--end-time", "2", "--window", "0.5"], "runs/table2-paper-2s-w0.5s"),
+    (["lift-study", "--cv", "5", "--uf", "3"], "runs/lift-study-quick-cv5_uf3"),
+    (["mesh-study", "--preset", "paper", "--case", "1", "--end-time", "2"], "runs/mesh-study-paper-row1-2s"),
+    (["modulation-study", "--dp", "1.5"], "runs/modulation-study-quick-dp1.5"),
+    (["time-study", "--out", "elsewhere"], "elsewhere"),
+])
+def test_a_study_folder_names_its_case_and_timing(argv, folder):
+    assert cli._study_folder(cli._parser().parse_args(argv)) == Path(folder)
