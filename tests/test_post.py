@@ -35,6 +35,33 @@ def test_batch_mean_sees_correlation():
     assert err > 5 * np.std(np.sin(t)) / math.sqrt(t.size)
 
 
+def test_collision_rates_from_the_window_steps_in_five_batches():
+    """Hand numbers: quick's window (0.5, 0.6] s is 500 CFD steps of 2e-4 s in
+    5 batches of 100; pp counts 1, 2, 3, 4, 5 per step in the five batches give
+    3 / 2e-4 = 15,000 /s with the error std(1..5)/sqrt(5)/2e-4 = 3,535.5 /s
+    (the two 0.05 s intervals, 450 and 1,050 collisions, gave 15,000 +- 6,000).
+    Steps outside the window count in the totals only."""
+    from pycase.post.results import collision_rates, collision_series
+
+    cfg = make_config("quick")
+    dt = cfg.timing.dt_cfd
+    t = np.round(np.arange(1, 3001) * dt, 6)  # steps ending at 2e-4 ... 0.6 s
+    inside = t > 0.5 + dt / 2
+    pp = np.where(inside, 0.0, 7.0)  # 7 a step before the window
+    pp[inside] = np.repeat([1.0, 2, 3, 4, 5], 100)
+    steps = {"t": t, "pp_window": pp, "pw_window": np.where(inside, 1.0, 0.0),
+             "pp_all": 2 * pp, "pw_all": np.ones_like(t)}
+    rates = collision_rates(steps, cfg)
+    assert rates["n_steps"] == 500
+    assert rates["pp_window_per_s"] == pytest.approx(15_000)
+    assert rates["pp_window_per_s_stderr"] == pytest.approx(np.std([1, 2, 3, 4, 5], ddof=1) / math.sqrt(5) / dt)
+    assert rates["pp_window_per_s_stderr"] == pytest.approx(3535.5, abs=0.1)
+    assert rates["pw_window_per_s"] == pytest.approx(5000) and rates["pw_window_per_s_stderr"] == 0
+    assert rates["pp_window_total"] == 2500 * 7 + 1500
+    series = collision_series(steps, cfg)  # the 0.05 s intervals of collisions.csv
+    assert len(series["t_start"]) == 12 and series["pp_window"][-2:].tolist() == [450, 1050]
+
+
 def test_ring_means():
     r = np.array([0.1, 0.2, 0.8, 0.9, 0.95])
     v = np.array([1.0, 3.0, 10.0, 20.0, 30.0])

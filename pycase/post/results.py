@@ -152,10 +152,10 @@ def pressure_drop(run_dir: Path, cfg) -> dict:
 COLLISION_COLUMNS = ("pp_window", "pw_window", "pp_all", "pw_all")
 
 
-def collision_series(run_dir: Path, cfg) -> dict[str, np.ndarray]:
-    """Collision counts per sampling interval (the write interval, 0.05 s):
+def collision_series(steps: dict[str, np.ndarray], cfg) -> dict[str, np.ndarray]:
+    """Collision counts per sampling interval (the write interval, 0.05 s),
+    from the per-step counts (readers.collision_counts):
     {'t_start', 't_end', column: counts} for the intervals the run covered."""
-    steps = collision_counts(run_dir)
     width = cfg.timing.write_interval
     n = int(math.floor(steps["t"].max() / width + 1e-6)) if steps["t"].size else 0
     t_start = np.arange(n) * width
@@ -167,17 +167,21 @@ def collision_series(run_dir: Path, cfg) -> dict[str, np.ndarray]:
     return out
 
 
-def collision_rates(series: dict, cfg) -> dict:
-    """Collision rates (1/s) over the averaging window, with batch-means errors."""
+def collision_rates(steps: dict[str, np.ndarray], cfg) -> dict:
+    """Collision rates (1/s) over the averaging window, from the counts of
+    its CFD steps, with the standard error of N_BATCHES batch means, as for
+    the profiles and the pressure drop (batches of the 0.05 s write interval
+    gave only 2 on a 0.1 s window: an error from one degree of freedom)."""
     t_lo, t_hi = cfg.timing.average_start, cfg.timing.average_end
-    sel = (series["t_start"] >= t_lo - 1e-9) & (series["t_end"] <= t_hi + 1e-9)
-    width = cfg.timing.write_interval
-    out = {"window_z_m": list(cfg.sampling.collision_window), "interval_s": width,
-           "n_intervals": int(sel.sum())}
+    dt = cfg.timing.dt_cfd
+    # the step ending at t covers (t - dt, t]; half a step of slack for the written times' rounding
+    sel = (steps["t"] > t_lo + dt / 2) & (steps["t"] <= t_hi + dt / 2)
+    out = {"window_z_m": list(cfg.sampling.collision_window), "n_steps": int(sel.sum()),
+           "n_batches": N_BATCHES}
     for name in COLLISION_COLUMNS:
-        mean, err = batch_mean(series[name][sel] / width)
+        mean, err = batch_mean(steps[name][sel] / dt)
         out[f"{name}_per_s"], out[f"{name}_per_s_stderr"] = mean, err
-        out[f"{name}_total"] = int(series[name].sum())
+        out[f"{name}_total"] = int(steps[name].sum())
     return out
 
 
@@ -192,7 +196,8 @@ def post_process(run_dir: Path, timings: dict | None = None) -> dict:
     series = pressure.pop("series")
     prof = {name: [row[i] for row in rows] for i, name in enumerate(header)}
     escaped = sum(log["particles_escaped"].values())
-    collisions = collision_series(run_dir, cfg) if cfg.cv > 0 else None
+    steps = collision_counts(run_dir) if cfg.cv > 0 else None
+    collisions = collision_series(steps, cfg) if steps is not None else None
     summary = {
         "inputs": {"cv": cfg.cv, "uf_m_s": cfg.uf, "dp_m": cfg.dp, "preset": cfg.preset,
                    "table2_row": cfg.table2_row, "n_procs": cfg.n_procs},
@@ -209,7 +214,7 @@ def post_process(run_dir: Path, timings: dict | None = None) -> dict:
         },
         "in_situ_solids_fraction_profile_plane": _area_mean(prof["alpha_p"]),
         "mean_slip_velocity_m_s": _area_mean(np.array(prof["Uz_fluid_m_s"]) - np.array(prof["Uz_particle_m_s"])),
-        "collisions": collision_rates(collisions, cfg) if collisions is not None else None,
+        "collisions": collision_rates(steps, cfg) if steps is not None else None,
         "wall_time_s": dict(timings or {}, solver_execution_time_s=log["execution_time_s"]),
     }
     _write_profiles(run_dir / "results" / "profiles.csv", header, rows)
@@ -235,15 +240,16 @@ def _write_profiles(path: Path, header: list[str], rows: list[list[float]]) -> N
 
 
 def window_results(run_dir: Path, cfg, dest: Path) -> Path:
-    """The profiles and pressure figures of a finished run over another
-    averaging window (cfg's, within the run's simulated time), written as
-    dest/results/{profiles.csv,summary.json}: for the time study."""
+    """The profiles, pressure drop and collision rates of a finished run over
+    another averaging window (cfg's, within the run's simulated time), written
+    as dest/results/{profiles.csv,summary.json}: for the time study."""
     header, rows = radial_profiles(run_dir, cfg)
     pressure = pressure_drop(run_dir, cfg)
     pressure.pop("series")
     _write_profiles(Path(dest) / "results" / "profiles.csv", header, rows)
     summary = {"source_run": str(run_dir), "averaging_window_s": [cfg.timing.average_start, cfg.timing.average_end],
-               "pressure": pressure}
+               "pressure": pressure,
+               "collisions": collision_rates(collision_counts(run_dir), cfg) if cfg.cv > 0 else None}
     atomic_write(Path(dest) / "results" / "summary.json", json.dumps(_clean(summary), indent=2) + "\n")
     return Path(dest)
 
