@@ -87,6 +87,10 @@ def _parser() -> argparse.ArgumentParser:
             study.add_argument("--uf", type=float, metavar="M_S", help="inlet water velocity in m/s (default: the preset's)")
         if name == "modulation-study":
             _case_options(study)
+        if name == "table2":
+            study.add_argument("--rows", metavar="N,N,...",
+                               help="only these Table 2 rows (e.g. 4,5,6: the U_f group); the summary and figures "
+                                    "still cover every run finished in the folder")
 
     sp = sub.add_parser("single-phase", help="water alone at 1.5, 3 and 4.5 m/s against Colebrook and the log law")
     sp.add_argument("--preset", default="quick", help=f"one of {', '.join(PRESETS)} (default quick)")
@@ -199,6 +203,16 @@ def cmd_run(args) -> int:
     return 0
 
 
+def _rows(text: str | None) -> list[int] | None:
+    """--rows 4,5,6 as a list of row numbers."""
+    if text is None:
+        return None
+    try:
+        return [int(word) for word in text.split(",")]
+    except ValueError:
+        raise ConfigError("rows", text, "not a comma-separated list of row numbers", "e.g. 4,5,6") from None
+
+
 def _study_folder(args) -> Path:
     """The default folder of a study: its name and preset, then its case and
     timing when they are not the preset's (runs/mesh-study-paper-row1-2s-w1s)."""
@@ -220,7 +234,7 @@ def cmd_study(args) -> int:
                           f"a folder written by run-case {args.command}")
     if args.command == "table2":
         results, paths = studies.table2(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs,
-                                        end_time=args.end_time, window=args.window)
+                                        end_time=args.end_time, window=args.window, rows=_rows(args.rows))
     elif args.command == "modulation-study":
         results, paths = studies.modulation_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs,
                                                   end_time=args.end_time, window=args.window, **_study_case(args))

@@ -239,13 +239,31 @@ def write_summary(folder: Path, results: list[RunResult], by_row: bool) -> Path:
     return write_csv(Path(folder) / "summary.csv", SUMMARY_COLUMNS, summary_rows(results, by_row))
 
 
+def _as_found(run: PlannedRun, folder: Path) -> RunResult:
+    """A planned run that was not asked for this time: its results if it finished before."""
+    out = Path(folder) / run.name
+    if is_finished(out, run.cfg) and same_case(casegen.read_config(out), run.cfg):
+        return RunResult(run, out, "skipped", summary=json.loads((out / "results" / "summary.json").read_text()))
+    return RunResult(run, out, "not run", "not among the rows asked for")
+
+
 def table2(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = True,
-           log=print, end_time: float | None = None,
-           window: float | None = None) -> tuple[list[RunResult], list[Path]]:
-    """Run (or resume) the Table 2 matrix; write summary.csv and the figure sets."""
-    results = run_plan(table2_plan(preset, n_procs, end_time, window), folder, jobs, quiet, log)
-    paths = [write_summary(folder, results, by_row=True)]
-    by_row = {row: res for res in results for row in res.run.rows}
+           log=print, end_time: float | None = None, window: float | None = None,
+           rows: list[int] | None = None) -> tuple[list[RunResult], list[Path]]:
+    """Run (or resume) the Table 2 matrix, or only the runs of `rows` (a run
+    shared by rows 2, 6 and 9 counts for each); write summary.csv and the
+    figure sets of the whole folder (runs finished before included).  Returns
+    the results of the runs asked for."""
+    for row in rows or ():
+        if row not in TABLE2:
+            raise ConfigError("rows", row, "no such Table 2 row", f"{min(TABLE2)}-{max(TABLE2)}")
+    plan = table2_plan(preset, n_procs, end_time, window)
+    chosen = [run for run in plan if rows is None or set(run.rows) & set(rows)]
+    results = run_plan(chosen, folder, jobs, quiet, log)
+    asked = {res.run.name for res in results}
+    everything = results + [_as_found(run, folder) for run in plan if run.name not in asked]
+    paths = [write_summary(folder, everything, by_row=True)]
+    by_row = {row: res for res in everything for row in res.run.rows}
     for group, (rows, xlabel, value) in TABLE2_GROUPS.items():
         runs = [by_row[row] for row in rows if by_row[row].ok]
         if runs:

@@ -126,6 +126,30 @@ def test_interrupted_matrix_resumes_without_redoing_finished_runs(tmp_path, fake
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
 
 
+def test_rows_run_part_of_the_matrix_and_the_summary_keeps_the_rest(tmp_path, fake, monkeypatch):
+    """--rows 4,5,6 runs the U_f group (row 6 is row 2's run); a later call
+    with other rows adds to the same folder, and the summary lists every row."""
+    solver = fake()
+    monkeypatch.chdir(tmp_path)
+    assert cli.main(["table2", "--preset", "smoke", "--rows", "4,5,6"]) == 0  # the runs asked for finished
+    assert sorted(solver.calls) == ["row2", "row4", "row5"]
+    folder = tmp_path / "runs" / "table2-smoke"
+    status = {int(line["row"]): line["status"] for line in read_summary(folder)}
+    assert status == {1: "not run", 2: "done", 3: "not run", 4: "done", 5: "done", 6: "done", 7: "not run",
+                      8: "not run", 9: "done"}
+    solver.calls.clear()
+    assert cli.main(["table2", "--preset", "smoke", "--rows", "1,3"]) == 0
+    assert sorted(solver.calls) == ["row1", "row3"]
+    status = {int(line["row"]): line["status"] for line in read_summary(folder)}
+    assert [row for row, word in status.items() if word == "not run"] == [7, 8]
+    assert {status[row] for row in (2, 4, 5)} == {"skipped"}  # finished before, still in the summary
+    assert cli.main(["report", str(folder)]) == 0
+    text = (folder / "report.md").read_text()
+    assert "| C_v 1 → 2.5 → 5 %: I rises |" in text and "| d 1 → 1.5 → 2 mm: trends | runs missing or failed |" in text
+    for bad in ("0", "4,x"):
+        assert cli.main(["table2", "--preset", "smoke", "--rows", bad]) == 2
+
+
 def test_a_stop_request_starts_no_further_run(tmp_path, fake, monkeypatch):
     """Ctrl-C during a study: the runs after the interrupted one are not
     generated or started (measured before this was checked: the two runs
