@@ -157,7 +157,8 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
 def lift_checks(folder: Path) -> list[tuple[str, str, str]]:
     """PHYSICS.md 8, item 1."""
     with open(folder / "summary.csv") as f:
-        lines = {line["lift"]: line for line in csv.DictReader(f) if line["status"] != "failed"}
+        # only runs with results (failed, interrupted or not started ones have none)
+        lines = {line["lift"]: line for line in csv.DictReader(f) if line["status"] in ("done", "skipped")}
     if set(lines) != {"none", "saffman-magnus", "loth"}:
         return [("lift comparison", "runs missing or failed", "inconclusive")]
     prof = {lift: _profiles(folder / line["run"]) for lift, line in lines.items()}

@@ -189,6 +189,14 @@ def test_lift_study_cli(tmp_path, fake, capsys):
     assert [line["lift"] for line in lines] == ["loth", "none", "saffman-magnus"]  # sorted by run name
     assert (out / "figures" / "lift-study-profiles.png").exists()
     assert "3 of 3 runs finished" in capsys.readouterr().out
+    # a run without results (interrupted) makes the comparison inconclusive
+    # instead of failing the report on its missing files
+    text = out.joinpath("summary.csv").read_text().replace("lift-none,skipped", "lift-none,interrupted")
+    text = text.replace("lift-none,done", "lift-none,interrupted")
+    out.joinpath("summary.csv").write_text(text)
+    (out / "lift-none" / "results" / "summary.json").unlink()
+    assert cli.main(["report", str(out)]) == 0
+    assert "| lift comparison | runs missing or failed | inconclusive |" in (out / "report.md").read_text()
 
 
 def test_study_bad_inputs_fail_before_anything_is_written(tmp_path, fake):
