@@ -86,6 +86,23 @@ def _collision_q(summary, key) -> Quantity:
     return _q(c.get(f"{key}_per_s"), c.get(f"{key}_per_s_stderr"))
 
 
+def not_at_the_plane(runs: dict[str, dict]) -> str | None:
+    """Which runs ({label: summary}) had no particles at the profile plane for
+    part of the averaging window (so their profiles and collision rates
+    describe the particle front or the water alone); None when all had.  A
+    summary without the record (post-processed before it existed) counts as
+    having them."""
+    missing = []
+    for label, summary in runs.items():
+        record = summary.get("profile_plane_particles")
+        if record and not record["present_throughout_window"]:
+            first = record["first_sample_with_particles_s"]
+            missing.append(f"{label} (first at {first:g} s)" if first is not None else f"{label} (none by the end)")
+    if not missing:
+        return None
+    return "no particles at the profile plane for the whole averaging window: " + ", ".join(missing)
+
+
 def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
     """(conclusion, evidence, verdict) for PHYSICS.md 8, items 2-4."""
     with open(folder / "summary.csv") as f:
@@ -107,6 +124,10 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
         data = group(name)
         if data is None:
             checks.append((f"{what}: trends", "runs missing or failed", "inconclusive"))
+            continue
+        absent = not_at_the_plane({f"row {row}": s for row, (s, _) in zip(TABLE2_GROUPS[name][0], data)})
+        if absent:
+            checks.append((f"{what}: trends", absent, "inconclusive"))
             continue
         i_total = [_pressure_q(s, "I_total") for s, _ in data]
         centre = [_profile_q(p, "alpha_p", 0) for _, p in data]
@@ -141,16 +162,19 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
     ranges = {}
     for name in TABLE2_GROUPS:
         data = group(name)
-        if data is not None:
+        if data is not None and not not_at_the_plane({str(i): s for i, (s, _) in enumerate(data)}):
             values = [_pressure_q(s, "I_total") for s, _ in data]
             high = max(values, key=lambda q: q.value)
             low = min(values, key=lambda q: q.value)
             ranges[name] = high.minus(low)
+    what = "I changes most with U_f, least with d (range of I over each group)"
     if len(ranges) == 3:
         order = [ranges["dp"], ranges["cv"], ranges["uf"]]
-        checks.append(("I changes most with U_f, least with d (range of I over each group)",
-                       ", ".join(f"{k}: {q.value:.4g} ± {q.error:.2g}" for k, q in ranges.items()),
+        checks.append((what, ", ".join(f"{k}: {q.value:.4g} ± {q.error:.2g}" for k, q in ranges.items()),
                        trend(order)))
+    else:
+        checks.append((what, "a group has runs missing, failed or without particles at the profile plane",
+                       "inconclusive"))
     return checks
 
 
@@ -162,6 +186,9 @@ def lift_checks(folder: Path) -> list[tuple[str, str, str]]:
     if set(lines) != {"none", "saffman-magnus", "loth"}:
         return [("lift comparison", "runs missing or failed", "inconclusive")]
     prof = {lift: _profiles(folder / line["run"]) for lift, line in lines.items()}
+    absent = not_at_the_plane({f"lift {lift}": _summary(folder / line["run"]) for lift, line in lines.items()})
+    if absent:
+        return [("lift comparison", absent, "inconclusive")]
 
     def centre(lift):
         return _profile_q(prof[lift], "alpha_p", 0)
@@ -196,6 +223,9 @@ def modulation_checks(folder: Path) -> list[tuple[str, str, str]]:
     if set(lines) != {"on", "off"}:
         return [("modulation on against off", "runs missing or failed", "inconclusive")]
     data = {word: (_summary(folder / line["run"]), _profiles(folder / line["run"])) for word, line in lines.items()}
+    absent = not_at_the_plane({f"modulation {word}": s for word, (s, _) in data.items()})
+    if absent:
+        return [("modulation on against off", absent, "inconclusive")]
 
     def compare(what, get, unit=""):
         on, off = get(*data["on"]), get(*data["off"])

@@ -62,6 +62,25 @@ def test_collision_rates_from_the_window_steps_in_five_batches():
     assert len(series["t_start"]) == 12 and series["pp_window"][-2:].tolist() == [450, 1050]
 
 
+def test_profile_plane_particles_says_whether_the_window_had_particles(tmp_path):
+    """Slab samples of 0, 0, 2, 5, 4 particles at 0.4-0.6 s (quick's window
+    0.5-0.6 s): present throughout, first at 0.5 s; without the 0.6 s ones, not."""
+    from pycase.post.results import profile_plane_particles
+
+    cfg = make_config("quick")
+    folder = tmp_path / "postProcessing" / "lagrangian" / "kinematicCloud" / "slabSampler"
+    for t, n in (("0.4", 0), ("0.45", 0), ("0.5", 2), ("0.55", 5), ("0.6", 4)):
+        (folder / t).mkdir(parents=True)
+        rows = "".join(f"0 0 2.2 0 0 4.5 0.002\n" for _ in range(n))
+        (folder / t / "particles.dat").write_text("# x y z Ux Uy Uz d\n" + rows)
+    record = profile_plane_particles(tmp_path, cfg)
+    assert record["window_counts"] == [2, 5, 4] and record["first_sample_with_particles_s"] == 0.5
+    assert record["present_throughout_window"] is True
+    (folder / "0.6" / "particles.dat").write_text("# x y z Ux Uy Uz d\n")
+    assert profile_plane_particles(tmp_path, cfg)["present_throughout_window"] is False
+    assert profile_plane_particles(tmp_path / "nothing", cfg) is None
+
+
 def test_ring_means():
     r = np.array([0.1, 0.2, 0.8, 0.9, 0.95])
     v = np.array([1.0, 3.0, 10.0, 20.0, 30.0])

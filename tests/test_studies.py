@@ -235,6 +235,26 @@ def test_report_of_matrix_and_run(tmp_path, fake):
     assert cli.main(["report", str(tmp_path)]) == 2
 
 
+def test_a_group_whose_particles_had_not_reached_the_plane_is_inconclusive(tmp_path, fake):
+    """Quick's 0.6 s at U_f 1.5 m/s: no particle at the profile plane; its
+    I is the water's, and the U_f trends would be judged on it."""
+    fake()
+    folder = tmp_path / "t2"
+    studies.table2("smoke", folder, log=lambda *_: None)
+    path = folder / "row4" / "results" / "summary.json"
+    summary = json.loads(path.read_text())
+    summary["profile_plane_particles"] = {"first_sample_with_particles_s": None, "window_counts": [0, 0, 0],
+                                          "window_sample_times_s": [0.1, 0.15, 0.2],
+                                          "present_throughout_window": False}
+    path.write_text(json.dumps(summary))
+    assert cli.main(["report", str(folder)]) == 0
+    text = (folder / "report.md").read_text()
+    assert "| U_f 1.5 → 3 → 4.5 m/s: trends | no particles at the profile plane for the whole averaging window: " \
+           "row 4 (none by the end) | inconclusive |" in text
+    assert "| C_v 1 → 2.5 → 5 %: I rises | " in text  # the other groups are judged
+    assert "| I changes most with U_f, least with d (range of I over each group) | a group has runs missing" in text
+
+
 def test_mesh_study_meshes_are_the_papers():
     # The paper's meshes: about 6e4, 9e4 and 1.1e5 cells
     from pycase.mesh import ogrid

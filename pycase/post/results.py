@@ -185,6 +185,23 @@ def collision_rates(steps: dict[str, np.ndarray], cfg) -> dict:
     return out
 
 
+def profile_plane_particles(run_dir: Path, cfg) -> dict | None:
+    """The particles in the slab round the profile plane (slabSampler, every
+    write interval) at the samples of the averaging window, and the first
+    sample with any: whether the particles had reached the plane for the whole
+    window, which a profile or trend needs.  None without slab samples."""
+    samples = slab_samples(run_dir)
+    if not samples:
+        return None
+    t_lo, t_hi = cfg.timing.average_start, cfg.timing.average_end
+    counts = {t: int(len(c["d"])) for t, c in samples.items()}
+    window = {t: n for t, n in counts.items() if t_lo - 1e-9 <= t <= t_hi + 1e-9}
+    first = next((t for t, n in counts.items() if n > 0), None)
+    return {"first_sample_with_particles_s": first, "window_sample_times_s": list(window),
+            "window_counts": list(window.values()),
+            "present_throughout_window": bool(window) and min(window.values()) > 0}
+
+
 def post_process(run_dir: Path, timings: dict | None = None) -> dict:
     """Write results/summary.json and results/profiles.csv; return the summary."""
     run_dir = Path(run_dir)
@@ -213,6 +230,7 @@ def post_process(run_dir: Path, timings: dict | None = None) -> dict:
             "injection_rate_per_s": cfg.injection_rate,
         },
         "in_situ_solids_fraction_profile_plane": _area_mean(prof["alpha_p"]),
+        "profile_plane_particles": profile_plane_particles(run_dir, cfg) if cfg.cv > 0 else None,
         "mean_slip_velocity_m_s": _area_mean(np.array(prof["Uz_fluid_m_s"]) - np.array(prof["Uz_particle_m_s"])),
         "collisions": collision_rates(steps, cfg) if steps is not None else None,
         "wall_time_s": dict(timings or {}, solver_execution_time_s=log["execution_time_s"]),
@@ -249,7 +267,8 @@ def window_results(run_dir: Path, cfg, dest: Path) -> Path:
     _write_profiles(Path(dest) / "results" / "profiles.csv", header, rows)
     summary = {"source_run": str(run_dir), "averaging_window_s": [cfg.timing.average_start, cfg.timing.average_end],
                "pressure": pressure,
-               "collisions": collision_rates(collision_counts(run_dir), cfg) if cfg.cv > 0 else None}
+               "collisions": collision_rates(collision_counts(run_dir), cfg) if cfg.cv > 0 else None,
+               "profile_plane_particles": profile_plane_particles(run_dir, cfg) if cfg.cv > 0 else None}
     atomic_write(Path(dest) / "results" / "summary.json", json.dumps(_clean(summary), indent=2) + "\n")
     return Path(dest)
 
