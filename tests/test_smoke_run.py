@@ -302,3 +302,15 @@ def test_window_results_of_a_finished_run(particles, tmp_path):
     shorter = read_run(window_results(out, cfg.validate(), tmp_path / "shorter"))
     assert shorter[0]["averaging_window_s"] == [0.15, 0.2]
     assert shorter[0]["pressure"]["n_samples"] < summary["pressure"]["n_samples"]
+
+
+def test_post_again_gives_the_same_results_and_keeps_the_run_timings(particles):
+    """`run-case post` on a finished run: the same numbers, and the runner's
+    mesh and solver wall times stay in summary.json (a re-post dropped them)."""
+    out, summary, prof = particles
+    assert cli.main(["post", str(out)]) == 0
+    again, again_prof = read_run(out)
+    assert again["wall_time_s"] == summary["wall_time_s"] and again["wall_time_s"]["solver_s"] > 0
+    assert again["pressure"]["I_total"] == summary["pressure"]["I_total"]
+    for name in prof:
+        np.testing.assert_array_equal(again_prof[name], prof[name])

@@ -207,6 +207,11 @@ def post_process(run_dir: Path, timings: dict | None = None) -> dict:
     run_dir = Path(run_dir)
     cfg = read_config(run_dir)
     record = json.loads((run_dir / "case.json").read_text())
+    previous = run_dir / "results" / "summary.json"
+    if timings is None and previous.exists():
+        # post-processed again (`run-case post`): keep the runner's timings of the run
+        timings = {key: value for key, value in json.loads(previous.read_text()).get("wall_time_s", {}).items()
+                   if key != "solver_execution_time_s"}
     log = solver_log(run_dir, foamenv.SOLVER)
     header, rows = radial_profiles(run_dir, cfg)
     pressure = pressure_drop(run_dir, cfg)
