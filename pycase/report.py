@@ -120,6 +120,7 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
     def evidence(values: list[Quantity], unit="") -> str:
         return " → ".join(f"{q.value:.4g} ± {q.error:.2g}{unit}" for q in values)
 
+    judged = {}  # the groups whose runs all have results with particles at the plane
     for name, what in (("cv", "C_v 1 → 2.5 → 5 %"), ("uf", "U_f 1.5 → 3 → 4.5 m/s"), ("dp", "d 1 → 1.5 → 2 mm")):
         data = group(name)
         if data is None:
@@ -129,6 +130,7 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
         if absent:
             checks.append((f"{what}: trends", absent, "inconclusive"))
             continue
+        judged[name] = data
         i_total = [_pressure_q(s, "I_total") for s, _ in data]
         centre = [_profile_q(p, "alpha_p", 0) for _, p in data]
         pp = [_collision_q(s, "pp_window") for s, _ in data]
@@ -160,13 +162,11 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
                        f"pw {pw[-1].value:.4g} ± {pw[-1].error:.2g} /s, pp {pp[-1].value:.4g} ± {pp[-1].error:.2g} /s",
                        greater(pp[-1], pw[-1])))
     ranges = {}
-    for name in TABLE2_GROUPS:
-        data = group(name)
-        if data is not None and not not_at_the_plane({str(i): s for i, (s, _) in enumerate(data)}):
-            values = [_pressure_q(s, "I_total") for s, _ in data]
-            high = max(values, key=lambda q: q.value)
-            low = min(values, key=lambda q: q.value)
-            ranges[name] = high.minus(low)
+    for name, data in judged.items():
+        values = [_pressure_q(s, "I_total") for s, _ in data]
+        high = max(values, key=lambda q: q.value)
+        low = min(values, key=lambda q: q.value)
+        ranges[name] = high.minus(low)
     what = "I changes most with U_f, least with d (range of I over each group)"
     if len(ranges) == 3:
         order = [ranges["dp"], ranges["cv"], ranges["uf"]]
@@ -230,8 +230,8 @@ def modulation_checks(folder: Path) -> list[tuple[str, str, str]]:
     def compare(what, get, unit=""):
         on, off = get(*data["on"]), get(*data["off"])
         change = on.minus(off)
-        verdict = ("higher with modulation" if change.value > SIGMAS * change.error else
-                   "lower with modulation" if -change.value > SIGMAS * change.error else "same within the noise")
+        verdict = {"shown": "higher with modulation", "contradicted": "lower with modulation"}.get(
+            greater(on, off), "same within the noise")
         return (what, f"on {on.value:.4g} ± {on.error:.2g}{unit}, off {off.value:.4g} ± {off.error:.2g}{unit} "
                       f"({change.value / off.value * 100 if off.value else math.nan:+.1f} %)", verdict)
 
