@@ -241,13 +241,20 @@ def test_interrupted_run_resumes_to_the_same_result(sig, particles, tmp_path_fac
         assert stopped >= t_stop - 1e-9  # written where it stopped, not at the last 0.05 s
     else:
         assert proc.returncode == -signal.SIGKILL
-        assert stopped < t_stop  # only the regular writes
         # The orphaned solver dies at its next write to the closed pipe; until
         # then it holds the directory's lock (a resume is refused meanwhile)
         deadline = time.monotonic() + 60
         while runner.lock_holders(out) and time.monotonic() < deadline:
             time.sleep(0.2)
         assert not runner.lock_holders(out)
+        # Only the regular writes: the last multiple of the 0.05 s write
+        # interval the solver reached (`stopped < t_stop` raced: a t_stop just
+        # below 0.1 s let the solver reach and write 0.1 s before the kill)
+        # (the step of the log's last "Time =" may have been cut before its write)
+        stopped = runner.latest_time(out)
+        reached = _solver_time(log)
+        regular = {round(math.floor(t / 0.05 + 1e-6) * 0.05, 9) for t in (reached, reached - 2e-4)}
+        assert round(stopped, 9) in regular, (stopped, reached)
     assert stopped < 0.2
     assert cli.main(["run", "--resume", str(out), "--quiet"]) == 0
     summary, prof = read_run(out)
