@@ -193,5 +193,39 @@ def resume_warnings(run_dir: Path) -> list[str]:
     return warnings
 
 
+def retime(run_dir: Path, cfg: CaseConfig) -> Path | None:
+    """Give a run directory a new end time and averaging window (cfg: its
+    case with only those changed; studies.check_retiming says so): the
+    solver's endTime in system/caseParameters and case.json (each written
+    whole), the change recorded in case.json's "retimed".  Results of the
+    old end time are kept: results/ moves to results-to-<end>s/, which is
+    returned (None when there were none)."""
+    from .atomic import atomic_path, atomic_write
+
+    run_dir = Path(run_dir)
+    record = json.loads((run_dir / "case.json").read_text())
+    old = CaseConfig.from_dict(record["config"]).timing
+    kept = None
+    if (run_dir / "results").exists():
+        kept = run_dir / f"results-to-{old.end_time:g}s"
+        for n in range(2, 100):
+            if not kept.exists():
+                break
+            kept = run_dir / f"results-to-{old.end_time:g}s-{n}"
+        (run_dir / "results").rename(kept)
+    parameters = run_dir / "system" / "caseParameters"
+    with atomic_path(parameters) as tmp:
+        tmp.write_bytes(parameters.read_bytes())
+        with FoamFile(tmp) as f:
+            f["endTime"] = case_parameters(cfg)["endTime"]
+    record.setdefault("retimed", []).append(
+        {"from": {"end_time": old.end_time, "average": [old.average_start, old.average_end]},
+         "to": {"end_time": cfg.timing.end_time, "average": [cfg.timing.average_start, cfg.timing.average_end]},
+         "build_id": foamenv.build_id(), "git_commit": git_commit()})
+    record["config"] = cfg.to_dict()
+    atomic_write(run_dir / "case.json", json.dumps(record, indent=2, sort_keys=True) + "\n")
+    return kept
+
+
 def read_config(run_dir: Path) -> CaseConfig:
     return CaseConfig.from_dict(json.loads((Path(run_dir) / "case.json").read_text())["config"])

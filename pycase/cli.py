@@ -12,7 +12,7 @@ from pathlib import Path
 
 from . import foamenv, models, report, runner, studies
 from .casegen import disk_estimate, read_config
-from .config import LIFT_MODELS, PRESETS, TABLE2, WALL_FUNCTIONS, ConfigError, load_config_file, make_config
+from .config import LIFT_MODELS, PRESETS, TABLE2, WALL_FUNCTIONS, ConfigError, load_config_file, make_config, retimed
 from .models import MODELS
 from .post import post_process
 
@@ -54,7 +54,8 @@ def _parser() -> argparse.ArgumentParser:
     which.add_argument("--dp", type=float, metavar="MM", help="particle diameter in mm")
     run.add_argument("--config", type=Path, metavar="FILE.toml",
                      help="the case from a TOML file with case.json's fields (SI units; unset ones from its preset)")
-    run.add_argument("--resume", type=Path, metavar="DIR", help="continue an interrupted run directory to its end time")
+    run.add_argument("--resume", type=Path, metavar="DIR", help="continue an interrupted run directory to its end time, or a run to a "
+                     "later one with --end-time (and --window); the old end time's results are kept")
     run.add_argument("--preset", help=f"one of {', '.join(PRESETS)} (default quick)")
     run.add_argument("--lift", choices=LIFT_MODELS,
                      help="lift set: Loth shear+spin (default), Saffman-Mei + Magnus, or none")
@@ -139,13 +140,20 @@ CASE_OPTIONS = ("case", "cv", "uf", "dp", "preset", "lift", "n_procs", "end_time
                 "turbulence_modulation", "wall_function")
 
 
+# Case options a resumed run takes: it continues to another end time (or window)
+RETIMING_OPTIONS = ("end_time", "window")
+
+
 def _config_from_args(args):
     given = [name for name in CASE_OPTIONS if getattr(args, name) is not None]
+    if args.resume is not None:
+        given = [name for name in given if name not in RETIMING_OPTIONS]
     for source in ("resume", "config"):
         if getattr(args, source) is not None and given:
             raise ConfigError(given[0], getattr(args, given[0]), f"--{source} takes the case from "
                               f"{'the run directory' if source == 'resume' else 'the file'}",
-                              f"--{source} alone (with --out/--quiet), or the case options without it")
+                              f"--{source} alone (with --out/--quiet{', --end-time, --window' if source == 'resume' else ''}), "
+                              "or the case options without it")
     if args.resume is not None and args.config is not None:
         raise ConfigError("config", str(args.config), "--resume continues the run directory's own case",
                           "either --resume DIR or --config FILE")
@@ -153,7 +161,10 @@ def _config_from_args(args):
         if not (args.resume / "case.json").exists():
             raise ConfigError("resume", str(args.resume), "not a run directory (no case.json)",
                               "a directory made by run-case run")
-        return read_config(args.resume)
+        cfg = read_config(args.resume)
+        if args.end_time is None and args.window is None:
+            return cfg
+        return retimed(cfg, end_time=args.end_time, window=args.window)
     if args.config is not None:
         return load_config_file(args.config)
     if args.case is not None and any(v is not None for v in (args.cv, args.uf, args.dp)):
@@ -185,8 +196,11 @@ def cmd_run(args) -> int:
         raise ConfigError("out", str(args.out), "--resume continues in its own directory", f"{args.resume} or no --out")
     out = args.resume or args.out or _default_out(cfg)
     if out.exists():
-        studies.check_same_case(cfg, out)
-        print(f"run-case: resuming {out} from t = {runner.latest_time(out):g} s")
+        retiming = args.resume is not None and studies.check_retiming(cfg, out)
+        if not retiming:
+            studies.check_same_case(cfg, out)
+        print(f"run-case: resuming {out} from t = {runner.latest_time(out):g} s"
+              + (f" to the new end time {cfg.timing.end_time:g} s" if retiming else ""))
     else:
         print(f"run-case: {out}: C_v {cfg.cv * 100:g} %, U_f {cfg.uf:g} m/s, d {cfg.dp * 1000:g} mm, "
               f"preset {cfg.preset}, {cfg.injection_rate:.1f} particles/s")
@@ -194,7 +208,7 @@ def cmd_run(args) -> int:
         kept = "every field time" if cfg.timing.keep_times == 0 else f"the last {disk['times_kept']} field times"
         print(f"run-case: expected disk use {disk['total'] / 1e6:.0f} MB ({kept}, "
               f"{disk['per_time_last'] / 1e6:.1f} MB each once the pipe is full; timing.keep_times sets how many)")
-    summary, _ = studies.run_or_resume(cfg, out, quiet=args.quiet,
+    summary, _ = studies.run_or_resume(cfg, out, quiet=args.quiet, retime=args.resume is not None,
                                        log=lambda line: print(line, file=sys.stderr))
     p = summary["pressure"]
     print(f"run-case: done in {summary['wall_time_s']['solver_s']:.0f} s: dp = {p['dp_Pa']:.0f} +- "

@@ -411,22 +411,34 @@ def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: flo
         if value is not None:
             data[name] = value
     if end_time is not None or window is not None:
-        timing = data.setdefault("timing", {})
-        base = _merge(dataclasses.asdict(Timing()), timing)
-        for name, value in (("end_time", end_time), ("window", window)):
-            if value is not None and not (isinstance(value, (int, float)) and not isinstance(value, bool)
-                                          and math.isfinite(value) and value > 0):
-                raise ConfigError(name, value, "must be a positive number", "> 0 s")
-        end = base["end_time"] if end_time is None else end_time
-        # The averaging window ends at the end time; its length is kept unless
-        # given (cut at t = 0 for a run shorter than the preset's window).
-        length = base["average_end"] - base["average_start"] if window is None else window
-        if window is not None and window > end:
-            raise ConfigError("window", length, f"the averaging window is longer than the run ({end:g} s)",
-                              f"<= end time {end:g} s")
-        timing["end_time"] = end
-        timing["average_end"] = end
-        timing["average_start"] = max(0.0, end - length)
+        _set_timing(data.setdefault("timing", {}), end_time, window)
+    return CaseConfig.from_dict(data).validate()
+
+
+def _set_timing(timing: dict, end_time: float | None, window: float | None) -> None:
+    """Set a timing dict's end time and averaging window in place: the window
+    ends at the end time; its length is kept unless given (cut at t = 0 for a
+    run shorter than the window)."""
+    base = _merge(dataclasses.asdict(Timing()), timing)
+    for name, value in (("end_time", end_time), ("window", window)):
+        if value is not None and not (isinstance(value, (int, float)) and not isinstance(value, bool)
+                                      and math.isfinite(value) and value > 0):
+            raise ConfigError(name, value, "must be a positive number", "> 0 s")
+    end = base["end_time"] if end_time is None else end_time
+    length = base["average_end"] - base["average_start"] if window is None else window
+    if window is not None and window > end:
+        raise ConfigError("window", length, f"the averaging window is longer than the run ({end:g} s)",
+                          f"<= end time {end:g} s")
+    timing["end_time"] = end
+    timing["average_end"] = end
+    timing["average_start"] = max(0.0, end - length)
+
+
+def retimed(cfg: CaseConfig, end_time: float | None = None, window: float | None = None) -> CaseConfig:
+    """cfg with another end time and/or averaging window length (the window
+    ends at the end time), validated: a run continued past its end time."""
+    data = cfg.to_dict()
+    _set_timing(data["timing"], end_time, window)
     return CaseConfig.from_dict(data).validate()
 
 

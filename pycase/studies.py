@@ -22,7 +22,7 @@ import numpy as np
 
 from . import casegen, foamenv, plots, runner
 from .atomic import atomic_write
-from .config import TABLE2, CaseConfig, ConfigError, make_config
+from .config import TABLE2, CaseConfig, ConfigError, make_config, retimed
 from .post import post_process
 
 # Ceramic spheres of the lift validation (paper Fig. 2; PHYSICS.md 7)
@@ -97,12 +97,46 @@ def check_same_case(cfg: CaseConfig, out: Path) -> None:
                           "a new directory, or the same inputs to resume this one")
 
 
-def run_or_resume(cfg: CaseConfig, out: Path, quiet: bool = False, log=print) -> tuple[dict, bool]:
+# The settings a run continued past its end time changes (run-case run --resume DIR --end-time T)
+RETIMING = (("timing", "end_time"), ("timing", "average_start"), ("timing", "average_end"))
+
+
+def check_retiming(cfg: CaseConfig, out: Path) -> bool:
+    """Whether cfg continues the run in `out` to another end time or window
+    (False: it is the run's own case).  Refused unless only RETIMING differs,
+    and when the run has written times beyond the new end time (they would
+    not be what its results are of)."""
+    existing = casegen.read_config(out)
+    if same_case(existing, cfg):
+        return False
+    untimed = [CaseConfig.from_dict(c.to_dict()) for c in (existing, cfg)]
+    for c in untimed:
+        c.timing.end_time = c.timing.average_start = c.timing.average_end = 0.0
+    if not same_case(*untimed):
+        raise ConfigError("out", str(out), "directory exists and holds another case",
+                          "a new directory, or the same inputs to resume this one")
+    written = runner.latest_time(out)
+    if cfg.timing.end_time < written - 1e-9:
+        raise ConfigError("end_time", cfg.timing.end_time, f"{out} has written times up to {written:g} s",
+                          f">= {written:g} s (a new run directory for a shorter run)")
+    return True
+
+
+def run_or_resume(cfg: CaseConfig, out: Path, quiet: bool = False, log=print,
+                  retime: bool = False) -> tuple[dict, bool]:
     """Generate and run `out`, or resume it if it holds the same case; returns
     (summary, resumed).  A directory holding another case is refused; one
-    whose files or solver build are not the current ones resumes with a warning."""
+    whose files or solver build are not the current ones resumes with a
+    warning.  retime: cfg may be the run's case with another end time and
+    window (check_retiming); the run continues to it, its old results kept."""
     out = Path(out)
     resumed = out.exists()
+    if resumed and retime and check_retiming(cfg, out):
+        with runner.run_lock(out):
+            kept = casegen.retime(out, cfg)
+        log(f"run-case: {out}: end time now {cfg.timing.end_time:g} s, averaged over "
+            f"{cfg.timing.average_start:g}-{cfg.timing.average_end:g} s"
+            + (f"; the results of the old end time are in {kept}" if kept else ""))
     if resumed:
         check_same_case(cfg, out)
         for warning in casegen.resume_warnings(out):
@@ -494,10 +528,8 @@ def time_study(preset: str, folder: Path, n_procs: int | None = None, quiet: boo
     for end in ends:
         name = f"window-{end:g}s"
         if res.ok:
-            window = CaseConfig.from_dict(cfg.to_dict())
-            window.timing.end_time, window.timing.average_end = end, end
-            window.timing.average_start = end - length
-            dirs.append((f"averaged {end - length:g}-{end:g} s", window_results(res.directory, window.validate(),
+            window = retimed(cfg, end_time=end, window=length)
+            dirs.append((f"averaged {end - length:g}-{end:g} s", window_results(res.directory, window,
                                                                                  Path(folder) / name)))
             entries.append((name, "done", "", _results_of(dirs[-1][1])))
         else:

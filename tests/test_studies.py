@@ -340,6 +340,48 @@ def test_same_case_ignores_what_does_not_change_results():
     assert not studies.same_case(a, b)
 
 
+def test_a_run_continues_to_a_later_end_time_and_keeps_its_old_results(tmp_path, fake, capsys):
+    """run-case run --resume DIR --end-time T [--window S]: the run's case
+    with a later end time (the solver's endTime and case.json both), the
+    window ending there, the old end time's results kept aside.  A shorter
+    end time than what is written, or another case, is refused before
+    anything changes."""
+    from foamlib import FoamFile
+
+    from pycase import casegen
+    fake()
+    out = tmp_path / "run"
+    assert cli.main(["run", "--preset", "smoke", "--quiet", "--out", str(out)]) == 0
+    first = (out / "results" / "summary.json").read_text()
+    before = (out / "case.json").read_text()
+    for argv, word in ((["--end-time", "0.15"], "written times up to 0.2 s"),  # smoke's 0.2 s are written
+                       (["--end-time", "0.3", "--cv", "2"], "--resume takes the case from the run directory"),
+                       (["--window", "0.5"], "longer than the run")):
+        assert cli.main(["run", "--resume", str(out), "--quiet", *argv]) == 2
+        assert word in capsys.readouterr().err
+        assert (out / "case.json").read_text() == before and not (out / "results-to-0.2s").exists()
+
+    assert cli.main(["run", "--resume", str(out), "--quiet", "--end-time", "0.3", "--window", "0.15"]) == 0
+    assert "to the new end time 0.3 s" in capsys.readouterr().out
+    t = casegen.read_config(out).timing
+    assert (t.end_time, t.average_start, t.average_end) == pytest.approx((0.3, 0.15, 0.3))
+    assert FoamFile(out / "system" / "caseParameters")["endTime"] == pytest.approx(0.3)
+    assert (out / "results-to-0.2s" / "summary.json").read_text() == first
+    assert json.loads((out / "results" / "summary.json").read_text())["averaging_window_s"] == \
+        pytest.approx([0.15, 0.3])
+    [change] = json.loads((out / "case.json").read_text())["retimed"]
+    assert change["from"] == {"end_time": 0.2, "average": [0.1, 0.2]} and change["to"]["end_time"] == 0.3
+    # The retimed run is its new case exactly: resuming it warns of nothing,
+    # and the same command again continues nothing further
+    assert casegen.resume_warnings(out) == []
+    assert cli.main(["run", "--resume", str(out), "--quiet", "--end-time", "0.3", "--window", "0.15"]) == 0
+    assert not (out / "results-to-0.3s").exists()
+    # Without --resume an existing directory holding the shorter case is refused, not retimed
+    other = tmp_path / "other"
+    assert cli.main(["run", "--preset", "smoke", "--quiet", "--out", str(other)]) == 0
+    assert cli.main(["run", "--preset", "smoke", "--quiet", "--out", str(other), "--end-time", "0.3"]) == 2
+
+
 def test_resume_warns_when_the_case_files_or_the_build_changed(tmp_path):
     """A resumed run keeps the dictionaries it was generated with: a template
     change since then (here fvSchemes edited) or another solver build is said."""
