@@ -402,6 +402,7 @@ MESH_STUDY = (("coarse", 10 / 12, 170 / 200), ("medium", 1.0, 1.0), ("fine", 14 
 # (paper: 4, 5 and 6 s, each averaged over the 2 s before it)
 TIME_STUDY_FACTORS = (1.0, 1.25, 1.5)
 PAPER_DIFFERENCE = 0.03  # the paper: profiles and I differ by less than 3 % between meshes
+SIGMAS = 2.0  # a difference counts when it exceeds this many combined standard errors
 
 
 def _case_config(preset, table2_row=None, cv=None, uf=None, dp=None, n_procs=None, end_time=None, window=None):
@@ -452,11 +453,33 @@ CONVERGENCE_COLUMNS = ["run", "status", "reason", "n_cells", "end_time_s", "aver
                        "I_total_stderr", "I_excess", "d_I_total", "d_I_total_stderr", "d_I_excess",
                        "d_I_excess_stderr", "d_alpha_p", "d_alpha_p_stderr", "d_Uz_fluid_m_s",
                        "d_Uz_fluid_m_s_stderr", "d_Uz_particle_m_s", "d_Uz_particle_m_s_stderr", "d_u_rms_m_s",
-                       "d_u_rms_m_s_stderr", "within_paper_3_percent"]
+                       "d_u_rms_m_s_stderr", "within_paper_3_percent", "verdict"]
 
 
 def _write_convergence(folder: Path, lines: list[dict]) -> Path:
     return write_csv(Path(folder) / "convergence.csv", CONVERGENCE_COLUMNS, lines)
+
+
+# What the mesh and time studies judge against the paper's 3 %
+CONVERGENCE_JUDGED = ("alpha_p", "Uz_fluid_m_s", "Uz_particle_m_s", "I_total")
+
+
+def convergence_verdict(diff: dict) -> str:
+    """A run's differences from the reference (relative_differences) in words:
+    'below 3 %'; else which quantities differ by 3 % or more, split into those
+    beyond SIGMAS combined standard errors (the mesh or the time resolved)
+    and those within them (noise as large as the difference: inconclusive,
+    a longer window would tell)."""
+    above = [(k, diff[f"d_{k}"], diff[f"d_{k}_stderr"]) for k in CONVERGENCE_JUDGED
+             if math.isfinite(diff[f"d_{k}"]) and diff[f"d_{k}"] >= PAPER_DIFFERENCE]
+    if not above:
+        return "below 3 %"
+    parts = []
+    for label, beyond in (("differs", True), ("within noise", False)):
+        names = [f"{k} {d:.1%} ± {e:.1%}" for k, d, e in above if (d > SIGMAS * e) == beyond]
+        if names:
+            parts.append(f"{label}: {', '.join(names)}")
+    return "; ".join(parts)
 
 
 def _convergence_lines(entries: list[tuple[str, str, str, dict]], reference: tuple[dict, dict] | None,
@@ -472,9 +495,9 @@ def _convergence_lines(entries: list[tuple[str, str, str, dict]], reference: tup
                         averaging_window_s="-".join(f"{v:g}" for v in s["averaging_window_s"]))
             diff = relative_differences((s, results["profiles"]), reference)
             line.update(diff)
-            worst = [diff[k] for k in ("d_alpha_p", "d_Uz_fluid_m_s", "d_Uz_particle_m_s", "d_I_total")
-                     if math.isfinite(diff[k])]
+            worst = [diff[f"d_{k}"] for k in CONVERGENCE_JUDGED if math.isfinite(diff[f"d_{k}"])]
             line["within_paper_3_percent"] = "yes" if worst and max(worst) < PAPER_DIFFERENCE else "no"
+            line["verdict"] = "reference" if s is reference[0] else convergence_verdict(diff)
         lines.append(line)
     return lines
 

@@ -279,6 +279,28 @@ def test_rerun_resumes_without_recomputing(water, capsys):
     assert cli.main(argv[:-4] + ["--cv", "1", "--end-time", "0.1"]) == 2
 
 
+def test_a_finished_run_continues_to_a_later_end_time(water, tmp_path):
+    """run-case run --resume DIR --end-time T on a finished run (a copy of the
+    0.1 s water run): the solver goes on from 0.1 s to 0.15 s, 250 steps of
+    2e-4 s and no more (the solver reads the new endTime), and the results
+    are of the window of the old length ending at 0.15 s."""
+    import shutil
+    source, summary, _ = water
+    out = tmp_path / "run"
+    shutil.copytree(source, out)
+    log = out / "log.denseParticleFoamLoth"
+    steps_before = log.read_text().count("\nTime = ")
+    assert cli.main(["run", "--resume", str(out), "--quiet", "--end-time", "0.15"]) == 0
+    assert log.read_text().count("\nTime = ") - steps_before == 250
+    assert runner.latest_time(out) == pytest.approx(0.15)
+    again = json.loads((out / "results" / "summary.json").read_text())
+    assert again["simulated_time_s"] == pytest.approx(0.15)
+    assert again["averaging_window_s"] == pytest.approx([0.05, 0.15])
+    assert json.loads((out / "results-to-0.1s" / "summary.json").read_text())["dp_Pa"] == summary["dp_Pa"]
+    # Water alone at 4.5 m/s is steady by 0.05 s: the pressure drop of the later window is the same
+    assert again["dp_Pa"] == pytest.approx(summary["dp_Pa"], rel=0.02)
+
+
 def test_unstable_run_is_stopped_with_a_diagnosis(tmp_path, capsys, built):
     """A CFD step 50 x too large (1e-2 s instead of 2e-4 s): the divergence
     watch stops the run with the time, the quantity and the likely cause —

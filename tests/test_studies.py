@@ -282,6 +282,20 @@ def test_relative_differences_hand_numbers():
     assert d["d_I_total_stderr"] == pytest.approx(0.05 / 1.5)
 
 
+def test_convergence_verdict_splits_resolved_differences_from_noise():
+    # alpha_p 12 % +- 3 %: beyond 2 sigma (a mesh effect); I_total 4 % +- 3 %:
+    # above the paper's 3 % but within 2 sigma (inconclusive); Uz 1 %: below 3 %;
+    # u_rms is not judged (the paper's claim is on alpha_p, the velocities and I)
+    diff = {"d_alpha_p": 0.12, "d_alpha_p_stderr": 0.03, "d_I_total": 0.04, "d_I_total_stderr": 0.03,
+            "d_Uz_fluid_m_s": 0.01, "d_Uz_fluid_m_s_stderr": 0.001, "d_Uz_particle_m_s": float("nan"),
+            "d_Uz_particle_m_s_stderr": float("nan"), "d_u_rms_m_s": 0.5, "d_u_rms_m_s_stderr": 0.01}
+    assert studies.convergence_verdict(diff) == "differs: alpha_p 12.0% ± 3.0%; within noise: I_total 4.0% ± 3.0%"
+    diff.update(d_alpha_p=0.029, d_I_total=0.0299)
+    assert studies.convergence_verdict(diff) == "below 3 %"
+    diff.update(d_I_total=0.07)  # 0.07 > 2 x 0.03: resolved
+    assert studies.convergence_verdict(diff) == "differs: I_total 7.0% ± 3.0%"
+
+
 def test_mesh_study_cli_and_report(tmp_path, fake, capsys):
     fake()
     out = tmp_path / "mesh"
@@ -291,6 +305,7 @@ def test_mesh_study_cli_and_report(tmp_path, fake, capsys):
     assert [line["run"] for line in lines] == ["mesh-coarse", "mesh-medium", "mesh-fine"]
     assert [int(line["n_cells"]) for line in lines] == [11_424, 15_360, 19_008]
     assert float(lines[-1]["d_I_total"]) == 0 and lines[-1]["within_paper_3_percent"] == "yes"
+    assert lines[-1]["verdict"] == "reference" and lines[0]["verdict"]
     for stem in ("profiles", "collisions", "I"):
         assert (out / "figures" / f"mesh-study-{stem}.png").exists()
     assert cli.main(["report", str(out)]) == 0
