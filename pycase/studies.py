@@ -111,7 +111,8 @@ def check_retiming(cfg: CaseConfig, out: Path) -> bool:
         return False
     untimed = [CaseConfig.from_dict(c.to_dict()) for c in (existing, cfg)]
     for c in untimed:
-        c.timing.end_time = c.timing.average_start = c.timing.average_end = 0.0
+        for group, key in RETIMING:
+            setattr(getattr(c, group), key, 0.0)
     if not same_case(*untimed):
         raise ConfigError("out", str(out), "directory exists and holds another case",
                           "a new directory, or the same inputs to resume this one")
