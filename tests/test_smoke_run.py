@@ -4,6 +4,7 @@ import csv
 import json
 import math
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -284,7 +285,6 @@ def test_a_finished_run_continues_to_a_later_end_time(water, tmp_path):
     0.1 s water run): the solver goes on from 0.1 s to 0.15 s, 250 steps of
     2e-4 s and no more (the solver reads the new endTime), and the results
     are of the window of the old length ending at 0.15 s."""
-    import shutil
     source, summary, _ = water
     out = tmp_path / "run"
     shutil.copytree(source, out)
