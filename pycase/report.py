@@ -309,13 +309,15 @@ def report(path: Path) -> Path:
         kind = "Mesh" if table and table[0]["run"].startswith("mesh") else "Simulated-time"
         lines += [f"# {kind} study: {path.name}", "",
                   "Each run against the last (the finest mesh / the longest time): the largest difference over "
-                  "the rings of each profile relative to the reference profile's largest value, and of I "
-                  "relative to the reference's I, with the combined standard error on the same scale. The "
+                  "the rings of each profile relative to the reference profile's largest value, of the "
+                  "area-mean alpha_p (d_alpha_p_mean) and of I relative to the reference's, with the combined "
+                  "standard error on the same scale. The "
                   "paper reports differences below 3 %. The verdict splits the differences of 3 % or more "
                   f"into those beyond {SIGMAS:g} combined standard errors (the mesh or the time resolved) and "
                   "those within them (the noise is as large: inconclusive, a longer window would tell).", ""]
         keys = ["run", "status", "n_cells", "end_time_s", "averaging_window_s", "I_total", "I_total_stderr",
-                "d_I_total", "d_I_total_stderr", "d_alpha_p", "d_alpha_p_stderr", "d_Uz_fluid_m_s",
+                "d_I_total", "d_I_total_stderr", "d_alpha_p", "d_alpha_p_stderr", "d_alpha_p_mean",
+                "d_alpha_p_mean_stderr", "d_Uz_fluid_m_s",
                 "d_Uz_fluid_m_s_stderr", "d_Uz_particle_m_s", "d_u_rms_m_s", "within_paper_3_percent", "verdict"]
         lines += _table(keys, [[line.get(k, "") for k in keys] for line in table]) + [""]
         lines += _figures(path / "figures", path)

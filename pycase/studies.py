@@ -430,7 +430,8 @@ def relative_differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -
     difference over the rings of each profile relative to the reference
     profile's largest magnitude (with the combined standard error at that
     ring on the same scale: a difference below it is noise, not the mesh),
-    and of I_total and I_excess relative to the reference's, with theirs."""
+    of the area-mean alpha_p relative to the reference's, and of I_total and
+    I_excess relative to the reference's, with theirs."""
     (summary, prof), (ref, ref_prof) = run, reference
     out = {}
     for name in ("alpha_p", "Uz_fluid_m_s", "Uz_particle_m_s", "u_rms_m_s"):
@@ -443,6 +444,17 @@ def relative_differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -
             err = math.hypot(*(float(np.nan_to_num(p.get(f"{name}_stderr", np.zeros_like(a))[i]))
                                for p in (prof, ref_prof)))
             out[f"d_{name}"], out[f"d_{name}_stderr"] = float(abs(a[i] - b[i]) / scale), err / scale
+    # The area-mean solids fraction at the plane: the mean over the rings,
+    # which are of equal area (post.results.radial_profiles); its error with
+    # the rings' errors taken as independent
+    means = []
+    for p in (prof, ref_prof):
+        a = np.asarray(p["alpha_p"], float)
+        se = np.asarray(p.get("alpha_p_stderr", np.zeros_like(a)), float)
+        means.append((float(np.mean(a)), float(np.sqrt(np.sum(np.nan_to_num(se) ** 2))) / a.size))
+    (m, m_err), (m_ref, m_ref_err) = means
+    out["d_alpha_p_mean"] = abs(m - m_ref) / m_ref if m_ref > 0 else math.nan
+    out["d_alpha_p_mean_stderr"] = math.hypot(m_err, m_ref_err) / m_ref if m_ref > 0 else math.nan
     p, q = summary["pressure"], ref["pressure"]
     for key in ("I_total", "I_excess"):
         out[f"d_{key}"] = abs(p[key] - q[key]) / abs(q[key]) if q[key] else math.nan
@@ -452,7 +464,8 @@ def relative_differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -
 
 CONVERGENCE_COLUMNS = ["run", "status", "reason", "n_cells", "end_time_s", "averaging_window_s", "I_total",
                        "I_total_stderr", "I_excess", "d_I_total", "d_I_total_stderr", "d_I_excess",
-                       "d_I_excess_stderr", "d_alpha_p", "d_alpha_p_stderr", "d_Uz_fluid_m_s",
+                       "d_I_excess_stderr", "d_alpha_p", "d_alpha_p_stderr", "d_alpha_p_mean",
+                       "d_alpha_p_mean_stderr", "d_Uz_fluid_m_s",
                        "d_Uz_fluid_m_s_stderr", "d_Uz_particle_m_s", "d_Uz_particle_m_s_stderr", "d_u_rms_m_s",
                        "d_u_rms_m_s_stderr", "within_paper_3_percent", "verdict"]
 
@@ -462,7 +475,7 @@ def _write_convergence(folder: Path, lines: list[dict]) -> Path:
 
 
 # What the mesh and time studies judge against the paper's 3 %
-CONVERGENCE_JUDGED = ("alpha_p", "Uz_fluid_m_s", "Uz_particle_m_s", "I_total")
+CONVERGENCE_JUDGED = ("alpha_p", "alpha_p_mean", "Uz_fluid_m_s", "Uz_particle_m_s", "I_total")
 
 
 def convergence_verdict(diff: dict) -> str:

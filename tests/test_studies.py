@@ -275,6 +275,10 @@ def test_relative_differences_hand_numbers():
     d = studies.relative_differences(run, ref)
     assert d["d_alpha_p"] == pytest.approx(0.002 / 0.04)       # largest ring difference / largest value
     assert d["d_alpha_p_stderr"] == pytest.approx(0.005 / 0.04)  # hypot(0.003, 0.004) at that ring
+    # Area means (equal-area rings): 0.0295 against 0.03; errors sqrt(1e-6 + 16e-6)/2 and
+    # sqrt(1e-6 + 9e-6)/2, combined 0.0025981
+    assert d["d_alpha_p_mean"] == pytest.approx(0.0005 / 0.03)
+    assert d["d_alpha_p_mean_stderr"] == pytest.approx(0.0025981 / 0.03, rel=1e-4)
     assert d["d_Uz_fluid_m_s"] == pytest.approx(0.1 / 5.0)
     assert d["d_Uz_particle_m_s"] == pytest.approx(0.3 / 3.0)  # only rings with both values
     assert d["d_u_rms_m_s"] == 0
@@ -286,7 +290,8 @@ def test_convergence_verdict_splits_resolved_differences_from_noise():
     # alpha_p 12 % +- 3 %: beyond 2 sigma (a mesh effect); I_total 4 % +- 3 %:
     # above the paper's 3 % but within 2 sigma (inconclusive); Uz 1 %: below 3 %;
     # u_rms is not judged (the paper's claim is on alpha_p, the velocities and I)
-    diff = {"d_alpha_p": 0.12, "d_alpha_p_stderr": 0.03, "d_I_total": 0.04, "d_I_total_stderr": 0.03,
+    diff = {"d_alpha_p": 0.12, "d_alpha_p_stderr": 0.03, "d_alpha_p_mean": 0.02, "d_alpha_p_mean_stderr": 0.04,
+            "d_I_total": 0.04, "d_I_total_stderr": 0.03,
             "d_Uz_fluid_m_s": 0.01, "d_Uz_fluid_m_s_stderr": 0.001, "d_Uz_particle_m_s": float("nan"),
             "d_Uz_particle_m_s_stderr": float("nan"), "d_u_rms_m_s": 0.5, "d_u_rms_m_s_stderr": 0.01}
     assert studies.convergence_verdict(diff) == "differs: alpha_p 12.0% ± 3.0%; within noise: I_total 4.0% ± 3.0%"
@@ -294,6 +299,8 @@ def test_convergence_verdict_splits_resolved_differences_from_noise():
     assert studies.convergence_verdict(diff) == "below 3 %"
     diff.update(d_I_total=0.07)  # 0.07 > 2 x 0.03: resolved
     assert studies.convergence_verdict(diff) == "differs: I_total 7.0% ± 3.0%"
+    diff.update(d_alpha_p_mean=0.05)  # the area mean is judged too: 5 % within 2 x 4 %
+    assert studies.convergence_verdict(diff) == "differs: I_total 7.0% ± 3.0%; within noise: alpha_p_mean 5.0% ± 4.0%"
 
 
 def test_mesh_study_cli_and_report(tmp_path, fake, capsys):
