@@ -85,8 +85,9 @@ def test_settling_from_rest_follows_the_drag_law(tmp_path, built):
     # DEM sub-step (OpenFOAM's way).  Measured: +0.9, +0.1 and -0.3 %; the
     # early excess is what a head start of one CFD step (0.2 ms) gives
     # (+1.9 % at 0.01 s): v1912 tracks an injected parcel over its first step
-    # twice, at injection and again in the cloud's move (README Limits).  The two ways differ by the change of the drag
-    # coefficient over one 2e-4 s step: measured under 0.05 %, asserted 0.1 %.
+    # twice, at injection and again in the cloud's move (README Limits).  The
+    # two ways differ by the change of the drag coefficient over one 2e-4 s
+    # step: measured under 0.05 %, asserted 0.1 %.
     d, rho_p, cvm = 2e-3, 2450.0, 0.5
     nu = WATER_VISCOSITY / WATER_DENSITY
     volume = math.pi * d**3 / 6
