@@ -18,6 +18,7 @@ import numpy as np
 
 from .atomic import atomic_write
 from .post.readers import read_columns
+from .post.results import area_mean
 from .studies import SIGMAS, TABLE2_GROUPS
 
 
@@ -67,11 +68,7 @@ def _profile_q(prof, name, i) -> Quantity:
 
 
 def _area_mean_q(prof, name) -> Quantity:
-    v, e = prof[name], prof[f"{name}_stderr"]
-    ok = np.isfinite(v)
-    if not ok.any():
-        return Quantity(math.nan, 0.0)
-    return Quantity(float(v[ok].mean()), float(np.sqrt(np.nansum(e[ok] ** 2)) / ok.sum()))
+    return Quantity(*area_mean(prof[name], prof[f"{name}_stderr"]))
 
 
 def _pressure_q(summary, key) -> Quantity:

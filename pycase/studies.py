@@ -24,6 +24,7 @@ from . import casegen, foamenv, plots, runner
 from .atomic import atomic_write
 from .config import TABLE2, CaseConfig, ConfigError, make_config, retimed
 from .post import post_process
+from .post.results import area_mean
 
 # Ceramic spheres of the lift validation (paper Fig. 2; PHYSICS.md 7)
 LIFT_STUDY_DP = 2.32e-3
@@ -444,15 +445,8 @@ def relative_differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -
             err = math.hypot(*(float(np.nan_to_num(p.get(f"{name}_stderr", np.zeros_like(a))[i]))
                                for p in (prof, ref_prof)))
             out[f"d_{name}"], out[f"d_{name}_stderr"] = float(abs(a[i] - b[i]) / scale), err / scale
-    # The area-mean solids fraction at the plane: the mean over the rings,
-    # which are of equal area (post.results.radial_profiles); its error with
-    # the rings' errors taken as independent
-    means = []
-    for p in (prof, ref_prof):
-        a = np.asarray(p["alpha_p"], float)
-        se = np.asarray(p.get("alpha_p_stderr", np.zeros_like(a)), float)
-        means.append((float(np.mean(a)), float(np.sqrt(np.sum(np.nan_to_num(se) ** 2))) / a.size))
-    (m, m_err), (m_ref, m_ref_err) = means
+    # The area-mean solids fraction at the plane
+    (m, m_err), (m_ref, m_ref_err) = (area_mean(p["alpha_p"], p.get("alpha_p_stderr")) for p in (prof, ref_prof))
     out["d_alpha_p_mean"] = abs(m - m_ref) / m_ref if m_ref > 0 else math.nan
     out["d_alpha_p_mean_stderr"] = math.hypot(m_err, m_ref_err) / m_ref if m_ref > 0 else math.nan
     p, q = summary["pressure"], ref["pressure"]

@@ -10,7 +10,7 @@ from pycase import casegen, foamenv
 from pycase.atomic import atomic_write
 from pycase.config import make_config
 from pycase.post.readers import surface_field_value
-from pycase.post.results import batch_mean, equal_area_edges, pressure_drop, radial_profiles, ring_means
+from pycase.post.results import area_mean, batch_mean, equal_area_edges, pressure_drop, radial_profiles, ring_means
 
 
 def test_equal_area_rings():
@@ -91,6 +91,17 @@ def test_ring_means():
     assert out == pytest.approx([2.5, 22.5])
     out = ring_means(r, v, equal_area_edges(20))
     assert np.isnan(out).sum() == 20 - 4  # r = 0.1 and 0.2 share the first ring (r < 0.224)
+
+
+def test_area_mean_leaves_out_empty_rings_and_adds_errors_in_quadrature():
+    # Equal-area rings: the plain mean is the area average.  The empty ring
+    # (NaN) is left out, not counted as zero: (0.1 + 0.3) / 2, and the error
+    # sqrt(0.03^2 + 0.04^2) / 2 = 0.05 / 2 by hand.
+    mean, err = area_mean([0.1, math.nan, 0.3], [0.03, math.nan, 0.04])
+    assert (mean, err) == pytest.approx((0.2, 0.025))
+    assert area_mean([0.1, 0.3]) == pytest.approx((0.2, 0.0))
+    mean, err = area_mean([math.nan, math.nan])
+    assert math.isnan(mean) and err == 0.0
 
 
 def test_surface_field_value_merges_restarts(tmp_path):

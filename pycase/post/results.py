@@ -234,9 +234,9 @@ def post_process(run_dir: Path, timings: dict | None = None) -> dict:
             "balance_error": log["particles_injected"] - log["particles_in_pipe"] - escaped,
             "injection_rate_per_s": cfg.injection_rate,
         },
-        "in_situ_solids_fraction_profile_plane": _area_mean(prof["alpha_p"]),
+        "in_situ_solids_fraction_profile_plane": area_mean(prof["alpha_p"])[0],
         "profile_plane_particles": profile_plane_particles(run_dir, cfg) if cfg.cv > 0 else None,
-        "mean_slip_velocity_m_s": _area_mean(np.array(prof["Uz_fluid_m_s"]) - np.array(prof["Uz_particle_m_s"])),
+        "mean_slip_velocity_m_s": area_mean(np.array(prof["Uz_fluid_m_s"]) - np.array(prof["Uz_particle_m_s"]))[0],
         "collisions": collision_rates(steps, cfg) if steps is not None else None,
         "wall_time_s": dict(timings or {}, solver_execution_time_s=log["execution_time_s"]),
     }
@@ -291,10 +291,17 @@ def figures(run_dir: Path, cfg, pressure_series: dict, collisions: dict | None =
     return out
 
 
-def _area_mean(values) -> float:
-    """Mean over equal-area rings (= area average), ignoring empty rings."""
+def area_mean(values, stderr=None) -> tuple[float, float]:
+    """Mean over the radial profile's rings, which are of equal area
+    (radial_profiles), so the area average; empty (NaN) rings are left out.
+    Returned with its standard error from the rings' errors `stderr` taken as
+    independent (0 without them)."""
     values = np.asarray(values, dtype=float)
-    return float(np.nanmean(values)) if np.isfinite(values).any() else math.nan
+    ok = np.isfinite(values)
+    if not ok.any():
+        return math.nan, 0.0
+    se = np.zeros_like(values) if stderr is None else np.nan_to_num(np.asarray(stderr, dtype=float))
+    return float(values[ok].mean()), float(np.sqrt(np.sum(se[ok] ** 2)) / ok.sum())
 
 
 def _clean(obj):
