@@ -69,7 +69,7 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--wall-function", choices=list(WALL_FUNCTIONS),
                      help="k-epsilon wall treatment: standard log law (default) or Spalding's law (any y+)")
     run.add_argument("--out", type=Path, help="run directory (default runs/<preset>-<case>)")
-    run.add_argument("--quiet", action="store_true", help="no progress bar")
+    run.add_argument("--quiet", action="store_true", help="no progress bar or status lines")
 
     for name, text in (("table2", "the paper's Table 2 matrix: nine rows as seven runs, then summary.csv and figures"),
                        ("lift-study", "ceramic spheres d = 2.32 mm with lift off, Saffman-Mei + Magnus and Loth"),

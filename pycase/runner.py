@@ -2,7 +2,9 @@
 
 Every tool writes its own log.<tool> in the run directory.  The solver's
 output is followed line by line with PyFoam's log analyser, which feeds a
-progress bar: simulated time, particles in the pipe, ETA.  A run that is
+progress bar (or, when the output is not a terminal or the run is one of a
+study's, a status line a minute): simulated time, particles in the pipe,
+ETA.  A run that is
 started again continues from its latest written time (controlDict:
 startFrom latestTime); the mesh is only made once.
 """
@@ -15,12 +17,14 @@ import re
 import shutil
 import signal
 import subprocess
+import sys
 import threading
 import time
 from pathlib import Path
 
 from PyFoam.LogAnalysis.FoamLogAnalyzer import FoamLogAnalyzer
 from PyFoam.LogAnalysis.RegExpLineAnalyzer import RegExpLineAnalyzer
+from rich.console import Console
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
 from . import foamenv
@@ -321,20 +325,67 @@ def latest_time(run_dir: Path) -> float:
     return times[-1] if times else 0.0
 
 
-def run_solver(run_dir: Path, cfg, quiet: bool = False) -> float:
-    """Run the solver with a live progress bar; return the wall time in s.
-    Raises Interrupted when stopped on request (a restartable time written),
+# A run whose output goes to a file (nohup, a batch job) or that is one of a
+# study's gets a status line this often instead of the live bar, which a file
+# cannot show
+STATUS_EVERY_S = 60.0
+
+
+def _minutes(seconds: float) -> str:
+    return f"{seconds / 60:.0f} min" if seconds >= 60 else f"{seconds:.0f} s"
+
+
+class StatusLines:
+    """Progress as plain lines: the first once the solver reports a time, then
+    one every `every` seconds of wall time.  The ETA is the remaining
+    simulated time at the rate since this start (a resumed run's earlier
+    part not counted)."""
+
+    def __init__(self, name: str, start_time: float, end_time: float, log, every: float = STATUS_EVERY_S,
+                 clock=time.monotonic):
+        self.name, self.start_time, self.end_time, self.log = name, start_time, end_time, log
+        self.every, self.clock, self.t0, self.last = every, clock, clock(), None
+
+    def line(self, t: float, parcels: int) -> str:
+        elapsed = self.clock() - self.t0
+        done = t - self.start_time
+        eta = (f"ETA {_minutes((self.end_time - t) * elapsed / done)}" if done > 0 and elapsed > 0
+               else "ETA not yet known")
+        return (f"run-case: {self.name}: t = {t:.4f} / {self.end_time:g} s, {parcels} particles in the pipe, "
+                f"{_minutes(elapsed)} elapsed, {eta}")
+
+    def update(self, t: float | None, parcels: int) -> bool:
+        """Log a line if one is due; returns whether it did."""
+        if t is None:
+            return False
+        now = self.clock()
+        if self.last is not None and now - self.last < self.every:
+            return False
+        self.last = now
+        self.log(self.line(t, parcels))
+        return True
+
+
+def _stderr_line(line: str) -> None:
+    print(line, file=sys.stderr, flush=True)
+
+
+def run_solver(run_dir: Path, cfg, quiet: bool = False, log=None) -> float:
+    """Run the solver with a live progress bar, or with StatusLines through
+    `log` when one is given or the output is not a terminal (to standard
+    error then); quiet: neither.  Returns the wall time in s.  Raises
+    Interrupted when stopped on request (a restartable time written),
     Diverged when the watch stopped it (nothing written after the last good
     time), RunError when it failed."""
     n_procs, end_time = cfg.n_procs, cfg.timing.end_time
     args = [foamenv.SOLVER]
     if n_procs > 1:
         args = ["mpirun", "--oversubscribe", "-np", str(n_procs), foamenv.SOLVER, "-parallel"]
-    log = run_dir / f"log.{foamenv.SOLVER}"
+    solver_log = run_dir / f"log.{foamenv.SOLVER}"
     start_time = latest_time(run_dir)
     if STOP.is_set():
         raise Interrupted(f"{run_dir}: not started (a stop was requested)")
-    mode = "a" if log.exists() else "w"
+    mode = "a" if solver_log.exists() else "w"
     analyzer = solver_analyzer()
     watch = SolverWatch(cfg.uf, cfg.timing.dt_cfd)
     diagnosis = None
@@ -342,7 +393,10 @@ def run_solver(run_dir: Path, cfg, quiet: bool = False) -> float:
     columns = [TextColumn("[bold]{task.description}"), BarColumn(),
                TextColumn("t = {task.completed:.4f} / {task.total:.4f} s"),
                TextColumn("{task.fields[parcels]} particles"), TimeElapsedColumn(), TimeRemainingColumn()]
-    with open(log, mode) as out, Progress(*columns, disable=quiet, transient=False) as progress:
+    bar = not quiet and log is None and Console(stderr=True).is_terminal
+    status = None if quiet or bar else StatusLines(str(run_dir), start_time, end_time, log or _stderr_line)
+    with open(solver_log, mode) as out, Progress(*columns, disable=not bar, transient=False,
+                                                 console=Console(stderr=True)) as progress:
         task = progress.add_task(foamenv.SOLVER, total=end_time, completed=start_time, parcels=0)
         proc = subprocess.Popen(args, cwd=run_dir, env=foamenv.environment(), stdout=subprocess.PIPE,
                                 stderr=subprocess.STDOUT, text=True, bufsize=1, start_new_session=True)
@@ -355,8 +409,11 @@ def run_solver(run_dir: Path, cfg, quiet: bool = False) -> float:
                 analyzer.analyzeLine(line.rstrip("\n"))
                 if diagnosis is None and (diagnosis := watch.line(line)) is not None:
                     _kill(proc)  # no write of the blown-up state
-                progress.update(task, completed=min(float(analyzer.getTime() or start_time), end_time),
-                                parcels=latest_parcels(analyzer))
+                t = float(analyzer.getTime()) if analyzer.getTime() else None  # "" before the first time
+                parcels = latest_parcels(analyzer)
+                progress.update(task, completed=min(start_time if t is None else t, end_time), parcels=parcels)
+                if status is not None:
+                    status.update(t, parcels)
         except BaseException:
             _kill(proc)
             proc.wait()
@@ -367,31 +424,32 @@ def run_solver(run_dir: Path, cfg, quiet: bool = False) -> float:
                 _running.discard(proc)
     if diagnosis is not None:
         out_note = f"\nrun-case: stopped by the divergence watch: {diagnosis}\n"
-        with open(log, "a") as f:
+        with open(solver_log, "a") as f:
             f.write(out_note)
         raise Diverged(f"{run_dir}: {diagnosis}; the last good time {latest_time(run_dir):g} s is kept "
-                       f"(log: {log})")
+                       f"(log: {solver_log})")
     reached = latest_time(run_dir)
     if STOP.is_set() and reached < end_time - 1e-9:
         raise Interrupted(f"{run_dir}: stopped on request at t = {reached:g} s (written); "
                           f"continue with: run-case run --resume {run_dir}")
     if code != 0:
-        tail = "".join(log.read_text(errors="replace").splitlines(keepends=True)[-30:])
-        raise RunError(f"{foamenv.SOLVER} failed (exit {code}); see {log}:\n{tail}")
+        tail = "".join(solver_log.read_text(errors="replace").splitlines(keepends=True)[-30:])
+        raise RunError(f"{foamenv.SOLVER} failed (exit {code}); see {solver_log}:\n{tail}")
     return time.monotonic() - t0
 
 
-def run_case(run_dir: Path, quiet: bool = False) -> dict:
+def run_case(run_dir: Path, quiet: bool = False, log=None) -> dict:
     """Mesh (once), solve to the configured end time, reconstruct (also after
     an interruption, so the written times are all in the run directory).
-    Holds the run directory's lock throughout.  Returns timings."""
+    Holds the run directory's lock throughout.  Returns timings.  quiet, log:
+    the solver's progress (run_solver)."""
     foamenv.check_built()
     run_dir = Path(run_dir)
     with run_lock(run_dir):
-        return _run_case(run_dir, quiet)
+        return _run_case(run_dir, quiet, log)
 
 
-def _run_case(run_dir: Path, quiet: bool) -> dict:
+def _run_case(run_dir: Path, quiet: bool, log) -> dict:
     cfg = read_config(run_dir)
     timings = {}
     t0 = time.monotonic()
@@ -403,7 +461,7 @@ def _run_case(run_dir: Path, quiet: bool) -> dict:
         run_tool(run_dir, ["decomposePar", "-force"])
     set_aside_incomplete_times(run_dir)
     try:
-        timings["solver_s"] = run_solver(run_dir, cfg, quiet=quiet)
+        timings["solver_s"] = run_solver(run_dir, cfg, quiet=quiet, log=log)
     finally:
         if cfg.n_procs > 1 and (run_dir / "processor0").exists():
             set_aside_incomplete_times(run_dir)

@@ -125,12 +125,13 @@ def check_retiming(cfg: CaseConfig, out: Path) -> bool:
 
 
 def run_or_resume(cfg: CaseConfig, out: Path, quiet: bool = False, log=print,
-                  retime: bool = False) -> tuple[dict, bool]:
+                  retime: bool = False, status_log=None) -> tuple[dict, bool]:
     """Generate and run `out`, or resume it if it holds the same case; returns
     (summary, resumed).  A directory holding another case is refused; one
     whose files or solver build are not the current ones resumes with a
     warning.  retime: cfg may be the run's case with another end time and
-    window (check_retiming); the run continues to it, its old results kept."""
+    window (check_retiming); the run continues to it, its old results kept.
+    quiet, status_log: the solver's progress (runner.run_solver)."""
     out = Path(out)
     resumed = out.exists()
     if resumed and retime and check_retiming(cfg, out):
@@ -146,7 +147,7 @@ def run_or_resume(cfg: CaseConfig, out: Path, quiet: bool = False, log=print,
     else:
         foamenv.check_built()
         casegen.generate(cfg, out)
-    timings = runner.run_case(out, quiet=quiet)
+    timings = runner.run_case(out, quiet=quiet, log=status_log)
     return post_process(out, timings), resumed
 
 
@@ -189,9 +190,10 @@ def modulation_plan(preset: str, n_procs: int | None = None, end_time: float | N
             for word, on in (("on", True), ("off", False))]
 
 
-def run_plan(plan: list[PlannedRun], folder: Path, jobs: int = 1, quiet: bool = True,
+def run_plan(plan: list[PlannedRun], folder: Path, jobs: int = 1, quiet: bool = False,
              log=print) -> list[RunResult]:
-    """Run every planned run under `folder`, `jobs` at a time."""
+    """Run every planned run under `folder`, `jobs` at a time, each
+    solver's progress as status lines through `log` (none when quiet)."""
     if not (isinstance(jobs, int) and jobs >= 1):
         raise ConfigError("jobs", jobs, "number of simultaneous runs", "integer >= 1")
     cores = os.cpu_count() or 1
@@ -210,7 +212,7 @@ def run_plan(plan: list[PlannedRun], folder: Path, jobs: int = 1, quiet: bool = 
             return RunResult(run, out, "skipped", summary=json.loads((out / "results" / "summary.json").read_text()))
         try:
             log(f"run-case: {run.name}: {run.label} ({'resuming' if out.exists() else 'starting'})")
-            summary, _ = run_or_resume(run.cfg, out, quiet=quiet, log=log)
+            summary, _ = run_or_resume(run.cfg, out, quiet=quiet, log=log, status_log=log)
         except runner.Interrupted as e:
             log(f"run-case: {run.name}: interrupted: {e}")
             return RunResult(run, out, "interrupted", str(e).splitlines()[0])
@@ -283,7 +285,7 @@ def _as_found(run: PlannedRun, folder: Path) -> RunResult:
     return RunResult(run, out, "not run", "not among the rows asked for")
 
 
-def table2(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = True,
+def table2(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = False,
            log=print, end_time: float | None = None, window: float | None = None,
            rows: list[int] | None = None) -> tuple[list[RunResult], list[Path]]:
     """Run (or resume) the Table 2 matrix, or only the runs of `rows` (a run
@@ -311,7 +313,7 @@ def table2(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None,
 
 
 def lift_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, cv: float | None = None,
-               uf: float | None = None, quiet: bool = True, log=print, end_time: float | None = None,
+               uf: float | None = None, quiet: bool = False, log=print, end_time: float | None = None,
                window: float | None = None) -> tuple[list[RunResult], list[Path]]:
     results = run_plan(lift_plan(preset, n_procs, cv, uf, end_time, window), folder, jobs, quiet, log)
     paths = [write_summary(folder, results, by_row=False)]
@@ -325,7 +327,7 @@ def lift_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = N
     return results, paths
 
 
-def modulation_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = True,
+def modulation_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = False,
                      log=print, end_time: float | None = None, window: float | None = None,
                      **case) -> tuple[list[RunResult], list[Path]]:
     """The case with the modulation on and off: summary.csv and figures."""
@@ -363,7 +365,7 @@ SINGLE_PHASE_COLUMNS = ["run", "status", "reason", "wall_function", "uf_m_s", "R
 
 
 def single_phase(preset: str, folder: Path, wall_function: str = "standard", end_time: float | None = None,
-                 jobs: int = 1, n_procs: int | None = None, quiet: bool = True,
+                 jobs: int = 1, n_procs: int | None = None, quiet: bool = False,
                  log=print) -> tuple[list[dict], list[Path]]:
     """Run (or resume) water alone at the three speeds; compare with Colebrook,
     the log law and Nikuradse's profiles (pycase.validation); write
@@ -517,7 +519,7 @@ def _results_of(run_dir: Path) -> dict:
     return {"summary": summary, "profiles": profiles}
 
 
-def mesh_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = True,
+def mesh_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = False,
                log=print, **case) -> tuple[list[dict], list[Path]]:
     """The case on three meshes; each compared with the finest (convergence.csv, figures)."""
     from .mesh import ogrid
@@ -540,7 +542,7 @@ def mesh_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = N
     return _read_convergence(folder), paths
 
 
-def time_study(preset: str, folder: Path, n_procs: int | None = None, quiet: bool = True, log=print,
+def time_study(preset: str, folder: Path, n_procs: int | None = None, quiet: bool = False, log=print,
                **case) -> tuple[list[dict], list[Path]]:
     """The case run once to 1.5 x the end time (the preset's, or case's
     end_time) and averaged over the window length (the preset's, or case's

@@ -7,7 +7,7 @@ import subprocess
 import pytest
 
 from pycase import runner
-from pycase.runner import LOCK_NAME, RunError, SolverWatch
+from pycase.runner import LOCK_NAME, RunError, SolverWatch, StatusLines
 
 DIVIDER = b"\n// ************************************************************************* //\n"
 
@@ -117,7 +117,7 @@ def test_a_parallel_run_is_reconstructed_only_when_it_wrote_a_new_time(tmp_path,
     monkeypatch.setattr(runner.foamenv, "check_built", lambda: None)
     monkeypatch.setattr(runner, "run_tool", lambda run_dir, args, log_name=None: calls.append(args[0]))
 
-    def stopped_solver(run_dir, cfg, quiet=False):
+    def stopped_solver(run_dir, cfg, quiet=False, log=None):
         for t in written:
             (run_dir / "processor0" / t).mkdir()
             (run_dir / "processor0" / t / "U.water").write_text("FoamFile {}" + DIVIDER.decode())
@@ -127,3 +127,25 @@ def test_a_parallel_run_is_reconstructed_only_when_it_wrote_a_new_time(tmp_path,
     with pytest.raises(runner.Interrupted):
         runner.run_case(run, quiet=True)
     assert calls == (["reconstructPar"] if written else [])
+
+
+def test_status_lines_come_a_minute_apart_with_the_eta_of_the_rate_so_far():
+    # A run resumed at 1.0 s to 3.0 s.  By hand: at 600 s of wall time it is
+    # at 1.5 s, so 0.5 s of simulated time took 10 min and the remaining
+    # 1.5 s take 30 min; at 1200 s it is at 2.5 s: 1.5 s in 20 min, 0.5 s left
+    # takes 6.7 min (printed as 7).
+    now = [0.0]
+    lines = []
+    status = StatusLines("runs/x", 1.0, 3.0, lines.append, every=60.0, clock=lambda: now[0])
+    assert not status.update(None, 0)  # the solver has not reported a time yet
+    assert status.update(1.0, 0)  # the first time at once
+    assert lines[-1] == "run-case: runs/x: t = 1.0000 / 3 s, 0 particles in the pipe, 0 s elapsed, ETA not yet known"
+    now[0] = 59.0
+    assert not status.update(1.05, 100)  # less than a minute after the last line
+    now[0] = 600.0
+    assert status.update(1.5, 4300)
+    assert lines[-1] == "run-case: runs/x: t = 1.5000 / 3 s, 4300 particles in the pipe, 10 min elapsed, ETA 30 min"
+    now[0] = 1200.0
+    assert status.update(2.5, 4310)
+    assert lines[-1].endswith("20 min elapsed, ETA 7 min")
+    assert len(lines) == 3

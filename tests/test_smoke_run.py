@@ -280,17 +280,21 @@ def test_rerun_resumes_without_recomputing(water, capsys):
     assert cli.main(argv[:-4] + ["--cv", "1", "--end-time", "0.1"]) == 2
 
 
-def test_a_finished_run_continues_to_a_later_end_time(water, tmp_path):
+def test_a_finished_run_continues_to_a_later_end_time(water, tmp_path, capsys):
     """run-case run --resume DIR --end-time T on a finished run (a copy of the
     0.1 s water run): the solver goes on from 0.1 s to 0.15 s, 250 steps of
     2e-4 s and no more (the solver reads the new endTime), and the results
-    are of the window of the old length ending at 0.15 s."""
+    are of the window of the old length ending at 0.15 s.  Without --quiet
+    and with its output not a terminal (captured here, as in a batch job's
+    log) the run's progress is status lines on standard error."""
     source, summary, _ = water
     out = tmp_path / "run"
     shutil.copytree(source, out)
     log = out / "log.denseParticleFoamLoth"
     steps_before = log.read_text().count("\nTime = ")
-    assert cli.main(["run", "--resume", str(out), "--quiet", "--end-time", "0.15"]) == 0
+    assert cli.main(["run", "--resume", str(out), "--end-time", "0.15"]) == 0
+    status = [line for line in capsys.readouterr().err.splitlines() if " / 0.15 s, " in line]
+    assert status and status[0].startswith(f"run-case: {out}: t = 0.1002 / 0.15 s, 0 particles in the pipe")
     assert log.read_text().count("\nTime = ") - steps_before == 250
     assert runner.latest_time(out) == pytest.approx(0.15)
     again = json.loads((out / "results" / "summary.json").read_text())

@@ -45,7 +45,7 @@ class FakeSolver:
     def __init__(self, fail=()):
         self.fail, self.calls = set(fail), []
 
-    def run_case(self, run_dir, quiet=False):
+    def run_case(self, run_dir, quiet=False, log=None):
         run_dir = Path(run_dir)
         self.calls.append(run_dir.name)
         if run_dir.name in self.fail:
@@ -157,11 +157,11 @@ def test_a_stop_request_starts_no_further_run(tmp_path, fake, monkeypatch):
     solver = fake()
     original = solver.run_case
 
-    def stopped_in_row3(run_dir, quiet=False):
+    def stopped_in_row3(run_dir, quiet=False, log=None):
         if Path(run_dir).name == "row3":
             runner.STOP.set()
             raise runner.Interrupted(f"{run_dir}: stopped on request (fake)")
-        return original(run_dir, quiet)
+        return original(run_dir, quiet, log)
 
     monkeypatch.setattr(runner, "run_case", stopped_in_row3)
     folder = tmp_path / "table2"
