@@ -289,9 +289,15 @@ def cmd_convergence(args) -> int:
         lines, paths = studies.time_study(args.preset, folder, n_procs=args.n_procs, **case)
     for line in lines:
         if line["status"] in ("done", "skipped"):
-            print(f"run-case: {line['run']} ({line['n_cells']} cells, to {line['end_time_s']} s): I_total "
-                  f"{line['I_total']}; largest difference from the reference: alpha_p {line['d_alpha_p']}, "
-                  f"water U_z {line['d_Uz_fluid_m_s']}, I_total {line['d_I_total']} (+- {line['d_I_total_stderr']})")
+            text = (f"run-case: {line['run']} ({line['n_cells']} cells, to {line['end_time_s']} s, averaged over "
+                    f"{line['averaging_window_s']} s): I_total {float(line['I_total']):.4f} "
+                    f"+- {float(line['I_total_stderr']):.4f}")
+            if line["d_I_total"]:
+                pct = {k: f"{float(line[f'd_{k}']):.1%} +- {float(line[f'd_{k}_stderr']):.1%}"
+                       for k in ("alpha_p", "alpha_p_mean", "Uz_fluid_m_s", "I_total")}
+                text += (f"; from the reference: alpha_p {pct['alpha_p']} (largest ring), {pct['alpha_p_mean']} "
+                         f"(area mean), water U_z {pct['Uz_fluid_m_s']}, I_total {pct['I_total']}")
+            print(f"{text}; {line['verdict']}")
         else:
             print(f"run-case: {line['run']}: {line['status']}: {line['reason']}")
     print("run-case: wrote " + ", ".join(str(p) for p in paths))

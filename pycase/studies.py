@@ -498,11 +498,14 @@ def _convergence_lines(entries: list[tuple[str, str, str, dict]], reference: tup
     lines = []
     for (name, status, reason, results), more in zip(entries, extra):
         line = {"run": name, "status": status, "reason": reason, **more}
-        if results and reference is not None:
+        if results:
             s = results["summary"]
             line.update(I_total=s["pressure"]["I_total"], I_total_stderr=s["pressure"]["I_total_stderr"],
                         I_excess=s["pressure"]["I_excess"],
                         averaging_window_s="-".join(f"{v:g}" for v in s["averaging_window_s"]))
+            if reference is None:
+                line["verdict"] = f"no reference yet: {entries[-1][0]} has not finished"
+        if results and reference is not None:
             diff = relative_differences((s, results["profiles"]), reference)
             line.update(diff)
             worst = [diff[f"d_{k}"] for k in CONVERGENCE_JUDGED if math.isfinite(diff[f"d_{k}"])]

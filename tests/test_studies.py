@@ -315,9 +315,29 @@ def test_mesh_study_cli_and_report(tmp_path, fake, capsys):
     assert lines[-1]["verdict"] == "reference" and lines[0]["verdict"]
     for stem in ("profiles", "collisions", "I"):
         assert (out / "figures" / f"mesh-study-{stem}.png").exists()
+    printed = capsys.readouterr().out.splitlines()
+    assert [line for line in printed if line.startswith("run-case: mesh-fine (")][0].endswith("; reference")
+    coarse = [line for line in printed if line.startswith("run-case: mesh-coarse (")][0]
+    assert "from the reference: alpha_p " in coarse and "(area mean)" in coarse
     assert cli.main(["report", str(out)]) == 0
     text = (out / "report.md").read_text()
     assert "# Mesh study" in text and "mesh-study-I" in text
+
+
+def test_mesh_study_without_its_reference_says_so(tmp_path, fake, capsys):
+    # The finest mesh failed: the others' I is still reported, with no
+    # differences and a verdict that says why (not blank numbers)
+    fake(fail=["mesh-fine"])
+    out = tmp_path / "mesh"
+    assert cli.main(["mesh-study", "--preset", "smoke", "--out", str(out)]) == 1
+    with open(out / "convergence.csv") as f:
+        lines = list(csv.DictReader(f))
+    assert [line["status"] for line in lines] == ["done", "done", "failed"]
+    assert float(lines[0]["I_total"]) > 0 and lines[0]["d_I_total"] == ""
+    assert lines[0]["verdict"] == lines[1]["verdict"] == "no reference yet: mesh-fine has not finished"
+    printed = capsys.readouterr().out
+    assert "run-case: mesh-coarse (11424 cells, to 0.2 s, averaged over 0.1-0.2 s): I_total " in printed
+    assert "no reference yet: mesh-fine has not finished" in printed and "from the reference" not in printed
 
 
 def test_time_study_windows_of_one_run(tmp_path, fake, monkeypatch):
