@@ -78,6 +78,7 @@ def our_case(folder: Path, cfg, positions: np.ndarray, steps: int) -> Path:
     with FoamFile(case / "system" / "caseParameters") as f:
         f["endTime"] = steps * cfg.timing.dt_cfd
         f["writeInterval"] = steps * cfg.timing.dt_cfd
+        f["writeSteps"] = steps
         f["injectionModel"] = "manual"
         f["manualInjectionUz"] = cfg.uf
     _write_positions(case, positions)

@@ -60,6 +60,7 @@ def case_parameters(cfg: CaseConfig) -> dict:
         "demTimeStep": t.dt_dem,
         "endTime": t.end_time,
         "writeInterval": t.write_interval,
+        "writeSteps": round(t.write_interval / t.dt_cfd),
         "keepTimes": t.keep_times,
         "pCoarsestCells": coarsest_cells(m, cfg.n_procs),
         "zProfile": cell_centre_z(s.z_profile, m),

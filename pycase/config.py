@@ -281,6 +281,10 @@ class CaseConfig:
         steps = t.write_interval / t.dt_cfd
         need(abs(steps - round(steps)) < 1e-6 * steps, "timing.write_interval", t.write_interval,
              "must be a whole multiple of the CFD step", f"k x {t.dt_cfd} s")
+        writes = t.end_time / t.write_interval
+        need(abs(writes - round(writes)) < 1e-6 * writes, "timing.end_time", t.end_time,
+             "the end time must be a write time (a whole number of write intervals: its fields are written)",
+             f"k x {t.write_interval} s")
         need(0 <= t.average_start < t.average_end <= t.end_time + 1e-12, "timing.average_start",
              (t.average_start, t.average_end), "averaging window outside the simulated time",
              f"0 <= start < end <= end time ({t.end_time} s)")

@@ -116,7 +116,8 @@ BAD_INPUTS = [
     (["--window", "0.3"], "window"),                   # longer than the smoke run's 0.2 s
     (["--end-time", "1", "--window", "1.5"], "window"),
     (["--np", "0"], "n_procs"),
-    (["--end-time", "0.02"], "timing.average_end"),  # shorter than the 0.05 s write interval
+    (["--end-time", "0.02"], "timing.end_time"),  # shorter than the 0.05 s write interval
+    (["--end-time", "0.52"], "timing.end_time"),  # not a write time (10.4 write intervals): never written
     (["--dt-dem", "3e-5"], "timing.dt_dem"),          # 2e-4 s is not a whole multiple of it
     (["--dt-dem", "1e-3"], "timing.dt_dem"),          # longer than the CFD step
     (["--dt-dem", "1e-4", "--dp", "1"], "timing.dt_dem"),  # 233 % of the 1 mm Rayleigh step
@@ -152,6 +153,9 @@ BAD_CONFIGS = [
     (lambda c: setattr(c.material, "wall_poissons_ratio", 0.5), "material.wall_poissons_ratio"),
     (lambda c: setattr(c.sampling, "collision_z_max", 0.7), "sampling.collision_z_max"),  # pipe is 0.6 m
     (lambda c: setattr(c.sampling, "collision_z_min", 0.55), "sampling.collision_z_min"),  # above z_max
+    # 0.11-0.14 s of a 0.2 s run holds none of the 0.05 s write times
+    (lambda c: (setattr(c.timing, "average_start", 0.11), setattr(c.timing, "average_end", 0.14)),
+     "timing.average_end"),
     (lambda c: setattr(c, "seed", -3), "seed"),
     (lambda c: setattr(c, "seed", 1.5), "seed"),
 ]

@@ -258,6 +258,12 @@ def test_interrupted_run_resumes_to_the_same_result(sig, particles, tmp_path_fac
         assert round(stopped, 9) in regular, (stopped, reached)
     assert stopped < 0.2
     assert cli.main(["run", "--resume", str(out), "--quiet"]) == 0
+    # Written at the end time and on the 0.05 s grid (the fields and the
+    # profile plane), also after a stop between writes
+    assert runner.latest_time(out) == pytest.approx(0.2)
+    sampled = [float(p.name) for p in (out / "postProcessing" / "profilePlane").iterdir()]
+    assert all(abs(t / 0.05 - round(t / 0.05)) < 1e-6 for t in sampled), sorted(sampled)
+    assert max(sampled) == pytest.approx(0.2)
     summary, prof = read_run(out)
     assert summary["simulated_time_s"] == pytest.approx(0.2)
     assert_same_statistics((summary, prof), particles[1:])
