@@ -247,9 +247,11 @@ def solver_analyzer() -> FoamLogAnalyzer:
     return analyzer
 
 
-def latest_parcels(analyzer: FoamLogAnalyzer) -> int:
+def latest_parcels(analyzer: FoamLogAnalyzer) -> int | None:
+    """The cloud's last parcel count in the log; None before its first report
+    (a resumed run's first step prints its time before its cloud's count)."""
     data = analyzer.getAnalyzer("parcels").lines.getLatestData()
-    return int(data.get("value 0", 0)) if data else 0
+    return int(data["value 0"]) if data and "value 0" in data else None
 
 
 def _time_dirs(case: Path) -> list[float]:
@@ -346,15 +348,15 @@ class StatusLines:
         self.name, self.start_time, self.end_time, self.log = name, start_time, end_time, log
         self.every, self.clock, self.t0, self.last = every, clock, clock(), None
 
-    def line(self, t: float, parcels: int) -> str:
+    def line(self, t: float, parcels: int | None) -> str:
         elapsed = self.clock() - self.t0
         done = t - self.start_time
         eta = (f"ETA {_minutes((self.end_time - t) * elapsed / done)}" if done > 0 and elapsed > 0
                else "ETA not yet known")
-        return (f"run-case: {self.name}: t = {t:.4f} / {self.end_time:g} s, {parcels} particles in the pipe, "
-                f"{_minutes(elapsed)} elapsed, {eta}")
+        count = "particles not yet counted" if parcels is None else f"{parcels} particles in the pipe"
+        return f"run-case: {self.name}: t = {t:.4f} / {self.end_time:g} s, {count}, {_minutes(elapsed)} elapsed, {eta}"
 
-    def update(self, t: float | None, parcels: int) -> bool:
+    def update(self, t: float | None, parcels: int | None) -> bool:
         """Log a line if one is due; returns whether it did."""
         if t is None:
             return False
@@ -397,7 +399,7 @@ def run_solver(run_dir: Path, cfg, quiet: bool = False, log=None) -> float:
     status = None if quiet or bar else StatusLines(str(run_dir), start_time, end_time, log or _stderr_line)
     with open(solver_log, mode) as out, Progress(*columns, disable=not bar, transient=False,
                                                  console=Console(stderr=True)) as progress:
-        task = progress.add_task(foamenv.SOLVER, total=end_time, completed=start_time, parcels=0)
+        task = progress.add_task(foamenv.SOLVER, total=end_time, completed=start_time, parcels="?")
         proc = subprocess.Popen(args, cwd=run_dir, env=foamenv.environment(), stdout=subprocess.PIPE,
                                 stderr=subprocess.STDOUT, text=True, bufsize=1, start_new_session=True)
         with _running_lock:
@@ -411,7 +413,8 @@ def run_solver(run_dir: Path, cfg, quiet: bool = False, log=None) -> float:
                     _kill(proc)  # no write of the blown-up state
                 t = float(analyzer.getTime()) if analyzer.getTime() else None  # "" before the first time
                 parcels = latest_parcels(analyzer)
-                progress.update(task, completed=min(start_time if t is None else t, end_time), parcels=parcels)
+                progress.update(task, completed=min(start_time if t is None else t, end_time),
+                                parcels="?" if parcels is None else parcels)
                 if status is not None:
                     status.update(t, parcels)
         except BaseException:

@@ -138,8 +138,8 @@ def test_status_lines_come_a_minute_apart_with_the_eta_of_the_rate_so_far():
     lines = []
     status = StatusLines("runs/x", 1.0, 3.0, lines.append, every=60.0, clock=lambda: now[0])
     assert not status.update(None, 0)  # the solver has not reported a time yet
-    assert status.update(1.0, 0)  # the first time at once
-    assert lines[-1] == "run-case: runs/x: t = 1.0000 / 3 s, 0 particles in the pipe, 0 s elapsed, ETA not yet known"
+    assert status.update(1.0, None)  # the first time at once, before the cloud's first count
+    assert lines[-1] == "run-case: runs/x: t = 1.0000 / 3 s, particles not yet counted, 0 s elapsed, ETA not yet known"
     now[0] = 59.0
     assert not status.update(1.05, 100)  # less than a minute after the last line
     now[0] = 600.0

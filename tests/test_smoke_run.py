@@ -300,7 +300,8 @@ def test_a_finished_run_continues_to_a_later_end_time(water, tmp_path, capsys):
     steps_before = log.read_text().count("\nTime = ")
     assert cli.main(["run", "--resume", str(out), "--end-time", "0.15"]) == 0
     status = [line for line in capsys.readouterr().err.splitlines() if " / 0.15 s, " in line]
-    assert status and status[0].startswith(f"run-case: {out}: t = 0.1002 / 0.15 s, 0 particles in the pipe")
+    # The first step's time comes before its cloud's count in the log
+    assert status and status[0].startswith(f"run-case: {out}: t = 0.1002 / 0.15 s, particles not yet counted")
     assert log.read_text().count("\nTime = ") - steps_before == 250
     assert runner.latest_time(out) == pytest.approx(0.15)
     again = json.loads((out / "results" / "summary.json").read_text())
