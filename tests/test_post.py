@@ -9,7 +9,7 @@ from foamlib import FoamFieldFile
 from pycase import casegen, foamenv
 from pycase.atomic import atomic_write
 from pycase.config import make_config
-from pycase.post.readers import surface_field_value
+from pycase.post.readers import solver_log, surface_field_value
 from pycase.post.results import area_mean, batch_mean, equal_area_edges, pressure_drop, radial_profiles, ring_means
 
 
@@ -102,6 +102,20 @@ def test_area_mean_leaves_out_empty_rings_and_adds_errors_in_quadrature():
     assert area_mean([0.1, 0.3]) == pytest.approx((0.2, 0.0))
     mean, err = area_mean([math.nan, math.nan])
     assert math.isnan(mean) and err == 0.0
+
+
+def test_solver_log_sums_the_execution_time_of_a_resumed_run(tmp_path):
+    # Two starts in one log (a run stopped and resumed): each counts its
+    # ExecutionTime from 0, so the run's is 20 + 3 = 23 s, not the last 3 s
+    # (the paper mesh study's coarse run said 26 s for 0.4 h of solver time).
+    (tmp_path / "log.solver").write_text("\n".join([
+        "Create time", "Time = 0.1", "Current number of parcels = 5",
+        "ExecutionTime = 10.5 s  ClockTime = 11 s", "Time = 0.2", "Current number of parcels = 7",
+        "ExecutionTime = 20 s  ClockTime = 21 s",
+        "Create time", "Time = 0.3", "Current number of parcels = 9", "ExecutionTime = 3 s  ClockTime = 4 s", ""]))
+    log = solver_log(tmp_path, "solver")
+    assert log["execution_time_s"] == pytest.approx(23.0)
+    assert log["time"] == pytest.approx(0.3) and log["particles_in_pipe"] == 9
 
 
 def test_surface_field_value_merges_restarts(tmp_path):
