@@ -195,8 +195,8 @@ def cmd_run(args) -> int:
     if args.resume is not None and args.out is not None and args.out.resolve() != args.resume.resolve():
         raise ConfigError("out", str(args.out), "--resume continues in its own directory", f"{args.resume} or no --out")
     out = args.resume or args.out or _default_out(cfg)
+    retiming = out.exists() and args.resume is not None and studies.check_retiming(cfg, out)
     if out.exists():
-        retiming = args.resume is not None and studies.check_retiming(cfg, out)
         if not retiming:
             studies.check_same_case(cfg, out)
         print(f"run-case: resuming {out} from t = {runner.latest_time(out):g} s"
@@ -208,7 +208,7 @@ def cmd_run(args) -> int:
         kept = "every field time" if cfg.timing.keep_times == 0 else f"the last {disk['times_kept']} field times"
         print(f"run-case: expected disk use {disk['total'] / 1e6:.0f} MB ({kept}, "
               f"{disk['per_time_last'] / 1e6:.1f} MB each once the pipe is full; timing.keep_times sets how many)")
-    summary, _ = studies.run_or_resume(cfg, out, quiet=args.quiet, retime=args.resume is not None,
+    summary, _ = studies.run_or_resume(cfg, out, quiet=args.quiet, retime=retiming,
                                        log=lambda line: print(line, file=sys.stderr))
     p = summary["pressure"]
     print(f"run-case: done in {summary['wall_time_s']['solver_s']:.0f} s: dp = {p['dp_Pa']:.0f} +- "

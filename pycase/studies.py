@@ -129,12 +129,12 @@ def run_or_resume(cfg: CaseConfig, out: Path, quiet: bool = False, log=print,
     """Generate and run `out`, or resume it if it holds the same case; returns
     (summary, resumed).  A directory holding another case is refused; one
     whose files or solver build are not the current ones resumes with a
-    warning.  retime: cfg may be the run's case with another end time and
-    window (check_retiming); the run continues to it, its old results kept.
+    warning.  retime: cfg is the run's case with another end time and window
+    (check_retiming said so); the run continues to it, its old results kept.
     quiet, status_log: the solver's progress (runner.run_solver)."""
     out = Path(out)
     resumed = out.exists()
-    if resumed and retime and check_retiming(cfg, out):
+    if resumed and retime:
         with runner.run_lock(out):
             kept = casegen.retime(out, cfg)
         log(f"run-case: {out}: end time now {cfg.timing.end_time:g} s, averaged over "
