@@ -10,6 +10,7 @@ startFrom latestTime); the mesh is only made once.
 """
 from __future__ import annotations
 
+import collections
 import contextlib
 import math
 import os
@@ -340,19 +341,23 @@ def _minutes(seconds: float) -> str:
 class StatusLines:
     """Progress as plain lines: the first once the solver reports a time, then
     one every `every` seconds of wall time.  The ETA is the remaining
-    simulated time at the rate since this start (a resumed run's earlier
-    part not counted)."""
+    simulated time at the rate over the last RATE_LINES lines (about 10 min):
+    a step costs more as the pipe fills, and a pause (a suspended job) leaves
+    the rate once it is that far back.  None before a minute of it."""
+
+    RATE_LINES = 10
 
     def __init__(self, name: str, start_time: float, end_time: float, log, every: float = STATUS_EVERY_S,
                  clock=time.monotonic):
         self.name, self.start_time, self.end_time, self.log = name, start_time, end_time, log
         self.every, self.clock, self.t0, self.last = every, clock, clock(), None
+        self.history = collections.deque([(self.t0, start_time)], maxlen=self.RATE_LINES)
 
     def line(self, t: float, parcels: int | None) -> str:
-        elapsed = self.clock() - self.t0
-        done = t - self.start_time
-        eta = (f"ETA {_minutes((self.end_time - t) * elapsed / done)}" if done > 0 and elapsed > 0
-               else "ETA not yet known")
+        now = self.clock()
+        (then, t_then), elapsed = self.history[0], now - self.t0
+        eta = (f"ETA {_minutes((self.end_time - t) * (now - then) / (t - t_then))}"
+               if t > t_then and now - then >= self.every else "ETA not yet known")
         count = "particles not yet counted" if parcels is None else f"{parcels} particles in the pipe"
         return f"run-case: {self.name}: t = {t:.4f} / {self.end_time:g} s, {count}, {_minutes(elapsed)} elapsed, {eta}"
 
@@ -365,6 +370,7 @@ class StatusLines:
             return False
         self.last = now
         self.log(self.line(t, parcels))
+        self.history.append((now, t))
         return True
 
 

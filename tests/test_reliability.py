@@ -149,3 +149,26 @@ def test_status_lines_come_a_minute_apart_with_the_eta_of_the_rate_so_far():
     assert status.update(2.5, 4310)
     assert lines[-1].endswith("20 min elapsed, ETA 7 min")
     assert len(lines) == 3
+
+
+def test_status_line_eta_forgets_a_pause():
+    # A line a minute at 0.001 s of simulated time per second of wall time
+    # (0.3 s in 5 min), then the job is suspended for 12 min, then the same
+    # rate again.  The first line after the pause has it in its rate: 0.36 s
+    # in 18 min, 0.64 s left take 32 min.  Once the pause is more than
+    # RATE_LINES lines back the ETA is the rate's alone: at 0.96 s, 40 s.
+    now, lines = [0.0], []
+    status = StatusLines("runs/x", 0.0, 1.0, lines.append, every=60.0, clock=lambda: now[0])
+    t = 0.0
+    for _ in range(5):
+        now[0] += 60.0
+        t += 0.06
+        status.update(t, 10)
+    now[0] += 720.0  # suspended
+    for _ in range(StatusLines.RATE_LINES + 1):
+        now[0] += 60.0
+        t += 0.06
+        status.update(t, 10)
+    assert len(lines) == 5 + StatusLines.RATE_LINES + 1
+    assert lines[5].endswith("18 min elapsed, ETA 32 min")
+    assert lines[-1].endswith("ETA 40 s")
