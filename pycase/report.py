@@ -19,7 +19,7 @@ import numpy as np
 from .atomic import atomic_write
 from .post.readers import read_columns
 from .post.results import area_mean
-from .studies import SIGMAS, TABLE2_GROUPS
+from .studies import P_SIGMAS, SIGMAS, TABLE2_GROUPS
 
 
 @dataclass
@@ -311,11 +311,16 @@ def report(path: Path) -> Path:
                   "standard error on the same scale. The "
                   "paper reports differences below 3 %. The verdict splits the differences of 3 % or more "
                   f"into those beyond {SIGMAS:g} combined standard errors (the mesh or the time resolved) and "
-                  "those within them (the noise is as large: inconclusive, a longer window would tell).", ""]
+                  "those within them (the noise is as large: inconclusive, a longer window would tell). A "
+                  "profile is judged over all its rings, not by its largest ring difference: p_<profile> is the "
+                  "chance that noise alone gives differences as large (chi-square of the rings' differences "
+                  f"in their errors), and it differs when p is below {P_SIGMAS:.2%}, the chance of a normal "
+                  f"error beyond {SIGMAS:g} sigma.", ""]
         keys = ["run", "status", "n_cells", "end_time_s", "averaging_window_s", "I_total", "I_total_stderr",
                 "d_I_total", "d_I_total_stderr", "d_alpha_p", "d_alpha_p_stderr", "d_alpha_p_mean",
                 "d_alpha_p_mean_stderr", "d_Uz_fluid_m_s",
-                "d_Uz_fluid_m_s_stderr", "d_Uz_particle_m_s", "d_u_rms_m_s", "within_paper_3_percent", "verdict"]
+                "d_Uz_fluid_m_s_stderr", "d_Uz_particle_m_s", "d_u_rms_m_s", "p_alpha_p", "p_Uz_fluid_m_s",
+                "p_Uz_particle_m_s", "within_paper_3_percent", "verdict"]
         lines += _table(keys, [[line.get(k, "") for k in keys] for line in table]) + [""]
         lines += _figures(path / "figures", path)
         out = path / "report.md"

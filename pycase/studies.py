@@ -407,6 +407,12 @@ MESH_STUDY = (("coarse", 10 / 12, 170 / 200), ("medium", 1.0, 1.0), ("fine", 14 
 TIME_STUDY_FACTORS = (1.0, 1.25, 1.5)
 PAPER_DIFFERENCE = 0.03  # the paper: profiles and I differ by less than 3 % between meshes
 SIGMAS = 2.0  # a difference counts when it exceeds this many combined standard errors
+# A profile's differences count when noise alone would give ones as large
+# less often than this: the chance of a normal error beyond SIGMAS (4.55 %).
+# The largest of n rings' differences is not tested against SIGMAS: noise
+# alone puts one of 10 rings beyond 2 sigma in 37 % of cases (1 - 0.9545^10)
+P_SIGMAS = math.erfc(SIGMAS / math.sqrt(2))
+PROFILES = ("alpha_p", "Uz_fluid_m_s", "Uz_particle_m_s", "u_rms_m_s")
 
 
 def _case_config(preset, table2_row=None, cv=None, uf=None, dp=None, n_procs=None, end_time=None, window=None):
@@ -434,10 +440,15 @@ def relative_differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -
     profile's largest magnitude (with the combined standard error at that
     ring on the same scale: a difference below it is noise, not the mesh),
     of the area-mean alpha_p relative to the reference's, and of I_total and
-    I_excess relative to the reference's, with theirs."""
+    I_excess relative to the reference's, with theirs.  For each profile
+    also p_<name>: the chance that noise alone gives differences over its
+    rings as large (chi-square of the rings' differences in their combined
+    standard errors, the rings independent; NaN without errors)."""
+    from scipy.stats import chi2
+
     (summary, prof), (ref, ref_prof) = run, reference
     out = {}
-    for name in ("alpha_p", "Uz_fluid_m_s", "Uz_particle_m_s", "u_rms_m_s"):
+    for name in PROFILES:
         a, b = np.asarray(prof[name], float), np.asarray(ref_prof[name], float)
         both = np.isfinite(a) & np.isfinite(b)
         scale = np.nanmax(np.abs(b)) if both.any() else math.nan
@@ -447,6 +458,10 @@ def relative_differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -
             err = math.hypot(*(float(np.nan_to_num(p.get(f"{name}_stderr", np.zeros_like(a))[i]))
                                for p in (prof, ref_prof)))
             out[f"d_{name}"], out[f"d_{name}_stderr"] = float(abs(a[i] - b[i]) / scale), err / scale
+        errors = np.hypot(*(np.asarray(p.get(f"{name}_stderr", np.zeros_like(a)), float) for p in (prof, ref_prof)))
+        judged = both & (np.nan_to_num(errors) > 0)
+        out[f"p_{name}"] = (float(chi2.sf(np.sum(((a - b)[judged] / errors[judged]) ** 2), judged.sum()))
+                            if judged.any() else math.nan)
     # The area-mean solids fraction at the plane
     (m, m_err), (m_ref, m_ref_err) = (area_mean(p["alpha_p"], p.get("alpha_p_stderr")) for p in (prof, ref_prof))
     out["d_alpha_p_mean"] = abs(m - m_ref) / m_ref if m_ref > 0 else math.nan
@@ -463,7 +478,8 @@ CONVERGENCE_COLUMNS = ["run", "status", "reason", "n_cells", "end_time_s", "aver
                        "d_I_excess_stderr", "d_alpha_p", "d_alpha_p_stderr", "d_alpha_p_mean",
                        "d_alpha_p_mean_stderr", "d_Uz_fluid_m_s",
                        "d_Uz_fluid_m_s_stderr", "d_Uz_particle_m_s", "d_Uz_particle_m_s_stderr", "d_u_rms_m_s",
-                       "d_u_rms_m_s_stderr", "within_paper_3_percent", "verdict"]
+                       "d_u_rms_m_s_stderr", "p_alpha_p", "p_Uz_fluid_m_s", "p_Uz_particle_m_s", "p_u_rms_m_s",
+                       "within_paper_3_percent", "verdict"]
 
 
 def _write_convergence(folder: Path, lines: list[dict]) -> Path:
@@ -479,14 +495,25 @@ def convergence_verdict(diff: dict) -> str:
     'below 3 %'; else which quantities differ by 3 % or more, split into those
     beyond SIGMAS combined standard errors (the mesh or the time resolved)
     and those within them (noise as large as the difference: inconclusive,
-    a longer window would tell)."""
+    a longer window would tell).  A profile is beyond its noise when its
+    p_<name> is below P_SIGMAS (the chance of its differences over all rings,
+    not of the largest one alone); a quantity without p against SIGMAS."""
     above = [(k, diff[f"d_{k}"], diff[f"d_{k}_stderr"]) for k in CONVERGENCE_JUDGED
              if math.isfinite(diff[f"d_{k}"]) and diff[f"d_{k}"] >= PAPER_DIFFERENCE]
     if not above:
         return "below 3 %"
+
+    def beyond_noise(k, d, e):
+        p = diff.get(f"p_{k}", math.nan)
+        return p < P_SIGMAS if math.isfinite(p) else d > SIGMAS * e
+
+    def text(k, d, e):
+        p = diff.get(f"p_{k}", math.nan)
+        return f"{k} {d:.1%} ± {e:.1%}" + (f" (p {p:.2g})" if math.isfinite(p) else "")
+
     parts = []
     for label, beyond in (("differs", True), ("within noise", False)):
-        names = [f"{k} {d:.1%} ± {e:.1%}" for k, d, e in above if (d > SIGMAS * e) == beyond]
+        names = [text(k, d, e) for k, d, e in above if beyond_noise(k, d, e) == beyond]
         if names:
             parts.append(f"{label}: {', '.join(names)}")
     return "; ".join(parts)

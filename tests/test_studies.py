@@ -4,6 +4,7 @@ that writes what a finished run leaves (so these run in a second); the real
 runs are the smoke tests'."""
 import csv
 import json
+import math
 from pathlib import Path
 
 import pytest
@@ -275,6 +276,10 @@ def test_relative_differences_hand_numbers():
     d = studies.relative_differences(run, ref)
     assert d["d_alpha_p"] == pytest.approx(0.002 / 0.04)       # largest ring difference / largest value
     assert d["d_alpha_p_stderr"] == pytest.approx(0.005 / 0.04)  # hypot(0.003, 0.004) at that ring
+    # Over both rings: (0.001 / hypot(0.001, 0.001))^2 + (0.002 / 0.005)^2 = 0.5 + 0.16;
+    # chi-square with 2 degrees of freedom: p = exp(-0.66 / 2)
+    assert d["p_alpha_p"] == pytest.approx(math.exp(-0.33))
+    assert math.isnan(d["p_Uz_fluid_m_s"])  # no errors given: not judged this way
     # Area means (equal-area rings): 0.0295 against 0.03; errors sqrt(1e-6 + 16e-6)/2 and
     # sqrt(1e-6 + 9e-6)/2, combined 0.0025981
     assert d["d_alpha_p_mean"] == pytest.approx(0.0005 / 0.03)
@@ -301,6 +306,19 @@ def test_convergence_verdict_splits_resolved_differences_from_noise():
     assert studies.convergence_verdict(diff) == "differs: I_total 7.0% ± 3.0%"
     diff.update(d_alpha_p_mean=0.05)  # the area mean is judged too: 5 % within 2 x 4 %
     assert studies.convergence_verdict(diff) == "differs: I_total 7.0% ± 3.0%; within noise: alpha_p_mean 5.0% ± 4.0%"
+
+
+def test_convergence_verdict_judges_a_profile_over_all_its_rings():
+    # The largest ring difference is 4 of its errors, but over all rings noise
+    # gives differences as large in 37 % of cases: within noise.  At p 1 %
+    # (below the 4.55 % of a 2-sigma normal error) the profile differs.
+    diff = {"d_alpha_p": 0.12, "d_alpha_p_stderr": 0.03, "p_alpha_p": 0.37, "d_alpha_p_mean": 0.0,
+            "d_alpha_p_mean_stderr": 0.01, "d_I_total": 0.0, "d_I_total_stderr": 0.01, "d_Uz_fluid_m_s": 0.0,
+            "d_Uz_fluid_m_s_stderr": 0.01, "d_Uz_particle_m_s": 0.0, "d_Uz_particle_m_s_stderr": 0.01}
+    assert studies.P_SIGMAS == pytest.approx(0.0455, abs=1e-4)
+    assert studies.convergence_verdict(diff) == "within noise: alpha_p 12.0% ± 3.0% (p 0.37)"
+    diff.update(p_alpha_p=0.01)
+    assert studies.convergence_verdict(diff) == "differs: alpha_p 12.0% ± 3.0% (p 0.01)"
 
 
 def test_mesh_study_cli_and_report(tmp_path, fake, capsys):
