@@ -247,6 +247,32 @@ def _figures(folder: Path, base: Path) -> list[str]:
     return [f"![{p.stem}]({p.relative_to(base).as_posix()})" for p in sorted(folder.glob("*.png"))]
 
 
+def _convergence_row(line: dict) -> list[str]:
+    """A convergence.csv line as the report shows it: differences in % with
+    their errors, profiles with their p over the rings; blank where the line
+    has none (a run not finished, or no reference yet)."""
+    def number(key, fmt):
+        return format(float(line[key]), fmt) if line.get(key) not in (None, "") else ""
+
+    def percent(key):  # two decimals below 1 %: the velocities differ by hundredths of a percent
+        v = float(line[key]) if line.get(key) not in (None, "") else math.nan
+        return "" if not math.isfinite(v) else f"{100 * v:.1f} %" if abs(v) >= 0.01 else f"{100 * v:.2f} %"
+
+    def difference(name, with_p=False):
+        d = percent(f"d_{name}")
+        if not d:
+            return ""
+        p = number(f"p_{name}", ".2g") if with_p else ""
+        return f"{d} ± {percent(f'd_{name}_stderr')}" + (f" (p {p})" if p else "")
+
+    i_total = number("I_total", ".4f")
+    return [line["run"], line["status"], line.get("n_cells", ""), line.get("end_time_s", ""),
+            line.get("averaging_window_s", ""), f"{i_total} ± {number('I_total_stderr', '.4f')}" if i_total else "",
+            difference("I_total"), difference("alpha_p", True), difference("alpha_p_mean"),
+            difference("Uz_fluid_m_s", True), difference("Uz_particle_m_s", True), difference("u_rms_m_s", True),
+            line.get("within_paper_3_percent", ""), line.get("verdict", "")]
+
+
 def _table(header: list[str], rows: list[list]) -> list[str]:
     out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     out += ["| " + " | ".join(str(v) for v in row) + " |" for row in rows]
@@ -316,12 +342,10 @@ def report(path: Path) -> Path:
                   "chance that noise alone gives differences as large (chi-square of the rings' differences "
                   f"in their errors), and it differs when p is below {P_SIGMAS:.2%}, the chance of a normal "
                   f"error beyond {SIGMAS:g} sigma.", ""]
-        keys = ["run", "status", "n_cells", "end_time_s", "averaging_window_s", "I_total", "I_total_stderr",
-                "d_I_total", "d_I_total_stderr", "d_alpha_p", "d_alpha_p_stderr", "d_alpha_p_mean",
-                "d_alpha_p_mean_stderr", "d_Uz_fluid_m_s",
-                "d_Uz_fluid_m_s_stderr", "d_Uz_particle_m_s", "d_u_rms_m_s", "p_alpha_p", "p_Uz_fluid_m_s",
-                "p_Uz_particle_m_s", "within_paper_3_percent", "verdict"]
-        lines += _table(keys, [[line.get(k, "") for k in keys] for line in table]) + [""]
+        header = ["run", "status", "cells", "end (s)", "window (s)", "I_total", "d I_total", "d α_p (ring)",
+                  "d α_p (area mean)", "d water U_z", "d particle U_z", "d u_RMS", "all < 3 %", "verdict"]
+        lines += _table(header, [_convergence_row(line) for line in table]) + [""]
+        lines += ["The full numbers are in convergence.csv.", ""]
         lines += _figures(path / "figures", path)
         out = path / "report.md"
     else:

@@ -340,6 +340,8 @@ def test_mesh_study_cli_and_report(tmp_path, fake, capsys):
     assert cli.main(["report", str(out)]) == 0
     text = (out / "report.md").read_text()
     assert "# Mesh study" in text and "mesh-study-I" in text
+    fine = [row for row in text.splitlines() if row.startswith("| mesh-fine | done | 19008 |")][0]
+    assert "| 0.00 % ± " in fine and fine.endswith("| yes | reference |")
 
 
 def test_mesh_study_without_its_reference_says_so(tmp_path, fake, capsys):
@@ -356,6 +358,12 @@ def test_mesh_study_without_its_reference_says_so(tmp_path, fake, capsys):
     printed = capsys.readouterr().out
     assert "run-case: mesh-coarse (11424 cells, to 0.2 s, averaged over 0.1-0.2 s): I_total " in printed
     assert "no reference yet: mesh-fine has not finished" in printed and "from the reference" not in printed
+    assert cli.main(["report", str(out)]) == 0  # blank differences, the reason in the verdict
+    rows = {cells[0]: cells for row in (out / "report.md").read_text().splitlines() if row.startswith("| mesh-")
+            for cells in [[c.strip() for c in row.strip("|").split("|")]]}
+    assert rows["mesh-coarse"][5].startswith("1.") and rows["mesh-coarse"][6:13] == [""] * 7
+    assert rows["mesh-coarse"][13] == "no reference yet: mesh-fine has not finished"
+    assert rows["mesh-fine"][1] == "failed"
 
 
 def test_time_study_windows_of_one_run(tmp_path, fake, monkeypatch):
