@@ -401,10 +401,11 @@ def run_solver(run_dir: Path, cfg, quiet: bool = False, log=None) -> float:
     columns = [TextColumn("[bold]{task.description}"), BarColumn(),
                TextColumn("t = {task.completed:.4f} / {task.total:.4f} s"),
                TextColumn("{task.fields[parcels]} particles"), TimeElapsedColumn(), TimeRemainingColumn()]
-    bar = not quiet and log is None and Console(stderr=True).is_terminal
+    console = Console(stderr=True)
+    bar = not quiet and log is None and console.is_terminal
     status = None if quiet or bar else StatusLines(str(run_dir), start_time, end_time, log or _stderr_line)
     with open(solver_log, mode) as out, Progress(*columns, disable=not bar, transient=False,
-                                                 console=Console(stderr=True)) as progress:
+                                                 console=console) as progress:
         task = progress.add_task(foamenv.SOLVER, total=end_time, completed=start_time, parcels="?")
         proc = subprocess.Popen(args, cwd=run_dir, env=foamenv.environment(), stdout=subprocess.PIPE,
                                 stderr=subprocess.STDOUT, text=True, bufsize=1, start_new_session=True)
