@@ -452,14 +452,14 @@ def relative_differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -
         a, b = np.asarray(prof[name], float), np.asarray(ref_prof[name], float)
         both = np.isfinite(a) & np.isfinite(b)
         scale = np.nanmax(np.abs(b)) if both.any() else math.nan
+        # each ring's combined standard error (a missing error counts as 0)
+        errors = np.hypot(*(np.nan_to_num(np.asarray(p.get(f"{name}_stderr", np.zeros_like(a)), float))
+                            for p in (prof, ref_prof)))
         out[f"d_{name}"] = out[f"d_{name}_stderr"] = math.nan
         if both.any() and scale > 0:
             i = np.flatnonzero(both)[np.argmax(np.abs(a[both] - b[both]))]  # the ring of the largest difference
-            err = math.hypot(*(float(np.nan_to_num(p.get(f"{name}_stderr", np.zeros_like(a))[i]))
-                               for p in (prof, ref_prof)))
-            out[f"d_{name}"], out[f"d_{name}_stderr"] = float(abs(a[i] - b[i]) / scale), err / scale
-        errors = np.hypot(*(np.asarray(p.get(f"{name}_stderr", np.zeros_like(a)), float) for p in (prof, ref_prof)))
-        judged = both & (np.nan_to_num(errors) > 0)
+            out[f"d_{name}"], out[f"d_{name}_stderr"] = float(abs(a[i] - b[i]) / scale), float(errors[i] / scale)
+        judged = both & (errors > 0)
         out[f"p_{name}"] = (float(chi2.sf(np.sum(((a - b)[judged] / errors[judged]) ** 2), judged.sum()))
                             if judged.any() else math.nan)
     # The area-mean solids fraction at the plane
