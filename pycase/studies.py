@@ -532,12 +532,16 @@ def _convergence_lines(entries: list[tuple[str, str, str, dict]], reference: tup
                         averaging_window_s="-".join(f"{v:g}" for v in s["averaging_window_s"]))
             if reference is None:
                 line["verdict"] = f"no reference yet: {entries[-1][0]} has not finished"
-        if results and reference is not None:
+        if results and reference is not None and s is reference[0]:
+            # no differences: the reference against itself is 0 exactly, not
+            # 0 with the combined error of two independent runs
+            line["verdict"] = "reference"
+        elif results and reference is not None:
             diff = relative_differences((s, results["profiles"]), reference)
             line.update(diff)
             worst = [diff[f"d_{k}"] for k in CONVERGENCE_JUDGED if math.isfinite(diff[f"d_{k}"])]
             line["within_paper_3_percent"] = "yes" if worst and max(worst) < PAPER_DIFFERENCE else "no"
-            line["verdict"] = "reference" if s is reference[0] else convergence_verdict(diff)
+            line["verdict"] = convergence_verdict(diff)
         lines.append(line)
     return lines
 

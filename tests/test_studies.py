@@ -329,8 +329,9 @@ def test_mesh_study_cli_and_report(tmp_path, fake, capsys):
         lines = list(csv.DictReader(f))
     assert [line["run"] for line in lines] == ["mesh-coarse", "mesh-medium", "mesh-fine"]
     assert [int(line["n_cells"]) for line in lines] == [11_424, 15_360, 19_008]
-    assert float(lines[-1]["d_I_total"]) == 0 and lines[-1]["within_paper_3_percent"] == "yes"
-    assert lines[-1]["verdict"] == "reference" and lines[0]["verdict"]
+    # the reference row has no differences (not 0 +- the error of two runs)
+    assert lines[-1]["d_I_total"] == "" and lines[-1]["d_alpha_p_stderr"] == ""
+    assert lines[-1]["verdict"] == "reference" and lines[0]["verdict"] and lines[0]["d_I_total"]
     for stem in ("profiles", "collisions", "I"):
         assert (out / "figures" / f"mesh-study-{stem}.png").exists()
     printed = capsys.readouterr().out.splitlines()
@@ -341,7 +342,7 @@ def test_mesh_study_cli_and_report(tmp_path, fake, capsys):
     text = (out / "report.md").read_text()
     assert "# Mesh study" in text and "mesh-study-I" in text
     fine = [row for row in text.splitlines() if row.startswith("| mesh-fine | done | 19008 |")][0]
-    assert "| 0.00 % ± " in fine and fine.endswith("| yes | reference |")
+    assert "%" not in fine and fine.endswith("|  | reference |")
 
 
 def test_mesh_study_without_its_reference_says_so(tmp_path, fake, capsys):
@@ -387,7 +388,7 @@ def test_time_study_windows_of_one_run(tmp_path, fake, monkeypatch):
     assert solver.calls == ["run"]
     assert windows == [pytest.approx((0.1, 0.2)), pytest.approx((0.15, 0.25)), pytest.approx((0.2, 0.3))]
     assert [line["run"] for line in lines] == ["window-0.2s", "window-0.25s", "window-0.3s"]
-    assert float(lines[0]["d_I_total"]) > 0 and float(lines[-1]["d_I_total"]) == 0
+    assert float(lines[0]["d_I_total"]) > 0 and lines[-1]["d_I_total"] == "" and lines[-1]["verdict"] == "reference"
     assert (tmp_path / "time" / "figures" / "time-study-I.png").exists()
 
     # Another end time and window from the command line: windows of that length
