@@ -270,6 +270,7 @@ def _convergence_row(line: dict) -> list[str]:
             line.get("averaging_window_s", ""), f"{i_total} ± {number('I_total_stderr', '.4f')}" if i_total else "",
             difference("I_total"), difference("alpha_p", True), difference("alpha_p_mean"),
             difference("Uz_fluid_m_s", True), difference("Uz_particle_m_s", True), difference("u_rms_m_s", True),
+            difference("pp_window_per_s"), difference("pw_window_per_s"),
             line.get("within_paper_3_percent", ""), line.get("verdict", "")]
 
 
@@ -333,9 +334,10 @@ def report(path: Path) -> Path:
         lines += [f"# {kind} study: {path.name}", "",
                   "Each run against the last (the finest mesh / the longest time): the largest difference over "
                   "the rings of each profile relative to the reference profile's largest value, of the "
-                  "area-mean alpha_p (d_alpha_p_mean) and of I relative to the reference's, with the combined "
-                  "standard error on the same scale. The "
-                  "paper reports differences below 3 %. The verdict splits the differences of 3 % or more "
+                  "area-mean alpha_p (d_alpha_p_mean), of I and of the collision rates in the pressure window "
+                  "(pp, pw) relative to the reference's, with the combined standard error on the same scale. "
+                  "The paper reports differences below 3 % for the profiles and I (the paper's < 3 %). "
+                  "The verdict splits the differences of 3 % or more "
                   f"into those beyond {SIGMAS:g} combined standard errors (the mesh or the time resolved) and "
                   "those within them (the noise is as large: inconclusive, a longer window would tell). A "
                   "profile is judged over all its rings, not by its largest ring difference: p_<profile> is the "
@@ -343,7 +345,8 @@ def report(path: Path) -> Path:
                   f"in their errors), and it differs when p is below {P_SIGMAS:.2%}, the chance of a normal "
                   f"error beyond {SIGMAS:g} sigma.", ""]
         header = ["run", "status", "cells", "end (s)", "window (s)", "I_total", "d I_total", "d α_p (ring)",
-                  "d α_p (area mean)", "d water U_z", "d particle U_z", "d u_RMS", "all < 3 %", "verdict"]
+                  "d α_p (area mean)", "d water U_z", "d particle U_z", "d u_RMS", "d pp /s", "d pw /s",
+                  "the paper's < 3 %", "verdict"]
         lines += _table(header, [_convergence_row(line) for line in table]) + [""]
         lines += ["The full numbers are in convergence.csv.", ""]
         lines += _figures(path / "figures", path)

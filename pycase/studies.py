@@ -413,6 +413,8 @@ SIGMAS = 2.0  # a difference counts when it exceeds this many combined standard 
 # alone puts one of 10 rings beyond 2 sigma in 37 % of cases (1 - 0.9545^10)
 P_SIGMAS = math.erfc(SIGMAS / math.sqrt(2))
 PROFILES = ("alpha_p", "Uz_fluid_m_s", "Uz_particle_m_s", "u_rms_m_s")
+# How often particles collide, in the pressure window (summary.json collisions)
+COLLISION_RATES = ("pp_window_per_s", "pw_window_per_s")
 
 
 def _case_config(preset, table2_row=None, cv=None, uf=None, dp=None, n_procs=None, end_time=None, window=None):
@@ -440,7 +442,8 @@ def relative_differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -
     profile's largest magnitude (with the combined standard error at that
     ring on the same scale: a difference below it is noise, not the mesh),
     of the area-mean alpha_p relative to the reference's, and of I_total and
-    I_excess relative to the reference's, with theirs.  For each profile
+    I_excess, and of the collision rates, relative to the reference's, with
+    theirs.  For each profile
     also p_<name>: the chance that noise alone gives differences over its
     rings as large (chi-square of the rings' differences in their combined
     standard errors, the rings independent; NaN without errors)."""
@@ -470,6 +473,12 @@ def relative_differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -
     for key in ("I_total", "I_excess"):
         out[f"d_{key}"] = abs(p[key] - q[key]) / abs(q[key]) if q[key] else math.nan
         out[f"d_{key}_stderr"] = math.hypot(p[f"{key}_stderr"], q[f"{key}_stderr"]) / abs(q[key]) if q[key] else math.nan
+    c, r = summary.get("collisions", {}), ref.get("collisions", {})
+    for key in COLLISION_RATES:
+        known = c.get(key) is not None and bool(r.get(key))
+        out[f"d_{key}"] = abs(c[key] - r[key]) / r[key] if known else math.nan
+        out[f"d_{key}_stderr"] = (math.hypot(c.get(f"{key}_stderr") or 0.0, r.get(f"{key}_stderr") or 0.0) / r[key]
+                                  if known else math.nan)
     return out
 
 
@@ -478,7 +487,8 @@ CONVERGENCE_COLUMNS = ["run", "status", "reason", "n_cells", "end_time_s", "aver
                        "d_I_excess_stderr", "d_alpha_p", "d_alpha_p_stderr", "d_alpha_p_mean",
                        "d_alpha_p_mean_stderr", "d_Uz_fluid_m_s",
                        "d_Uz_fluid_m_s_stderr", "d_Uz_particle_m_s", "d_Uz_particle_m_s_stderr", "d_u_rms_m_s",
-                       "d_u_rms_m_s_stderr", "p_alpha_p", "p_Uz_fluid_m_s", "p_Uz_particle_m_s", "p_u_rms_m_s",
+                       "d_u_rms_m_s_stderr", "d_pp_window_per_s", "d_pp_window_per_s_stderr",
+                       "d_pw_window_per_s", "d_pw_window_per_s_stderr", "p_alpha_p", "p_Uz_fluid_m_s", "p_Uz_particle_m_s", "p_u_rms_m_s",
                        "within_paper_3_percent", "verdict"]
 
 
@@ -486,8 +496,10 @@ def _write_convergence(folder: Path, lines: list[dict]) -> Path:
     return write_csv(Path(folder) / "convergence.csv", CONVERGENCE_COLUMNS, lines)
 
 
-# What the mesh and time studies judge against the paper's 3 %
-CONVERGENCE_JUDGED = ("alpha_p", "alpha_p_mean", "Uz_fluid_m_s", "Uz_particle_m_s", "I_total")
+# What the paper's 3 % is about (within_paper_3_percent), and what the
+# verdict judges against 3 %: those and how often particles collide
+PAPER_JUDGED = ("alpha_p", "alpha_p_mean", "Uz_fluid_m_s", "Uz_particle_m_s", "I_total")
+CONVERGENCE_JUDGED = PAPER_JUDGED + COLLISION_RATES
 
 
 def convergence_verdict(diff: dict) -> str:
@@ -499,7 +511,7 @@ def convergence_verdict(diff: dict) -> str:
     p_<name> is below P_SIGMAS (the chance of its differences over all rings,
     not of the largest one alone); a quantity without p against SIGMAS."""
     above = [(k, diff[f"d_{k}"], diff[f"d_{k}_stderr"]) for k in CONVERGENCE_JUDGED
-             if math.isfinite(diff[f"d_{k}"]) and diff[f"d_{k}"] >= PAPER_DIFFERENCE]
+             if math.isfinite(diff.get(f"d_{k}", math.nan)) and diff[f"d_{k}"] >= PAPER_DIFFERENCE]
     if not above:
         return "below 3 %"
 
@@ -539,7 +551,7 @@ def _convergence_lines(entries: list[tuple[str, str, str, dict]], reference: tup
         elif results and reference is not None:
             diff = relative_differences((s, results["profiles"]), reference)
             line.update(diff)
-            worst = [diff[f"d_{k}"] for k in CONVERGENCE_JUDGED if math.isfinite(diff[f"d_{k}"])]
+            worst = [diff[f"d_{k}"] for k in PAPER_JUDGED if math.isfinite(diff[f"d_{k}"])]
             line["within_paper_3_percent"] = "yes" if worst and max(worst) < PAPER_DIFFERENCE else "no"
             line["verdict"] = convergence_verdict(diff)
         lines.append(line)

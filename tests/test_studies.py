@@ -289,6 +289,17 @@ def test_relative_differences_hand_numbers():
     assert d["d_u_rms_m_s"] == 0
     assert d["d_I_total"] == pytest.approx(0.02) and d["d_I_excess"] == pytest.approx(0.06)
     assert d["d_I_total_stderr"] == pytest.approx(0.05 / 1.5)
+    # No collision rates in either summary: not compared
+    assert math.isnan(d["d_pp_window_per_s"]) and math.isnan(d["d_pw_window_per_s_stderr"])
+    # Collision rates: pp 1100 +- 40 against 1000 +- 30 (10 % +- 5 %), pw 490 +- 15
+    # against 500 +- 20 (a fall: 2 % +- 5 %, the magnitude as for the others)
+    ref[0]["collisions"] = {"pp_window_per_s": 1000.0, "pp_window_per_s_stderr": 30.0,
+                            "pw_window_per_s": 500.0, "pw_window_per_s_stderr": 20.0}
+    run[0]["collisions"] = {"pp_window_per_s": 1100.0, "pp_window_per_s_stderr": 40.0,
+                            "pw_window_per_s": 490.0, "pw_window_per_s_stderr": 15.0}
+    d = studies.relative_differences(run, ref)
+    assert d["d_pp_window_per_s"] == pytest.approx(0.1) and d["d_pp_window_per_s_stderr"] == pytest.approx(0.05)
+    assert d["d_pw_window_per_s"] == pytest.approx(0.02) and d["d_pw_window_per_s_stderr"] == pytest.approx(0.05)
 
 
 def test_convergence_verdict_splits_resolved_differences_from_noise():
@@ -306,6 +317,10 @@ def test_convergence_verdict_splits_resolved_differences_from_noise():
     assert studies.convergence_verdict(diff) == "differs: I_total 7.0% ± 3.0%"
     diff.update(d_alpha_p_mean=0.05)  # the area mean is judged too: 5 % within 2 x 4 %
     assert studies.convergence_verdict(diff) == "differs: I_total 7.0% ± 3.0%; within noise: alpha_p_mean 5.0% ± 4.0%"
+    # How often particles collide is judged too (pw 10.6 % +- 2.9 %: beyond 2 sigma)
+    diff.update(d_pw_window_per_s=0.106, d_pw_window_per_s_stderr=0.029)
+    assert studies.convergence_verdict(diff) == ("differs: I_total 7.0% ± 3.0%, pw_window_per_s 10.6% ± 2.9%; "
+                                                 "within noise: alpha_p_mean 5.0% ± 4.0%")
 
 
 def test_convergence_verdict_judges_a_profile_over_all_its_rings():
@@ -332,6 +347,7 @@ def test_mesh_study_cli_and_report(tmp_path, fake, capsys):
     # the reference row has no differences (not 0 +- the error of two runs)
     assert lines[-1]["d_I_total"] == "" and lines[-1]["d_alpha_p_stderr"] == ""
     assert lines[-1]["verdict"] == "reference" and lines[0]["verdict"] and lines[0]["d_I_total"]
+    assert lines[0]["d_pw_window_per_s"] and lines[0]["d_pw_window_per_s_stderr"]
     for stem in ("profiles", "collisions", "I"):
         assert (out / "figures" / f"mesh-study-{stem}.png").exists()
     printed = capsys.readouterr().out.splitlines()
@@ -362,8 +378,8 @@ def test_mesh_study_without_its_reference_says_so(tmp_path, fake, capsys):
     assert cli.main(["report", str(out)]) == 0  # blank differences, the reason in the verdict
     rows = {cells[0]: cells for row in (out / "report.md").read_text().splitlines() if row.startswith("| mesh-")
             for cells in [[c.strip() for c in row.strip("|").split("|")]]}
-    assert rows["mesh-coarse"][5].startswith("1.") and rows["mesh-coarse"][6:13] == [""] * 7
-    assert rows["mesh-coarse"][13] == "no reference yet: mesh-fine has not finished"
+    assert rows["mesh-coarse"][5].startswith("1.") and rows["mesh-coarse"][6:15] == [""] * 9
+    assert rows["mesh-coarse"][15] == "no reference yet: mesh-fine has not finished"
     assert rows["mesh-fine"][1] == "failed"
 
 
