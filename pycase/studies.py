@@ -488,7 +488,8 @@ CONVERGENCE_COLUMNS = ["run", "status", "reason", "n_cells", "end_time_s", "aver
                        "d_alpha_p_mean_stderr", "d_Uz_fluid_m_s",
                        "d_Uz_fluid_m_s_stderr", "d_Uz_particle_m_s", "d_Uz_particle_m_s_stderr", "d_u_rms_m_s",
                        "d_u_rms_m_s_stderr", "d_pp_window_per_s", "d_pp_window_per_s_stderr",
-                       "d_pw_window_per_s", "d_pw_window_per_s_stderr", "p_alpha_p", "p_Uz_fluid_m_s", "p_Uz_particle_m_s", "p_u_rms_m_s",
+                       "d_pw_window_per_s", "d_pw_window_per_s_stderr", "p_alpha_p", "p_Uz_fluid_m_s",
+                       "p_Uz_particle_m_s", "p_u_rms_m_s",
                        "within_paper_3_percent", "verdict"]
 
 
