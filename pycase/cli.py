@@ -117,7 +117,11 @@ def _parser() -> argparse.ArgumentParser:
     post = sub.add_parser("post", help="post-process a run directory again")
     post.add_argument("run_dir", type=Path)
 
-    rep = sub.add_parser("report", help="a Markdown report of a run, the Table 2 matrix or the lift study")
+    status = sub.add_parser("status", help="where a run (or each run of a study folder) stands: running, "
+                                           "stopped, finished; time, particles, ETA")
+    status.add_argument("paths", type=Path, nargs="+", metavar="DIR", help="a run directory or a study folder")
+
+    rep = sub.add_parser("report", help="a Markdown report of a run or of a study folder")
     rep.add_argument("path", type=Path, help="a run directory or a study folder")
 
     models = sub.add_parser("models", help="the compiled force/torque/turbulence correlations")
@@ -312,6 +316,19 @@ def cmd_post(args) -> int:
     return 0
 
 
+def cmd_status(args) -> int:
+    runs = []
+    for path in args.paths:
+        found = [path] if (path / "case.json").exists() else sorted(p.parent for p in path.glob("*/case.json"))
+        if not found:
+            raise ConfigError("DIR", str(path), "no run directory there (no case.json in it or its subfolders)",
+                              "a directory made by run-case run, or a study folder")
+        runs += found
+    for run_dir in runs:
+        print(f"run-case: {run_dir}: {runner.run_status(run_dir)}")
+    return 0
+
+
 def cmd_report(args) -> int:
     try:
         out = report.report(args.path)
@@ -337,7 +354,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         with runner.stop_on_signals():
             return {"run": cmd_run, "post": cmd_post, "models": cmd_models, "table2": cmd_study,
-                    "lift-study": cmd_study, "modulation-study": cmd_study, "report": cmd_report,
+                    "lift-study": cmd_study, "modulation-study": cmd_study, "report": cmd_report, "status": cmd_status,
                     "single-phase": cmd_single_phase, "mesh-study": cmd_convergence,
                     "time-study": cmd_convergence}[args.command](args)
     except runner.Interrupted as e:

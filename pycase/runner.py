@@ -328,6 +328,12 @@ def latest_time(run_dir: Path) -> float:
     return times[-1] if times else 0.0
 
 
+def is_finished(run_dir: Path, cfg) -> bool:
+    """Run to its end time and post-processed."""
+    return (run_dir / "results" / "summary.json").exists() and \
+        latest_time(run_dir) >= cfg.timing.end_time - 1e-9
+
+
 # A run whose output goes to a file (nohup, a batch job) or that is one of a
 # study's gets a status line this often instead of the live bar, which a file
 # cannot show
@@ -372,6 +378,71 @@ class StatusLines:
         self.log(self.line(t, parcels))
         self.history.append((now, t))
         return True
+
+
+# ---- the state of a run directory (run-case status) -------------------------
+# The end of the solver log read for the rate: about 800 steps on the paper
+# mesh (50 lines a step), the last few minutes of wall time
+STATUS_TAIL_BYTES = 2_000_000
+_CLOCK = re.compile(rf"^ExecutionTime = {_NUMBER} s +ClockTime = {_NUMBER} s")
+_PARCELS = re.compile(PARCELS)
+# A running solver writes to its log every step; a log this long unchanged
+# means a suspended job (or a stuck one)
+QUIET_LOG_S = 300.0
+
+
+def log_progress(log: Path) -> dict:
+    """From the end of a solver log: the last time and parcel count, and the
+    rate in simulated seconds per wall-clock second (OpenFOAM's ClockTime)
+    over the steps of the tail since the solver's last start (None with fewer
+    than two steps)."""
+    size = log.stat().st_size
+    with open(log, "rb") as f:
+        f.seek(max(0, size - STATUS_TAIL_BYTES))
+        lines = f.read().decode(errors="replace").splitlines()[1 if size > STATUS_TAIL_BYTES else 0:]
+    t = parcels = None
+    steps = []  # (ClockTime, time) at the end of each step
+    for line in (raw.rstrip() for raw in lines):
+        if line == "Create time":  # a (re)start: its ClockTime counts from 0 again
+            steps = []
+        elif m := _TIME.match(line):
+            t = float(m[1])
+        elif (m := _CLOCK.match(line)) and t is not None:
+            steps.append((float(m[2]), t))
+        elif m := _PARCELS.match(line):
+            parcels = int(m[1])
+    (c0, t0), (c1, t1) = (steps[0], steps[-1]) if len(steps) >= 2 else ((0.0, 0.0), (0.0, 0.0))
+    return {"time": t, "parcels": parcels, "rate": (t1 - t0) / (c1 - c0) if c1 > c0 and t1 > t0 else None}
+
+
+def run_status(run_dir: Path, now: float | None = None) -> str:
+    """One line on a run directory: running (with its time, particles, rate
+    and ETA), stopped (where, and how to continue), finished or not started."""
+    run_dir = Path(run_dir)
+    cfg = read_config(run_dir)
+    end, written = cfg.timing.end_time, latest_time(run_dir)
+    log = run_dir / f"log.{foamenv.SOLVER}"
+    if is_finished(run_dir, cfg):
+        return f"finished: t = {end:g} s, results in {run_dir / 'results'}"
+    if not log.exists():
+        return f"not started (no solver log); end time {end:g} s"
+    progress = log_progress(log)
+    t = progress["time"] if progress["time"] is not None else written
+    parts = [f"t = {t:.4f} / {end:g} s", f"written {written:g} s",
+             "particles not yet counted" if progress["parcels"] is None else
+             f"{progress['parcels']} particles in the pipe"]
+    if progress["rate"]:
+        parts.append(f"{60 * progress['rate']:.3g} s of simulated time a minute")
+    holders = lock_holders(run_dir)
+    if not holders:
+        more = f", about {_minutes((end - written) / progress['rate'])} more" if progress["rate"] else ""
+        return (f"stopped: {', '.join(parts)}; continue with run-case run --resume {run_dir}{more}")
+    quiet = (time.time() if now is None else now) - log.stat().st_mtime
+    if quiet > QUIET_LOG_S:
+        parts.append(f"the log has not changed for {_minutes(quiet)} (suspended?)")
+    elif progress["rate"]:
+        parts.append(f"ETA {_minutes((end - t) / progress['rate'])}")
+    return f"running (process {holders[0]}): {', '.join(parts)}"
 
 
 def _stderr_line(line: str) -> None:

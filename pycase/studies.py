@@ -71,11 +71,6 @@ class RunResult:
         return self.status in ("done", "skipped")
 
 
-def is_finished(run_dir: Path, cfg: CaseConfig) -> bool:
-    return (run_dir / "results" / "summary.json").exists() and \
-        runner.latest_time(run_dir) >= cfg.timing.end_time - 1e-9
-
-
 # Settings that do not change the case's results: a run directory may be
 # resumed with others (e.g. one written before the setting existed)
 NOT_THE_CASE = (("timing", "keep_times"),)
@@ -207,7 +202,7 @@ def run_plan(plan: list[PlannedRun], folder: Path, jobs: int = 1, quiet: bool = 
         out = folder / run.name
         if runner.STOP.is_set():  # a stop was requested: start nothing new
             return RunResult(run, out, "interrupted", "not started (a stop was requested)")
-        if is_finished(out, run.cfg) and same_case(casegen.read_config(out), run.cfg):
+        if runner.is_finished(out, run.cfg) and same_case(casegen.read_config(out), run.cfg):
             log(f"run-case: {run.name}: finished before, skipped")
             return RunResult(run, out, "skipped", summary=json.loads((out / "results" / "summary.json").read_text()))
         try:
@@ -280,7 +275,7 @@ def write_summary(folder: Path, results: list[RunResult], by_row: bool) -> Path:
 def _as_found(run: PlannedRun, folder: Path) -> RunResult:
     """A planned run that was not asked for this time: its results if it finished before."""
     out = Path(folder) / run.name
-    if is_finished(out, run.cfg) and same_case(casegen.read_config(out), run.cfg):
+    if runner.is_finished(out, run.cfg) and same_case(casegen.read_config(out), run.cfg):
         return RunResult(run, out, "skipped", summary=json.loads((out / "results" / "summary.json").read_text()))
     return RunResult(run, out, "not run", "not among the rows asked for")
 

@@ -172,3 +172,64 @@ def test_status_line_eta_forgets_a_pause():
     assert len(lines) == 5 + StatusLines.RATE_LINES + 1
     assert lines[5].endswith("18 min elapsed, ETA 32 min")
     assert lines[-1].endswith("ETA 40 s")
+
+
+def _status_run(tmp_path):
+    """A smoke run directory stopped at 0.05 of its 0.2 s: written times 0
+    and 0.05, and a log of two starts (the first start's ClockTime must not
+    enter the rate: it counts from 0 again after 'Create time')."""
+    import json
+
+    from pycase import casegen
+    from pycase.config import make_config
+
+    run_dir = tmp_path / "study" / "run"
+    for t in ("0", "0.05"):
+        (run_dir / t).mkdir(parents=True)
+    cfg = make_config("smoke")
+    (run_dir / "case.json").write_text(json.dumps(casegen.case_record(cfg)))
+    log = run_dir / f"log.{runner.foamenv.SOLVER}"
+    log.write_text("Create time\n\nTime = 0.03\n    Current number of parcels       = 7\n"
+                   "ExecutionTime = 4000.1 s  ClockTime = 5000 s\n\n"
+                   "Create time\n\nTime = 0.04\n    Current number of parcels       = 10\n"
+                   "ExecutionTime = 80.5 s  ClockTime = 100 s\n\n"
+                   "Time = 0.05\n    Current number of parcels       = 12\n"
+                   "ExecutionTime = 130.5 s  ClockTime = 160 s\n\nEnd\n")
+    return run_dir, log, cfg
+
+
+def test_status_of_a_stopped_and_a_running_run(tmp_path):
+    # Rate over the last start: 0.01 s of simulated time in 60 s of ClockTime
+    # (0.01 s a minute); 0.15 s left of the 0.2 s take 15 min.
+    run_dir, log, cfg = _status_run(tmp_path)
+    assert cfg.timing.end_time == 0.2
+    assert runner.log_progress(log) == {"time": 0.05, "parcels": 12, "rate": pytest.approx(0.01 / 60)}
+    assert runner.run_status(run_dir) == (
+        f"stopped: t = 0.0500 / 0.2 s, written 0.05 s, 12 particles in the pipe, 0.01 s of simulated time a "
+        f"minute; continue with run-case run --resume {run_dir}, about 15 min more")
+    # A living process holds the lock: running, with the ETA; a log unchanged
+    # for 10 min says so instead of an ETA
+    (run_dir / LOCK_NAME).write_text(f"run-case {os.getpid()} 2026-12-13T18:00:00\n")
+    mtime = log.stat().st_mtime
+    running = runner.run_status(run_dir, now=mtime + 1)
+    assert running.startswith(f"running (process {os.getpid()}): t = 0.0500 / 0.2 s") and running.endswith(
+        "0.01 s of simulated time a minute, ETA 15 min")
+    assert runner.run_status(run_dir, now=mtime + 600).endswith("the log has not changed for 10 min (suspended?)")
+
+
+def test_status_of_finished_and_unstarted_runs_and_of_a_study_folder(tmp_path, capsys):
+    from pycase import cli
+
+    run_dir, log, _ = _status_run(tmp_path)
+    log.unlink()
+    assert runner.run_status(run_dir) == "not started (no solver log); end time 0.2 s"
+    (run_dir / "0.2").mkdir()
+    (run_dir / "results").mkdir()
+    (run_dir / "results" / "summary.json").write_text("{}")
+    assert runner.run_status(run_dir) == f"finished: t = 0.2 s, results in {run_dir / 'results'}"
+    # A study folder: each run in it; a folder without runs is refused before anything is printed
+    assert cli.main(["status", str(run_dir.parent)]) == 0
+    assert capsys.readouterr().out == f"run-case: {run_dir}: finished: t = 0.2 s, results in {run_dir / 'results'}\n"
+    assert cli.main(["status", str(run_dir.parent), str(tmp_path / "none")]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == "" and "no run directory there" in captured.err
