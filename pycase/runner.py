@@ -17,6 +17,7 @@ import os
 import re
 import shutil
 import signal
+import socket
 import subprocess
 import sys
 import threading
@@ -100,24 +101,29 @@ LOCK_NAME = ".run-case.lock"
 @contextlib.contextmanager
 def run_lock(run_dir: Path):
     """Hold run_dir/.run-case.lock while running: its first line names the
-    owner's process id, later lines the solver's (note_solver).  A second run
-    on the same directory is refused while any of them lives; a lock whose
-    processes are all gone (kill -9) is taken over."""
+    owner's process id and machine, later lines the solver's (note_solver).
+    A second run on the same directory is refused while any of them lives; a
+    lock whose processes are all gone (kill -9) is taken over.  A lock taken
+    on another machine (a shared file system) cannot be checked from here:
+    it is refused, saying which machine, until it is removed."""
     path = Path(run_dir) / LOCK_NAME
     for _ in range(2):
         try:
             fd = os.open(path, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o644)
             break
         except FileExistsError:
-            alive = lock_holders(run_dir)
+            alive, host = lock_holders(run_dir), lock_host(run_dir)
             if alive:
                 raise RunError(f"{run_dir} is in use by process {alive[0]} (lock {path}): another run-case "
                                f"is running this directory; wait for it or stop it first") from None
+            if host not in (None, socket.gethostname()):
+                raise RunError(f"{run_dir} was locked on {host} (lock {path}), which this machine cannot "
+                               f"check: if no run-case runs it there any more, remove the lock") from None
             path.unlink(missing_ok=True)  # stale: its processes are gone
     else:
         raise RunError(f"could not take the lock {path}")
     with os.fdopen(fd, "w") as f:
-        f.write(f"run-case {os.getpid()} {time.strftime('%Y-%m-%dT%H:%M:%S')}\n")
+        f.write(f"run-case {os.getpid()} {time.strftime('%Y-%m-%dT%H:%M:%S')} {socket.gethostname()}\n")
     try:
         yield
     finally:
@@ -154,6 +160,14 @@ def _alive(pid: int) -> bool:
     with contextlib.suppress(OSError, IndexError):
         return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
     return True
+
+
+def lock_host(run_dir: Path) -> str | None:
+    """The machine named in run_dir's lock (None: no lock, or one without)."""
+    with contextlib.suppress(OSError, IndexError):
+        parts = (Path(run_dir) / LOCK_NAME).read_text().splitlines()[0].split()
+        return parts[3] if len(parts) >= 4 else None
+    return None
 
 
 def lock_holders(run_dir: Path) -> list[int]:
@@ -433,8 +447,9 @@ def run_status(run_dir: Path, now: float | None = None) -> str:
              f"{progress['parcels']} particles in the pipe"]
     if progress["rate"]:
         parts.append(f"{60 * progress['rate']:.3g} s of simulated time a minute")
-    holders = lock_holders(run_dir)
-    if not holders:
+    holders, host = lock_holders(run_dir), lock_host(run_dir)
+    elsewhere = host not in (None, socket.gethostname())
+    if not holders and not elsewhere:
         more = f", about {_minutes((end - written) / progress['rate'])} more" if progress["rate"] else ""
         return (f"stopped: {', '.join(parts)}; continue with run-case run --resume {run_dir}{more}")
     quiet = (time.time() if now is None else now) - log.stat().st_mtime
@@ -442,7 +457,8 @@ def run_status(run_dir: Path, now: float | None = None) -> str:
         parts.append(f"the log has not changed for {_minutes(quiet)} (suspended?)")
     elif progress["rate"]:
         parts.append(f"ETA {_minutes((end - t) / progress['rate'])}")
-    return f"running (process {holders[0]}): {', '.join(parts)}"
+    who = f"on {host}, by its lock" if elsewhere else f"process {holders[0]}"
+    return f"running ({who}): {', '.join(parts)}"
 
 
 def _stderr_line(line: str) -> None:

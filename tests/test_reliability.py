@@ -2,6 +2,7 @@
 (pycase.runner), on synthetic input; the real interrupted runs are in
 test_smoke_run.py."""
 import os
+import socket
 import subprocess
 
 import pytest
@@ -51,6 +52,7 @@ def test_divergence_is_diagnosed(bad, words):
 def test_second_run_on_a_directory_is_refused(tmp_path):
     with runner.run_lock(tmp_path):
         assert (tmp_path / LOCK_NAME).read_text().split()[1] == str(os.getpid())
+        assert runner.lock_host(tmp_path) == socket.gethostname()
         with pytest.raises(RunError, match="in use by process"):
             with runner.run_lock(tmp_path):
                 pass
@@ -215,6 +217,14 @@ def test_status_of_a_stopped_and_a_running_run(tmp_path):
     assert running.startswith(f"running (process {os.getpid()}): t = 0.0500 / 0.2 s") and running.endswith(
         "0.01 s of simulated time a minute, ETA 15 min")
     assert runner.run_status(run_dir, now=mtime + 600).endswith("the log has not changed for 10 min (suspended?)")
+    # A lock taken on another machine (a shared file system): running there, as
+    # far as this machine can tell; a second run here is refused, naming it
+    (run_dir / LOCK_NAME).write_text("run-case 4242 2026-12-13T18:00:00 node17\n")
+    assert runner.run_status(run_dir, now=mtime + 1).startswith("running (on node17, by its lock): t = 0.0500")
+    with pytest.raises(RunError, match="locked on node17"):
+        with runner.run_lock(run_dir):
+            pass
+    assert (run_dir / LOCK_NAME).exists()
 
 
 def test_status_of_finished_and_unstarted_runs_and_of_a_study_folder(tmp_path, capsys):
