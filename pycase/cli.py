@@ -354,8 +354,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         with runner.stop_on_signals():
             return {"run": cmd_run, "post": cmd_post, "models": cmd_models, "table2": cmd_study,
-                    "lift-study": cmd_study, "modulation-study": cmd_study, "report": cmd_report, "status": cmd_status,
-                    "single-phase": cmd_single_phase, "mesh-study": cmd_convergence,
+                    "lift-study": cmd_study, "modulation-study": cmd_study, "report": cmd_report,
+                    "status": cmd_status, "single-phase": cmd_single_phase, "mesh-study": cmd_convergence,
                     "time-study": cmd_convergence}[args.command](args)
     except runner.Interrupted as e:
         print(f"run-case: {e}", file=sys.stderr)

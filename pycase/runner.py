@@ -413,7 +413,8 @@ def log_progress(log: Path) -> dict:
     size = log.stat().st_size
     with open(log, "rb") as f:
         f.seek(max(0, size - STATUS_TAIL_BYTES))
-        lines = f.read().decode(errors="replace").splitlines()[1 if size > STATUS_TAIL_BYTES else 0:]
+        lines = f.read().decode(errors="replace").splitlines()
+    lines = lines[1:] if size > STATUS_TAIL_BYTES else lines  # the tail's first line may be cut
     t = parcels = None
     steps = []  # (ClockTime, time) at the end of each step
     for line in (raw.rstrip() for raw in lines):
