@@ -464,16 +464,15 @@ def relative_differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -
     (m, m_err), (m_ref, m_ref_err) = (area_mean(p["alpha_p"], p.get("alpha_p_stderr")) for p in (prof, ref_prof))
     out["d_alpha_p_mean"] = abs(m - m_ref) / m_ref if m_ref > 0 else math.nan
     out["d_alpha_p_mean_stderr"] = math.hypot(m_err, m_ref_err) / m_ref if m_ref > 0 else math.nan
-    p, q = summary["pressure"], ref["pressure"]
-    for key in ("I_total", "I_excess"):
-        out[f"d_{key}"] = abs(p[key] - q[key]) / abs(q[key]) if q[key] else math.nan
-        out[f"d_{key}_stderr"] = math.hypot(p[f"{key}_stderr"], q[f"{key}_stderr"]) / abs(q[key]) if q[key] else math.nan
-    c, r = summary.get("collisions", {}), ref.get("collisions", {})
-    for key in COLLISION_RATES:
-        known = c.get(key) is not None and bool(r.get(key))
-        out[f"d_{key}"] = abs(c[key] - r[key]) / r[key] if known else math.nan
-        out[f"d_{key}_stderr"] = (math.hypot(c.get(f"{key}_stderr") or 0.0, r.get(f"{key}_stderr") or 0.0) / r[key]
-                                  if known else math.nan)
+    # The scalars: I (summary pressure) and the collision rates (summary
+    # collisions), each relative to the reference's, errors combined
+    for group, keys in (("pressure", ("I_total", "I_excess")), ("collisions", COLLISION_RATES)):
+        p, q = summary.get(group, {}), ref.get(group, {})
+        for key in keys:
+            known = p.get(key) is not None and bool(q.get(key))
+            out[f"d_{key}"] = abs(p[key] - q[key]) / abs(q[key]) if known else math.nan
+            out[f"d_{key}_stderr"] = (math.hypot(p.get(f"{key}_stderr") or 0.0, q.get(f"{key}_stderr") or 0.0)
+                                      / abs(q[key]) if known else math.nan)
     return out
 
 
