@@ -81,6 +81,9 @@ def our_case(folder: Path, cfg, positions: np.ndarray, steps: int) -> Path:
         f["writeSteps"] = steps
         f["injectionModel"] = "manual"
         f["manualInjectionUz"] = cfg.uf
+    # The solver alone, as the stock one runs: no sampling function objects
+    with FoamFile(case / "system" / "controlDict") as f:
+        f["functions"] = {}
     _write_positions(case, positions)
     subprocess.run(["blockMesh"], cwd=case, env=foamenv.environment(), capture_output=True, check=True)
     return case
@@ -104,6 +107,12 @@ def stock_case(folder: Path, ours: Path) -> Path:
         f["application"] = "DPMFoam"
         del f["libs"]
         f["functions"] = {}
+    # The inlet's solidsDisplacingInletVelocity is the project library's: a
+    # plain fixed value (the parcels are all in the pipe at t = 0 here, so
+    # nothing is injected and the two are the same)
+    u_file = case / "0" / "U.water"
+    u_file.write_text(re.sub(r"type\s+solidsDisplacingInletVelocity;(.*?)value",
+                             "type            fixedValue;\n        value", u_file.read_text(), flags=re.S))
     return case
 
 

@@ -152,6 +152,65 @@ def test_pressure_drop_exceeds_water_column(particles, water):
         assert p["I_excess"] > 0
 
 
+def test_momentum_balance_closes_and_the_wall_holds_the_water_back(particles, water):
+    """The water's axial momentum in the slab between the pressure planes
+    (momentumBalance function object, summary.json "momentum_balance"): the
+    pressure, gravity, viscous, exchange, convection and unsteady terms the
+    solver applies must add up to nothing.  Water alone closes to round-off
+    (measured 3e-6 of the pressure force).  With particles the step's
+    momentum is converged to within 2 % of the pressure force on average
+    (measured 0.1 %); before the inlet took the injected volume into account
+    and with two pressure correctors the residual was -6 % (-0.134 N of
+    2.16 N), which was the whole of the 'friction deficit' with particles.
+    Directions: the wall drags the upflow down (tau_w > 0, wall force < 0),
+    the particles pull the water down (exchange < 0) by about their buoyant
+    weight in the slab (they have nearly reached their slip on smoke:
+    measured 0.92 of it; 50 % allows the short window's noise)."""
+    for _, summary, _ in (water, particles):
+        b = summary["momentum_balance"]
+        assert b["n_steps"] > 0 and b["length_m"] > 0.19
+        assert summary["tau_w_Pa"] > 0 and b["wall_shear_N"] < 0 and b["pressure_N"] > 0
+        assert summary["momentum_residual_fraction"] == b["residual_fraction_of_pressure"]
+        # tau_w against Colebrook at 4.5 m/s, D = 30.4 mm (f = 0.0169): f/8 rho U^2 = 42.7 Pa;
+        # 10 %: the smoke planes sit in the developing region on a coarse mesh (measured 40.4 Pa)
+        assert summary["tau_w_Pa"] == pytest.approx(0.0169 / 8 * WATER_DENSITY * 4.5**2, rel=0.10)
+    assert abs(water[1]["momentum_residual_fraction"]) < 1e-3
+    assert abs(particles[1]["momentum_residual_fraction"]) < 0.02
+    b = particles[1]["momentum_balance"]
+    assert b["exchange_N"] < 0 and b["solids_buoyant_weight_N"] < 0
+    assert b["exchange_N"] == pytest.approx(b["solids_buoyant_weight_N"], rel=0.5)
+
+
+def test_particles_add_their_weight_to_the_pressure_drop(particles, water):
+    """What the particles cost: I with particles is at least water's plus
+    the in-situ solids' buoyant weight between the planes,
+    (rho_p - rho_f) alpha_p / rho_f, within 3 combined standard errors plus
+    0.01 (the water run's window is 0-0.1 s, the particles' 0.1-0.2 s: water
+    gives 1.5685 over the first and 1.5783 over the second).  Measured:
+    1.5786 +- 0.0155 against 1.5783 + 0.0073.  Before the momentum fixes it
+    was 1.4925 +- 0.040, whose noise this tolerance would still have let
+    through: the momentum-balance test above is the one that caught that
+    (residual -6 %).  And the swing of the pressure drop: the injected volume
+    used to push the whole column every step (standard deviation 6.5 times
+    the mean on smoke, 19.4 kPa round 3.0 kPa); the inlet now lets that much
+    less water in (measured 1.3 times, 4.0 kPa round 3.1 kPa; the rest is the
+    divided method's parts crossing cell faces, README Limits)."""
+    (out, p_sum, _), (_, w_sum, _) = particles, water
+    b = p_sum["momentum_balance"]
+    alpha_p = b["solids_volume_m3"] / (b["area_m2"] * b["length_m"])  # in-situ, between the planes
+    rho_p = read_config(out).material.rho_p
+    expected = w_sum["pressure"]["I_total"] + (rho_p - WATER_DENSITY) / WATER_DENSITY * alpha_p
+    column = w_sum["pressure"]["water_column_Pa"]
+    tol = 3 * math.hypot(p_sum["pressure"]["I_total_stderr"], w_sum["pressure"]["I_total_stderr"]) + 0.01
+    assert p_sum["pressure"]["I_total"] > expected - tol
+    from pycase.post.readers import surface_field_value
+
+    low, high = surface_field_value(out, "pressurePlaneLow"), surface_field_value(out, "pressurePlaneHigh")
+    window = low["t"] > p_sum["averaging_window_s"][0]
+    dp = (low["areaAverage(p)"] - high["areaAverage(p)"])[window] * WATER_DENSITY + column
+    assert np.std(dp) < 3 * np.mean(dp)
+
+
 def test_single_phase_friction_near_colebrook(water):
     # PHYSICS.md 7: 4.5 m/s in D = 30.4 mm, Re = 1.37e5, f = 0.0169, ~5.6 kPa/m.
     _, summary, _ = water

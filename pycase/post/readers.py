@@ -41,6 +41,36 @@ def surface_field_value(run_dir: Path, name: str) -> dict[str, np.ndarray]:
     return out
 
 
+def momentum_balance(run_dir: Path, name: str = "momentumBalance") -> dict:
+    """Per-CFD-step output of the momentumBalance function object:
+    {'header': {key: value} (the slab's face layers, areas, volume),
+    't': ..., column: ...}.  Restart folders are merged, the later start
+    winning for a repeated time; a line cut by an interruption is skipped."""
+    rows: dict[float, list[float]] = {}
+    header: dict[str, float] = {}
+    columns: list[str] = []
+    folder = run_dir / "postProcessing" / name
+    for path in sorted(folder.glob("*/momentumBalance.dat"), key=lambda p: float(p.parent.name)):
+        for line in path.read_text().splitlines():
+            if line.startswith("# Time"):
+                columns = line[1:].split()[1:]
+            elif line.startswith("#"):  # "# zLow_m   : 1.7", or a title
+                key, _, value = line[1:].partition(":")
+                try:
+                    header[key.strip()] = float(value)
+                except ValueError:
+                    pass
+            elif line.strip():
+                values = [float(v) for v in line.split()]
+                if len(values) == len(columns) + 1:
+                    rows[values[0]] = values[1:]
+    if not rows:
+        raise FileNotFoundError(f"no output of function object {name!r} under {folder}")
+    times = np.array(sorted(rows))
+    data = np.array([rows[t] for t in times])
+    return {"header": header, "t": times, **{c: data[:, i] for i, c in enumerate(columns)}}
+
+
 def collision_counts(run_dir: Path, cloud: str = "kinematicCloud") -> dict[str, np.ndarray]:
     """Per-CFD-step collision counts of the collisionCounter cloud function:
     {'t', 'pp_window', 'pw_window', 'pp_all', 'pw_all'}.  Restart folders are

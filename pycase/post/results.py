@@ -19,7 +19,8 @@ from .. import foamenv, plots, render
 from ..atomic import atomic_write
 from ..casegen import case_parameters, read_config
 from ..runner import latest_time
-from .readers import cloud_at_times, collision_counts, plane_samples, slab_samples, solver_log, surface_field_value
+from .readers import (cloud_at_times, collision_counts, momentum_balance, plane_samples, slab_samples, solver_log,
+                      surface_field_value)
 
 N_BATCHES = 5
 
@@ -149,6 +150,47 @@ def pressure_drop(run_dir: Path, cfg) -> dict:
     }
 
 
+# momentumBalance's columns in its order (N unless named) and their summary.json keys
+BALANCE_TERMS = {"pressure_N": "pressure_N", "gravity_N": "gravity_N", "viscous_N": "viscous_N",
+                 "wallShear_N": "wall_shear_N", "exchange_N": "exchange_N", "momentumFlux_N": "momentum_flux_N",
+                 "unsteady_N": "unsteady_N", "residual_N": "residual_N",
+                 "solidsVolume_m3": "solids_volume_m3", "solidsBuoyantWeight_N": "solids_buoyant_weight_N",
+                 "tauWall_Pa": "tau_w_Pa", "alphaWall": "alpha_wall", "nutWall_m2_s": "nut_wall_m2_s",
+                 "kWallCell_m2_s2": "k_wall_cell_m2_s2"}
+
+
+def momentum_balance_summary(run_dir: Path, cfg) -> dict | None:
+    """The water's axial momentum balance in the slab between the face layers
+    nearest to the pressure planes (momentumBalance function object), each
+    term's window mean with its batch-means error, and what follows from it:
+    the residual as a fraction of the pressure force, the wall shear stress
+    tau_w, and the frictional gradient two ways: from the pressure force less
+    the water column and the solids' buoyant weight, (P + G + W_s)/(A L), and
+    from the wall shear, tau_w (wall area)/(A L) = 4 tau_w/D for a round pipe.
+    None for a run without the function object (older runs)."""
+    try:
+        data = momentum_balance(run_dir)
+    except FileNotFoundError:
+        return None
+    head = data["header"]
+    t_lo, t_hi = cfg.timing.average_start, cfg.timing.average_end
+    dt = cfg.timing.dt_cfd
+    sel = (data["t"] > t_lo + dt / 2) & (data["t"] <= t_hi + dt / 2)
+    length = head["zHigh_m"] - head["zLow_m"]
+    area = 0.5 * (head["areaLow_m2"] + head["areaHigh_m2"])
+    out = {"z_low_m": head["zLow_m"], "z_high_m": head["zHigh_m"], "length_m": length, "area_m2": area,
+           "wall_area_m2": head["wallArea_m2"], "n_steps": int(sel.sum())}
+    for column, key in BALANCE_TERMS.items():
+        out[key], out[f"{key}_stderr"] = batch_mean(data[column][sel])
+    pressure = data["pressure_N"][sel]
+    out["residual_fraction_of_pressure"] = out["residual_N"] / out["pressure_N"] if out["pressure_N"] else math.nan
+    friction = (pressure + data["gravity_N"][sel] + data["solidsBuoyantWeight_N"][sel]) / (area * length)
+    out["frictional_gradient_Pa_m"], out["frictional_gradient_Pa_m_stderr"] = batch_mean(friction)
+    wall = data["tauWall_Pa"][sel] * head["wallArea_m2"] / (area * length)
+    out["frictional_gradient_from_tau_w_Pa_m"], out["frictional_gradient_from_tau_w_Pa_m_stderr"] = batch_mean(wall)
+    return out
+
+
 COLLISION_COLUMNS = ("pp_window", "pw_window", "pp_all", "pw_all")
 
 
@@ -220,6 +262,7 @@ def post_process(run_dir: Path, timings: dict | None = None) -> dict:
     escaped = sum(log["particles_escaped"].values())
     steps = collision_counts(run_dir) if cfg.cv > 0 else None
     collisions = collision_series(steps, cfg) if steps is not None else None
+    balance = momentum_balance_summary(run_dir, cfg)
     summary = {
         "inputs": {"cv": cfg.cv, "uf_m_s": cfg.uf, "dp_m": cfg.dp, "preset": cfg.preset,
                    "table2_row": cfg.table2_row, "n_procs": cfg.n_procs},
@@ -238,6 +281,10 @@ def post_process(run_dir: Path, timings: dict | None = None) -> dict:
         "profile_plane_particles": profile_plane_particles(run_dir, cfg) if cfg.cv > 0 else None,
         "mean_slip_velocity_m_s": area_mean(np.array(prof["Uz_fluid_m_s"]) - np.array(prof["Uz_particle_m_s"]))[0],
         "collisions": collision_rates(steps, cfg) if steps is not None else None,
+        "momentum_balance": balance,
+        "tau_w_Pa": balance["tau_w_Pa"] if balance else None,
+        "tau_w_Pa_stderr": balance["tau_w_Pa_stderr"] if balance else None,
+        "momentum_residual_fraction": balance["residual_fraction_of_pressure"] if balance else None,
         "wall_time_s": dict(timings or {}, solver_execution_time_s=log["execution_time_s"]),
     }
     _write_profiles(run_dir / "results" / "profiles.csv", header, rows)

@@ -15,10 +15,14 @@ Description
         coupling, RAS (k-epsilon) for the carrier phase;
       - the cloud is evolved once per CFD step; inside it the collision model
         sub-cycles the DEM step;
-      - momentum coupling: the particle source is split into its implicit
-        (drag-coefficient) part, kept in the momentum matrix and hence in
-        1/A of the pressure equation, and an explicit part that enters the
-        face flux together with gravity (semi-implicit drag, PHYSICS.md 1).
+      - momentum coupling: the particle source is split into its
+        drag-coefficient part, kept in the momentum matrix (implicit in the
+        new velocity, explicit in the old) and hence in 1/A and H of the
+        pressure equation, and the net force of the particles, which enters
+        the face flux (semi-implicit drag, cloudMomentumSource.H);
+      - at the inlet the water lets in, each step, the volume of the
+        particles injected in it (solidsDisplacingInletVelocity), so the
+        mixture enters at U_f without pushing the column every step.
 
     The pressure p is the kinematic dynamic pressure, (p_static - rho_c g.x)/
     rho_c: the water's own weight is balanced exactly by the hydrostatic head

@@ -5,15 +5,18 @@ Class
     Foam::CarrierPressureGradientForce
 
 Description
-    OpenFOAM's pressure-gradient force, rho_c V DU_c/Dt (with the gravity
-    force's buoyancy factor 1 - rho_c/rho_p this is the paper's -V grad p,
-    Eq. 20), acting on the particle only.
+    OpenFOAM's pressure-gradient force, rho_c V DU_c/Dt of the carrier's mean
+    field, acting on the particle only.  Together with the gravity force's
+    buoyancy factor 1 - rho_c/rho_p it stands for the paper's -V grad p
+    (Eq. 20) only where the carrier's pressure gradient is its hydrostatic
+    part plus its own acceleration: in developed pipe flow DU_c/Dt = 0, and
+    the particle does not feel the frictional part of the gradient.
 
-    The solver's carrier momentum already carries -alpha_c grad p (DPMFoam
-    form, PHYSICS.md 1): returning this force to the water as well would count
-    it twice, and OpenFOAM's own `pressureGradient` is a coupled force (it
-    enters the particle source on the water).  This class computes the same
-    force as a non-coupled one.
+    The solver's carrier momentum carries the whole -grad p (DPMFoam's form,
+    denseParticleFoamLoth/UcEqn.H): returning this force to the water as
+    well would count it twice, and OpenFOAM's own `pressureGradient` is a
+    coupled force (it enters the particle source on the water).  This class
+    computes the same force as a non-coupled one.
 
     Dictionary:
         carrierPressureGradient

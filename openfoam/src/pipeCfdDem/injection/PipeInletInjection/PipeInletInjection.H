@@ -26,6 +26,9 @@ Description
     index, so that a restart does not repeat the first draws), identical on
     every processor: all of them place the same particle, and the one that
     holds the position inserts it.  Particles enter with velocity U0.
+    The solids volume placed in each step is recorded as
+    "<cloud>:injectedSolids" (pipeCfdDem::injectedSolids) for the carrier's
+    inlet condition, solidsDisplacingInletVelocity.
 
     Dictionary (injectionModels):
         inletInjection
@@ -51,6 +54,7 @@ Description
 #define PipeInletInjection_H
 
 #include "InjectionModel.H"
+#include "injectedSolids.H"
 #include "Random.H"
 #include "mathematicalConstants.H"
 
@@ -311,6 +315,16 @@ public:
                 nearCentres_.append(position + onward);
                 nearDiameters_.append(diameter_);
                 this->findCellAtPosition(cellOwner, tetFacei, tetPti, position, false);
+                if (cellOwner >= 0)
+                {
+                    // The carrier's inlet lets in this much less water now
+                    // (solidsDisplacingInletVelocity)
+                    pipeCfdDem::injectedSolids::New
+                    (
+                        this->owner().name() + ":injectedSolids",
+                        this->owner().mesh()
+                    ).add(constant::mathematical::pi/6*pow3(diameter_));
+                }
             }
             else
             {
