@@ -185,9 +185,10 @@ def test_particles_add_their_weight_to_the_pressure_drop(particles, water):
     """What the particles cost: I with particles is at least water's plus
     the in-situ solids' buoyant weight between the planes,
     (rho_p - rho_f) alpha_p / rho_f, within 3 combined standard errors plus
-    0.01 (the water run's window is 0-0.1 s, the particles' 0.1-0.2 s: water
-    gives 1.5685 over the first and 1.5783 over the second).  Measured:
-    1.5786 +- 0.0155 against 1.5783 + 0.0073.  Before the momentum fixes it
+    0.01 (the water run's window is 0-0.1 s, start-up included, the
+    particles' 0.1-0.2 s: water gives 1.5854 +- 0.0248 over the first and
+    1.5783 +- 0.0017 over the second).  Measured: 1.5786 +- 0.0155 against
+    1.5783 + 0.0073 on the same window.  Before the momentum fixes it
     was 1.4925 +- 0.040, whose noise this tolerance would still have let
     through: the momentum-balance test above is the one that caught that
     (residual -6 %).  And the swing of the pressure drop: the injected volume
