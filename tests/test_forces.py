@@ -67,6 +67,28 @@ def test_di_felice_drag(loth):
     assert drag["Sp"] * ur[2] == pytest.approx(2.3967e-4, rel=2e-3)
 
 
+def test_di_felice_voidage_term(loth):
+    """At a carrier volume fraction eps < 1 (paper's Di Felice, 1994):
+    Re = eps rho d |u_r|/mu, chi = 3.7 - 0.65 exp(-(1.5 - log10 Re)^2/2),
+    F = (pi/8) C_d0 rho d^2 eps^(2 - chi) |u_r| u_r.  Hand values at
+    eps = 0.8, u_r = 0.5 m/s, d = 2 mm: Re = 798.56, log10 Re = 2.90232,
+    chi = 3.7 - 0.65 exp(-0.98325) = 3.45684, eps^(2 - chi) = 0.8^-1.45684
+    = 1.38415, C_d0 = (0.63 + 4.8/28.2588)^2 = 0.639774, so
+    F = 0.392699 * 0.639774 * 998.2 * 4e-6 * 1.38415 * 0.25 = 3.4712e-4 N,
+    upwards on a lagging bead: 1.45 times the dilute force at the same slip
+    (2.3967e-4 N, test_di_felice_drag), more than the voidage alone in Re
+    would give (the dilute C_d0 at Re 798.56 is 4.6 % above that at 998.2)."""
+    up = (0.0, 0.0, 4.0)
+    out = forces.evaluate(loth, up=up, uc0=4.5, alpha=0.8)
+    ur = slip(out, up)
+    assert out["Re"] == pytest.approx(RHO * np.linalg.norm(ur) * D / MU, rel=REL)  # reported without voidage
+    drag = out["forces"]["DiFeliceDrag"]
+    assert drag["Sp"] * ur[2] == pytest.approx(3.4712e-4, rel=2e-4)
+    assert drag["Sp"] * ur[2] > 0
+    dilute = forces.evaluate(loth, up=up, uc0=4.5)["forces"]["DiFeliceDrag"]["Sp"] * ur[2]
+    assert drag["Sp"] * ur[2] / dilute == pytest.approx(3.4712 / 2.3967, rel=3e-3)
+
+
 def test_buoyancy_counted_once(loth):
     # gravity acts with (1 - rho_c/rho_p): m g (1 - rho_c/rho_p) = (rho_p - rho_c) V g, downwards.
     out = forces.evaluate(loth)

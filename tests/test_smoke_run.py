@@ -17,6 +17,7 @@ import pytest
 from pycase import cli, runner
 from pycase.casegen import disk_estimate, read_config
 from pycase.config import WATER_DENSITY, WATER_VISCOSITY
+from pycase.post.results import area_mean
 from pycase.validation import colebrook_friction_factor
 from reference_runs import FLOORS, N_SIGMA, RUNS, differences, make_run, read_reference, read_run
 
@@ -256,10 +257,11 @@ def test_parallel_run_matches_serial(particles, tmp_path_factory, built):
 def assert_same_statistics(run_a, run_b):
     """Two runs of one case that differ only in their random draws: the same
     particles injected (the injection is exact), escaped counts within
-    Poisson noise (3 sigma), and the profiles within 4 combined standard
-    errors (batch means; plus 2 % of the velocity scale for the water's
-    profiles, whose batch errors of a 0.1 s window understate the run-to-run
-    spread)."""
+    Poisson noise (3 sigma), the profiles within 4 combined standard errors
+    (batch means; plus 2 % of the velocity scale for the water's profiles,
+    whose batch errors of a 0.1 s window understate the run-to-run spread),
+    the particles' area-mean axial velocity, I_total and dp within 4
+    combined standard errors."""
     (summary, prof), (other, other_prof) = run_a, run_b
     p, q = summary["particles"], other["particles"]
     assert p["balance_error"] == 0
@@ -269,6 +271,20 @@ def assert_same_statistics(run_a, run_b):
     for name, floor in (("alpha_p", 0.0), ("Uz_fluid_m_s", 0.09), ("u_rms_m_s", 0.01)):
         err = np.hypot(prof[f"{name}_stderr"], other_prof[f"{name}_stderr"])
         assert np.all(np.abs(prof[name] - other_prof[name]) <= 4 * err + floor), name
+    # The particles' axial velocity as the area mean over the rings: a ring's
+    # mean is over a handful of beads in 2-3 samples, whose batch error is
+    # unreliable (measured, serial against 2 processes: ring 1 apart by
+    # 0.19 m/s against 4 sigma = 0.12 m/s; the area means 4.417 +- 0.021 and
+    # 4.480 +- 0.012 m/s); plus 0.05 m/s, 1 % of the velocity, for the same reason
+    (va, ea), (vb, eb) = (area_mean(p_["Uz_particle_m_s"], p_["Uz_particle_m_s_stderr"]) for p_ in (prof, other_prof))
+    assert abs(va - vb) <= 4 * math.hypot(ea, eb) + 0.05
+    # The pressure drop (I_total is dp over the water column) within 4 combined standard errors,
+    # and both runs' momentum converged (the momentum-balance test's 2 %)
+    a, b = summary["pressure"], other["pressure"]
+    assert abs(a["I_total"] - b["I_total"]) <= 4 * math.hypot(a["I_total_stderr"], b["I_total_stderr"])
+    assert abs(a["dp_Pa"] - b["dp_Pa"]) <= 4 * math.hypot(a["dp_Pa_stderr"], b["dp_Pa_stderr"])
+    for run in (summary, other):
+        assert abs(run["momentum_residual_fraction"]) < 0.02
 
 
 def _solver_time(log):
@@ -373,16 +389,19 @@ def test_a_finished_run_continues_to_a_later_end_time(water, tmp_path, capsys):
 
 
 def test_unstable_run_is_stopped_with_a_diagnosis(tmp_path, capsys, built):
-    """A CFD step 50 x too large (1e-2 s instead of 2e-4 s): the divergence
+    """A CFD step 125 x too large (2.5e-2 s instead of 2e-4 s): the divergence
     watch stops the run with the time, the quantity and the likely cause —
-    an error exit, not a hang or a traceback — and no blown-up time is left."""
+    an error exit, not a hang or a traceback — and no blown-up time is left.
+    (1e-2 s, 50 x, used to blow up; since the inlet lets the injected volume
+    in and the step has three pressure correctors it runs to the end:
+    I_total 1.523.  2.5e-2 s stops at 0.075 s, continuity error 0.0174.)"""
     config = tmp_path / "unstable.toml"
-    config.write_text('preset = "smoke"\n[timing]\ndt_cfd = 0.01\n')
+    config.write_text('preset = "smoke"\n[timing]\ndt_cfd = 0.025\n')
     out = tmp_path / "run"
     assert cli.main(["run", "--config", str(config), "--out", str(out), "--quiet"]) == 1
     err = capsys.readouterr().err
     assert "run-case: error:" in err and "Traceback" not in err
-    assert "at t = " in err and "likely causes" in err and "CFD step 0.01 s" in err
+    assert "at t = " in err and "likely causes" in err and "CFD step 0.025 s" in err
     assert "stopped by the divergence watch" in (out / "log.denseParticleFoamLoth").read_text()
     assert runner.latest_time(out) < 0.2
     assert not (out / runner.LOCK_NAME).exists()

@@ -8,7 +8,8 @@ Description
     Evaluates every force of the case's particleForces on one particle in a
     prescribed carrier flow, U_c = (Uc0 + shear x + strain z) e_z (uniform
     shear gives the uniform vorticity -shear e_y, strain a convective
-    acceleration U_z strain e_z), with water properties and alpha = 1, and
+    acceleration U_z strain e_z), with water properties and a uniform carrier
+    volume fraction alpha (default 1), and
     prints one JSON object: the carrier velocity and vorticity seen at the
     particle, Re_p, and for each force its explicit part Su and implicit
     coefficient Sp (F = Su + Sp (U_c - U_p)), and its non-coupled part
@@ -20,6 +21,7 @@ Description
 Usage
     particleForcesEval -case DIR [-position "(x y z)"] [-Up "(u v w)"]
         [-spin "(wx wy wz)"] [-Uc0 U] [-shear S] [-strain A] [-d D] [-rhoP RHO]
+        [-alpha ALPHA]
         [-steps N -dt DT]
 \*---------------------------------------------------------------------------*/
 
@@ -39,6 +41,7 @@ int main(int argc, char *argv[])
     argList::addOption("strain", "scalar", "carrier dU_z/dz (convective acceleration)");
     argList::addOption("d", "scalar", "particle diameter");
     argList::addOption("rhoP", "scalar", "particle density");
+    argList::addOption("alpha", "scalar", "carrier volume fraction (uniform; default 1)");
     argList::addOption("steps", "label", "then apply the cloud functions' postMove this many times");
     argList::addOption("dt", "scalar", "step of those postMove calls");
 
@@ -59,6 +62,7 @@ int main(int argc, char *argv[])
     };
     const scalar d(args.getOrDefault<scalar>("d", 2e-3));
     const scalar rhoP(args.getOrDefault<scalar>("rhoP", 2450));
+    const scalar alpha(args.getOrDefault<scalar>("alpha", 1));
 
     auto carrierField = [&](const word& name, const dimensionSet& dims, const scalar value)
     {
@@ -71,7 +75,7 @@ int main(int argc, char *argv[])
     };
     volScalarField rhoc(carrierField("rho.water", dimDensity, 998.2));
     volScalarField muc(carrierField("mu.water", dimDynamicViscosity, 1e-3));
-    volScalarField alphac(carrierField("alpha.water", dimless, 1));
+    volScalarField alphac(carrierField("alpha.water", dimless, alpha));
 
     volVectorField Uc
     (
