@@ -35,8 +35,11 @@ def main() -> int:
               "`summary.json` pressure and particle figures. `tests/test_smoke_run.py` runs the same",
               "cases (`tests/reference_runs.py`) and fails when a profile value or I_total moves by more",
               "than 4 combined standard errors (batch means of the run and of the reference) plus a",
-              "floor per quantity (`FLOORS`). Regenerating is deliberate: run `make reference`,",
-              "review `git diff tests/reference`, commit with the reason.", ""]
+              "floor per quantity (`FLOORS`). On the machine kind that made them (`machine` in",
+              "`<name>.json`: the CPU model and its maths-relevant flags) it also compares them bit for",
+              "bit (`exact_differences`): the serial runs are deterministic there, so any change to the",
+              "results fails. Regenerating is deliberate: run `make reference`, review",
+              "`git diff tests/reference`, commit with the reason.", ""]
     (REFERENCE / "README.md").write_text("\n".join(lines))
     return 0
 

@@ -62,8 +62,51 @@ def differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -> list[st
     return out
 
 
+# The CPU features that pick glibc's maths kernels (exp, log, pow): two
+# machines that agree on them and on the CPU model run the same binaries to
+# the same last bit; others may differ there, and the DEM's collisions make
+# such differences grow into a statistical difference within 0.2 s
+_LIBM_FLAGS = ("avx", "avx2", "avx512f", "fma", "sse4_2")
+
+
+def machine_kind() -> dict:
+    """The CPU model and the maths-relevant flags of this machine."""
+    model, flags = "unknown", set()
+    for line in Path("/proc/cpuinfo").read_text().splitlines() if Path("/proc/cpuinfo").exists() else []:
+        key, _, value = line.partition(":")
+        if key.strip() == "model name" and model == "unknown":
+            model = value.strip()
+        elif key.strip() == "flags" and not flags:
+            flags = set(value.split())
+    return {"cpu_model": model, "cpu_flags": sorted(flags & set(_LIBM_FLAGS))}
+
+
 def reference_record(summary: dict) -> dict:
-    """The summary numbers stored beside the profiles."""
+    """The summary numbers stored beside the profiles, and the machine kind
+    that made them (the bit-for-bit comparison holds only on that kind)."""
     return {"inputs": summary["inputs"], "git_commit": summary["git_commit"],
             "simulated_time_s": summary["simulated_time_s"], "pressure": summary["pressure"],
-            "particles": summary["particles"]}
+            "particles": summary["particles"], "machine": machine_kind()}
+
+
+def exact_differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -> list[str]:
+    """What differs from the reference beyond the files' own precision: the
+    serial smoke runs are deterministic (fixed seeds, one process) and were
+    measured bit-for-bit equal across rebuilds and reruns on one machine
+    kind.  I_total and dp from summary.json (full doubles: 1e-12), every
+    profile value from profiles.csv (8 significant digits: 1e-7), the
+    particle counts exactly."""
+    (summary, prof), (ref, ref_prof) = run, reference
+    out = []
+    for key in ("I_total", "dp_Pa"):
+        a, b = summary["pressure"][key], ref["pressure"][key]
+        if not math.isclose(a, b, rel_tol=1e-12):
+            out.append(f"{key}: {a!r}, reference {b!r}")
+    for key in ("injected", "in_pipe", "escaped"):
+        if summary["particles"][key] != ref["particles"][key]:
+            out.append(f"particles {key}: {summary['particles'][key]}, reference {ref['particles'][key]}")
+    for name in ref_prof:
+        a, b = np.asarray(prof[name]), np.asarray(ref_prof[name])
+        if a.shape != b.shape or not np.allclose(a, b, rtol=1e-7, atol=0, equal_nan=True):
+            out.append(f"{name}: {np.array2string(a, precision=8)}, reference {np.array2string(b, precision=8)}")
+    return out

@@ -19,7 +19,8 @@ from pycase.casegen import disk_estimate, read_config
 from pycase.config import WATER_DENSITY, WATER_VISCOSITY
 from pycase.post.results import area_mean
 from pycase.validation import colebrook_friction_factor
-from reference_runs import FLOORS, N_SIGMA, RUNS, differences, make_run, read_reference, read_run
+from reference_runs import (FLOORS, N_SIGMA, RUNS, differences, exact_differences, machine_kind, make_run,
+                            read_reference, read_run)
 
 pytestmark = pytest.mark.solver
 G = 9.81
@@ -47,6 +48,25 @@ def test_matches_the_stored_reference(name, request):
     """The CI's smoke runs against tests/reference/ (tolerances there)."""
     out, summary, prof = request.getfixturevalue({"smoke": "particles", "water": "water"}[name])
     problems = differences((summary, prof), read_reference(name))
+    assert not problems, "\n".join(problems) + "\n(if the change is intended: make reference, review the diff)"
+
+
+@pytest.mark.parametrize("name", list(RUNS))
+def test_matches_the_stored_reference_bit_for_bit(name, request):
+    """The CI's serial smoke runs are deterministic: on the machine kind
+    that made tests/reference/ they give its numbers to the files' precision
+    (measured: I_total 1.5785951488469188 in three runs across two builds),
+    so any change to the results fails here and is made deliberate by
+    `make reference`.  Elsewhere the last bits of the maths library may
+    differ (tests/reference_runs.machine_kind): skipped, the statistical
+    comparison above still holds."""
+    reference = read_reference(name)
+    made_on = reference[0].get("machine")
+    if made_on != machine_kind():
+        pytest.skip(f"reference made on {made_on}, this machine is {machine_kind()}: `make reference` here "
+                    "to compare bit for bit")
+    _, summary, prof = request.getfixturevalue({"smoke": "particles", "water": "water"}[name])
+    problems = exact_differences((summary, prof), reference)
     assert not problems, "\n".join(problems) + "\n(if the change is intended: make reference, review the diff)"
 
 
