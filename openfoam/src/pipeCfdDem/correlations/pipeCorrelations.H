@@ -10,8 +10,9 @@ Description
     alone (openfoam/tests/correlationsEval, tests/test_correlations.py) and
     called by the force, torque, turbulence and contact classes.
 
-    Equations and typo corrections: ../shared/design/PHYSICS.md; the
-    paper is Zhang, Zhou, Zhao, Shi, Trans. CSAM 53(12) 2022.
+    Each function's comment gives its equation and source (with the
+    paper's typos corrected); the paper is Zhang, Zhou, Zhao, Shi,
+    Trans. CSAM 53(12) 2022.
 
     Every function is safe at its limits (Re -> 0, zero vorticity, zero
     spin): it returns the finite limit, never NaN.

@@ -329,19 +329,9 @@ bool Foam::functionObjects::momentumBalance::execute()
     const scalarField& V = mesh_.V();
 
     // The convecting flux of the momentum equation (createFields.H,
-    // cloudMomentumSource.H), rebuilt if the solver did not register it
-    const word alphaPhiName(IOobject::groupName("alphaPhi", phase_));
-    tmp<surfaceScalarField> tAlphaPhi;
-    if (foundObject<surfaceScalarField>(alphaPhiName))
-    {
-        tAlphaPhi = tmp<surfaceScalarField>(lookupObject<surfaceScalarField>(alphaPhiName));
-    }
-    else
-    {
-        tAlphaPhi = fvc::interpolate(alpha)
-           *lookupObject<surfaceScalarField>(IOobject::groupName("phi", phase_));
-    }
-    const surfaceScalarField& alphaPhi = tAlphaPhi();
+    // cloudMomentumSource.H; DPMFoam registers it under the same name)
+    const surfaceScalarField& alphaPhi =
+        lookupObject<surfaceScalarField>(IOobject::groupName("alphaPhi", phase_));
 
     // Static pressure on the face layers: p_s = rho (p + g.x)
     const surfaceScalarField pStatic
