@@ -33,6 +33,7 @@ def case_parameters(cfg: CaseConfig) -> dict:
         "cloudActive": cfg.cv > 0,
         "cloudCoupled": True,
         "liftModel": cfg.lift,
+        "pressureGradientForce": cfg.pressure_gradient,
         "injectionModel": "inletPatch",
         "manualInjectionUz": 0.0,  # m/s, the manual injection's particle velocity
         "collisionModel": "pipePairCollision",
@@ -180,7 +181,7 @@ def resume_warnings(run_dir: Path) -> list[str]:
     record = json.loads((run_dir / "case.json").read_text())
     warnings = []
     with tempfile.TemporaryDirectory() as tmp:
-        fresh = generate(CaseConfig.from_dict(record["config"]), Path(tmp) / "case")
+        fresh = generate(stored_config(record), Path(tmp) / "case")
         changed = sorted(str(f.relative_to(fresh)) for f in fresh.rglob("*")
                          if f.is_file() and f.name != "case.json"
                          and not ((run_dir / f.relative_to(fresh)).is_file()
@@ -205,7 +206,7 @@ def retime(run_dir: Path, cfg: CaseConfig) -> Path | None:
 
     run_dir = Path(run_dir)
     record = json.loads((run_dir / "case.json").read_text())
-    old = CaseConfig.from_dict(record["config"]).timing
+    old = stored_config(record).timing
     kept = None
     if (run_dir / "results").exists():
         kept = run_dir / f"results-to-{old.end_time:g}s"
@@ -228,5 +229,15 @@ def retime(run_dir: Path, cfg: CaseConfig) -> Path | None:
     return kept
 
 
+def stored_config(record: dict) -> CaseConfig:
+    """The case of a case.json record.  A run written before the
+    pressure-gradient option existed ran with OpenFOAM's rho_f V DU_f/Dt:
+    its case says so, and resuming it keeps that force."""
+    data = dict(record["config"])
+    data.setdefault("pressure_gradient", "carrier-acceleration")
+    return CaseConfig.from_dict(data)
+
+
 def read_config(run_dir: Path) -> CaseConfig:
-    return CaseConfig.from_dict(json.loads((Path(run_dir) / "case.json").read_text())["config"])
+    """The run's own case (case.json)."""
+    return stored_config(json.loads((Path(run_dir) / "case.json").read_text()))

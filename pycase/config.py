@@ -115,6 +115,7 @@ class CaseConfig:
     uf: float = 4.5  # m/s
     dp: float = 2.0e-3  # m
     lift: str = "loth"  # lift set: see LIFT_MODELS
+    pressure_gradient: str = "full"  # pressure-gradient force: see PRESSURE_GRADIENT_FORCES
     preset: str = "quick"
     table2_row: int | None = None
     n_procs: int = 1
@@ -217,6 +218,8 @@ class CaseConfig:
         _check_types(self)
         need(self.preset in PRESETS, "preset", self.preset, "unknown preset", ", ".join(PRESETS))
         need(self.lift in LIFT_MODELS, "lift", self.lift, "unknown lift set", ", ".join(LIFT_MODELS))
+        need(self.pressure_gradient in PRESSURE_GRADIENT_FORCES, "pressure_gradient", self.pressure_gradient,
+             "unknown pressure-gradient force", ", ".join(PRESSURE_GRADIENT_FORCES))
         if self.table2_row is not None:
             need(self.table2_row in TABLE2, "table2_row", self.table2_row, "no such Table 2 row", "1-9")
         need(isinstance(self.cv, (int, float)) and math.isfinite(self.cv) and 0 <= self.cv < 0.60,
@@ -338,6 +341,12 @@ WALL_FUNCTIONS = {"standard": ("nutkWallFunction", False), "spalding": ("nutUSpa
 # Lift sets (cases/verticalPipe/constant/liftModels/<name>)
 LIFT_MODELS = ("loth", "saffman-magnus", "none")
 
+# Pressure-gradient forces (cases/verticalPipe/constant/pressureGradientForces/<name>).
+# "full": the paper's F_p = -V_p grad p (Eq. 20), the water taking -alpha_f grad p;
+# "carrier-acceleration": OpenFOAM's rho_f V DU_f/Dt, the water taking all of -grad p
+# (DPMFoam's form, every run before the option existed).
+PRESSURE_GRADIENT_FORCES = ("full", "carrier-acceleration")
+
 # Paper Table 2: row -> (C_v, U_f m/s, d m).  Rows 2, 6 and 9 are the same case.
 TABLE2 = {
     1: (0.010, 4.5, 2.0e-3),
@@ -389,7 +398,7 @@ def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: flo
                 lift: str | None = None, n_procs: int | None = None, dt_dem: float | None = None,
                 dt_cfd: float | None = None, window: float | None = None,
                 seed: int | None = None, turbulence_modulation: bool | None = None,
-                wall_function: str | None = None) -> CaseConfig:
+                wall_function: str | None = None, pressure_gradient: str | None = None) -> CaseConfig:
     """A validated config from a preset, optionally a Table 2 row, and overrides (SI)."""
     if preset not in PRESETS:
         raise ConfigError("preset", preset, "unknown preset", ", ".join(PRESETS))
@@ -411,7 +420,7 @@ def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: flo
             raise ConfigError("case", table2_row, "no such Table 2 row", "1-9")
         data["cv"], data["uf"], data["dp"] = TABLE2[table2_row]
         data["table2_row"] = table2_row
-    for name, value in (("cv", cv), ("uf", uf), ("dp", dp), ("lift", lift)):
+    for name, value in (("cv", cv), ("uf", uf), ("dp", dp), ("lift", lift), ("pressure_gradient", pressure_gradient)):
         if value is not None:
             data[name] = value
     if end_time is not None or window is not None:

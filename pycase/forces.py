@@ -18,14 +18,16 @@ def _vec(v) -> str:
 
 def evaluate(case: Path, *, position=(0.0, 0.0, 0.3), up=(0.0, 0.0, 0.0), spin=(0.0, 0.0, 0.0),
              uc0: float = 0.0, shear: float = 0.0, strain: float = 0.0, d: float = 2e-3, rho_p: float = 2450.0,
-             alpha: float = 1.0, steps: int = 0, dt: float = 1e-4) -> dict:
+             alpha: float = 1.0, pressure_gradient=(0.0, 0.0, 0.0), steps: int = 0, dt: float = 1e-4) -> dict:
     """Forces of the case's particleForces on one particle, the carrier
-    velocity being (uc0 + shear x + strain z) e_z and its volume fraction
-    alpha (uniform); then, for `steps` steps of `dt`, the
+    velocity being (uc0 + shear x + strain z) e_z, its volume fraction
+    alpha and the gradient of its pressure less the hydrostatic head
+    pressure_gradient (Pa/m), both uniform; then, for `steps` steps of `dt`, the
     spin under the cloud functions (fluid torque).  Needs the case's mesh."""
     args = [str(EVAL_APP), "-case", str(case), "-position", _vec(position), "-Up", _vec(up),
             "-spin", _vec(spin), "-Uc0", repr(float(uc0)), "-shear", repr(float(shear)), "-strain", repr(float(strain)),
-            "-d", repr(float(d)), "-rhoP", repr(float(rho_p)), "-alpha", repr(float(alpha)), "-steps", str(int(steps)), "-dt", repr(float(dt))]
+            "-d", repr(float(d)), "-rhoP", repr(float(rho_p)), "-alpha", repr(float(alpha)),
+            "-pressureGradient", _vec(pressure_gradient), "-steps", str(int(steps)), "-dt", repr(float(dt))]
     out = subprocess.run(args, capture_output=True, text=True, env=foamenv.environment())
     if out.returncode != 0:
         raise RuntimeError(f"particleForcesEval failed:\n{out.stdout[-3000:]}\n{out.stderr[-3000:]}")

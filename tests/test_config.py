@@ -158,6 +158,7 @@ BAD_CONFIGS = [
      "timing.average_end"),
     (lambda c: setattr(c, "seed", -3), "seed"),
     (lambda c: setattr(c, "seed", 1.5), "seed"),
+    (lambda c: setattr(c, "pressure_gradient", "openfoam"), "pressure_gradient"),
 ]
 
 
@@ -185,6 +186,30 @@ def test_case_json_round_trip():
     cfg = make_config("quick", table2_row=8)
     assert CaseConfig.from_dict(cfg.to_dict()) == cfg
     assert math.isclose(cfg.dp, 1.5e-3)
+
+
+def test_pressure_gradient_force_default_and_older_runs(tmp_path):
+    """The paper's F_p is the default and reaches the case's dictionaries; a
+    run directory written before the option existed ran with OpenFOAM's
+    rho_f V DU_f/Dt and keeps it when read back (resume, post)."""
+    import json
+
+    from foamlib import FoamFile
+
+    from pycase import casegen
+    cfg = make_config("smoke")
+    assert cfg.pressure_gradient == "full"
+    case = casegen.generate(cfg, tmp_path / "new")
+    assert FoamFile(case / "system" / "caseParameters")["pressureGradientForce"] == "full"
+    assert (case / "constant" / "pressureGradientForces" / "full").read_text().count("fullPressureGradient") == 1
+    assert casegen.read_config(case).pressure_gradient == "full"
+    record = json.loads((case / "case.json").read_text())
+    del record["config"]["pressure_gradient"]
+    (case / "case.json").write_text(json.dumps(record))
+    assert casegen.read_config(case).pressure_gradient == "carrier-acceleration"
+    old = make_config("smoke", pressure_gradient="carrier-acceleration")
+    assert FoamFile(casegen.generate(old, tmp_path / "old") / "system" / "caseParameters")[
+        "pressureGradientForce"] == "carrier-acceleration"
 
 
 BAD_CONFIG_FILES = [

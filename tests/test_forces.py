@@ -24,9 +24,9 @@ D = 2e-3
 REL = 1e-6
 
 
-def case_with_lift(tmp_path_factory, lift):
-    cfg = make_config("smoke", lift=lift)
-    case = casegen.generate(cfg, tmp_path_factory.mktemp(lift) / "case")
+def case_with_lift(tmp_path_factory, lift, pressure_gradient="full"):
+    cfg = make_config("smoke", lift=lift, pressure_gradient=pressure_gradient)
+    case = casegen.generate(cfg, tmp_path_factory.mktemp(f"{lift}-{pressure_gradient}") / "case")
     with FoamFile(case / "system" / "caseParameters") as f:
         f["injectionModel"] = "manual"
         f["dispersionModel"] = "none"
@@ -40,6 +40,12 @@ def case_with_lift(tmp_path_factory, lift):
 @pytest.fixture(scope="module")
 def loth(tmp_path_factory, built):
     return case_with_lift(tmp_path_factory, "loth")
+
+
+@pytest.fixture(scope="module")
+def carrier_acceleration(tmp_path_factory, built):
+    """The Loth case with OpenFOAM's rho_c V DU_c/Dt instead of the paper's F_p."""
+    return case_with_lift(tmp_path_factory, "loth", "carrier-acceleration")
 
 
 @pytest.fixture(scope="module")
@@ -89,16 +95,83 @@ def test_di_felice_voidage_term(loth):
     assert drag["Sp"] * ur[2] / dilute == pytest.approx(3.4712 / 2.3967, rel=3e-3)
 
 
-def test_buoyancy_counted_once(loth):
+@pytest.mark.parametrize("form, pressure_force", [("full", "fullPressureGradient"),
+                                                  ("carrier-acceleration", "carrierPressureGradient")])
+def test_buoyancy_counted_once(form, pressure_force, request):
     # gravity acts with (1 - rho_c/rho_p): m g (1 - rho_c/rho_p) = (rho_p - rho_c) V g, downwards.
-    out = forces.evaluate(loth)
+    out = forces.evaluate(request.getfixturevalue({"full": "loth", "carrier-acceleration": "carrier_acceleration"}[form]))
     weight = np.array(out["forces"]["gravity"]["Su_noncoupled"])
     volume = math.pi * D**3 / 6
     assert weight == pytest.approx([0, 0, -(2450.0 - RHO) * volume * 9.81], rel=REL)
-    # No fluid acceleration: no pressure-gradient or added-mass force.
-    for name in ("carrierPressureGradient", "virtualMass"):
+    # Still water, no pressure gradient beyond the hydrostatic head: no
+    # pressure-gradient or added-mass force (the buoyancy is not counted again).
+    assert pressure_force in out["forces"]
+    for name in (pressure_force, "virtualMass"):
         f = out["forces"][name]
         assert np.allclose(f["Su"], 0) and np.allclose(f["Su_noncoupled"], 0)
+
+
+# A uniform gradient of the pressure less the hydrostatic head on a real
+# mesh: the solver's reconstruct(snGrad p |S_f|) is exact for a linear field
+# only to the non-orthogonality of the O-grid's cells (the corrected snGrad's
+# interpolated cell gradients): measured 1.6e-7 of |F| sideways at the axis,
+# 1.9e-4 in a ring cell; 1e-3 of |F| = 2.3e-8 N.
+def test_full_pressure_gradient_force_hand_numbers(loth):
+    """The paper's F_p = -V_p grad p (Eq. 20).  Upflow at 4.5 m/s loses
+    5.4 kPa/m to friction: grad p = (0, 0, -5400) Pa/m (a sideways 1000 Pa/m
+    as well, for the direction).  A 2 mm bead, V_p = pi d^3/6 = 4.18879e-9
+    m^3: F = (-4.18879e-6, 0, +2.26195e-5) N, 37.9 % of its buoyant weight
+    (2450 - 998.2) V g = 5.96574e-5 N, upwards.  On the particle only: no part
+    of it goes to the water (Su, the coupled part, is zero)."""
+    # At the axis and in two non-orthogonal core cells: there OpenFOAM v1912's
+    # own fvc::reconstruct, as compiled into the library, gave a sideways
+    # 0.9e-3 and 8.6e-3 N (its aliasing, cellReconstruct.H)
+    for position in ((0.0, 0.0, 0.3), (0.002, 0.003, 0.31), (0.008, 0.003, 0.3)):
+        out = forces.evaluate(loth, position=position, pressure_gradient=(1000.0, 0.0, -5400.0))
+        f = out["forces"]["fullPressureGradient"]
+        assert np.allclose(f["Su"], 0) and f["Sp"] == 0
+        assert np.array(f["Su_noncoupled"]) == pytest.approx([-4.18879e-6, 0.0, 2.26195e-5], rel=1e-3, abs=2.3e-8)
+        weight = -out["forces"]["gravity"]["Su_noncoupled"][2]
+        assert f["Su_noncoupled"][2] / weight == pytest.approx(0.37916, rel=1e-4)
+
+
+def test_equilibrium_slip_in_developed_flow(loth, carrier_acceleration):
+    """A bead held in developed upflow, water at 4.5 m/s, frictional
+    gradient 5,400 Pa/m.  With the paper's F_p its slip u_s solves
+        (rho_p - rho_f) V g - V G_fric = (pi/8) C_d0(Re) rho_f d^2 u_s^2,
+    C_d0 = (0.63 + 4.8/sqrt(Re))^2, Re = rho_f u_s d/mu (Di Felice at
+    alpha = 1): u_s = 0.17303 m/s (Re 345.4), against 0.22816 m/s (Re 455.5)
+    in still water, which is what OpenFOAM's rho_f V DU_f/Dt gives, zero in
+    developed flow.  The test's own root of that equation (scipy), then the
+    code's forces at that slip sum to zero (to 1e-4 of the weight: the root's
+    digits), and at the other form's slip they do not."""
+    from scipy.optimize import brentq
+
+    volume = math.pi * D**3 / 6
+    weight = (2450.0 - RHO) * volume * 9.81
+
+    def drag(u):
+        re = RHO * u * D / MU
+        return math.pi / 8 * (0.63 + 4.8 / math.sqrt(re)) ** 2 * RHO * D**2 * u * u
+
+    grad = (0.0, 0.0, -5400.0)
+    for case, g_fric, expected in ((loth, 5400.0, 0.17303), (carrier_acceleration, 0.0, 0.22816)):
+        u_s = brentq(lambda u: drag(u) - (weight - volume * g_fric), 1e-4, 2.0, xtol=1e-12)
+        assert u_s == pytest.approx(expected, rel=1e-4)
+        out = forces.evaluate(case, up=(0.0, 0.0, 4.5 - u_s), uc0=4.5, pressure_gradient=grad)
+        assert out["Uc"][2] == pytest.approx(4.5, rel=1e-9)
+        total = 0.0
+        for name, f in out["forces"].items():
+            total += f["Su"][2] + f["Su_noncoupled"][2] + f["Sp"] * (out["Uc"][2] - (4.5 - u_s))
+        assert abs(total) < 1e-4 * weight, out["forces"]
+        other = 0.22816 if g_fric else 0.17303
+        out = forces.evaluate(case, up=(0.0, 0.0, 4.5 - other), uc0=4.5, pressure_gradient=grad)
+        total = sum(f["Su"][2] + f["Su_noncoupled"][2] + f["Sp"] * (out["Uc"][2] - (4.5 - other))
+                    for f in out["forces"].values())
+        # The difference is the frictional gradient's force, V_p G_fric = 0.379 of the weight:
+        # up at the still-water slip with F_p (too much drag), down at the smaller slip without it
+        assert abs(total) == pytest.approx(volume * 5400.0, rel=2e-3)
+        assert (total > 0) == (g_fric > 0)
 
 
 def test_loth_shear_lift_direction_and_sign_change(loth):
@@ -187,16 +260,16 @@ def test_spin_decays_under_dennis_torque(loth):
     assert w == pytest.approx(ode.y[0], rel=2e-3)
 
 
-def test_pressure_gradient_and_added_mass_in_accelerating_water(loth):
+def test_pressure_gradient_and_added_mass_in_accelerating_water(carrier_acceleration):
     # U_c = (1 + 10 z) e_z: DU_c/Dt = U_z dU_z/dz = 10 U_z at the particle.
     # carrierPressureGradient is rho_c V DU_c/Dt (with gravity's buoyancy
     # factor this is the paper's -V grad p_static for inviscid water:
     # rho DU/Dt = -grad p + rho g), on the particle only: not returned to the
-    # water, whose momentum has -alpha grad p already (PHYSICS.md 1).
+    # water, whose momentum has the whole -grad p in this form.
     # virtualMass is C_vm rho_c V DU_c/Dt with C_vm = 0.5 explicitly (its
     # -C_vm rho_c V dv/dt part implicit in the mass), returned to the water.
     position = (0.001, 0.001, 0.305)
-    out = forces.evaluate(loth, position=position, uc0=1.0, strain=10.0, up=(0.0, 0.0, 4.0))
+    out = forces.evaluate(carrier_acceleration, position=position, uc0=1.0, strain=10.0, up=(0.0, 0.0, 4.0))
     uz = out["Uc"][2]
     assert uz == pytest.approx(1 + 10 * 0.305, rel=1e-3)
     volume = math.pi * D**3 / 6

@@ -215,8 +215,9 @@ def test_prescribed_fields_give_known_profiles_and_pressure_drop(tmp_path, built
     assert pressure["water_column_Pa"] == pytest.approx(cfg.rho_f * 9.81 * dz, rel=1e-9)
 
 
-def _balance_file(path, rows, start="0"):
-    """A momentumBalance output file as the function object writes it."""
+def _balance_file(path, rows, start="0", columns=None):
+    """A momentumBalance output file as the function object writes it
+    (columns: an older file's, default today's)."""
     from pycase.post.results import BALANCE_TERMS
 
     head = ("# Axial momentum balance of the carrier in the slab between two face layers (N, +z up)\n"
@@ -224,7 +225,7 @@ def _balance_file(path, rows, start="0"):
             "# areaLow_m2    : 7.25833567e-04\n# areaHigh_m2   : 7.25833567e-04\n"
             "# wallArea_m2   : 4.78291515e-02\n# slabVolume_m3 : 3.62916784e-04\n"
             "# rho_kg_m3     : 9.98200000e+02\n"
-            "# Time          \t" + "\t".join(BALANCE_TERMS) + "\n")
+            "# Time          \t" + "\t".join(columns or BALANCE_TERMS) + "\n")
     folder = path / "postProcessing" / "momentumBalance" / start
     folder.mkdir(parents=True)
     (folder / "momentumBalance.dat").write_text(head + "".join("\t".join(map(str, r)) + "\n" for r in rows))
@@ -241,19 +242,25 @@ def test_momentum_balance_summary_hand_numbers(tmp_path):
     from the wall shear 39.7 * 4.78291515e-2 / (A L) = 5232.2 Pa/m.  A
     restart folder's rows win over the earlier folder's at the same time;
     steps outside the window (0.5, 0.6] s do not count."""
-    from pycase.post.results import momentum_balance_summary
+    from pycase.post.results import BALANCE_TERMS, momentum_balance_summary
 
     cfg = make_config("quick")
     dt = cfg.timing.dt_cfd
-    row = [3.0, -3.5538, -1.9, -1.9, -0.05, 0.01, 0.0, -2.5138, 1e-6, -0.04, 39.7, 0.999, 1e-6, 0.1]
+    row = [3.0, -3.5538, 0.0, -1.9, -1.9, -0.05, 0.01, 0.0, -2.5138, 1e-6, -0.04, 39.7, 0.999, 1e-6, 0.1]
     early = [[round(0.4 + i * dt, 6), *([99.0] * len(row))] for i in range(1, 6)]
     window = [[round(0.5 + i * dt, 6), *row] for i in range(1, 501)]
-    _balance_file(tmp_path, early + window[:10] + [[window[10][0], *([77.0] * len(row))]])
+    # The first folder as written before the pressureOnSolids column existed
+    # (the water then took the whole gradient: 0 there)
+    old = [c for c in BALANCE_TERMS if c != "pressureOnSolids_N"]
+    drop = list(BALANCE_TERMS).index("pressureOnSolids_N") + 1
+    first = early + window[:10] + [[window[10][0], *([77.0] * len(row))]]
+    _balance_file(tmp_path, [r[:drop] + r[drop + 1:] for r in first], columns=old)
     _balance_file(tmp_path, window[10:], start="0.502")
     out = momentum_balance_summary(tmp_path, cfg)
     assert out["n_steps"] == 500 and out["length_m"] == pytest.approx(0.5)
     assert out["pressure_N"] == pytest.approx(3.0) and out["pressure_N_stderr"] == pytest.approx(0.0, abs=1e-12)
     assert out["tau_w_Pa"] == pytest.approx(39.7)
+    assert out["pressure_on_solids_N"] == 0.0
     assert out["residual_fraction_of_pressure"] == pytest.approx(-2.5138 / 3.0)
     area_length = 7.25833567e-4 * 0.5
     assert out["frictional_gradient_Pa_m"] == pytest.approx((3.0 - 3.5538 - 0.04) / area_length)

@@ -110,8 +110,9 @@ def test_settling_from_rest_follows_the_drag_law(tmp_path, built):
 
 
 def test_neutrally_buoyant_particle_stays_at_rest(tmp_path, built):
-    # rho_p = rho_f: gravity (with its buoyancy factor 1 - rho_f/rho_p) and the
-    # pressure-gradient force (rho_f DU_c/Dt = 0 in still water) cancel.
+    # rho_p = rho_f: gravity (with its buoyancy factor 1 - rho_f/rho_p) is
+    # zero, and so is the paper's pressure-gradient force -V_p grad p (the
+    # solver's p has the hydrostatic head removed: still water has none left).
     case, _ = still_water_case(tmp_path, WATER_DENSITY, end_time=1.0)
     c = cloud_at_times(case, [1.0])[1.0]
     assert c["U"].shape == (1, 3)

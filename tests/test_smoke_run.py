@@ -184,9 +184,12 @@ def test_momentum_balance_closes_and_the_wall_holds_the_water_back(particles, wa
     and with two pressure correctors the residual was -6 % (-0.134 N of
     2.16 N), which was the whole of the 'friction deficit' with particles.
     Directions: the wall drags the upflow down (tau_w > 0, wall force < 0),
-    the particles pull the water down (exchange < 0) by about their buoyant
-    weight in the slab (they have nearly reached their slip on smoke:
-    measured 0.92 of it; 50 % allows the short window's noise)."""
+    the particles pull the water down (exchange < 0) and, with the paper's
+    F_p = -V_p grad p, take part of the pressure force from it (pressure on
+    solids > 0): together about their buoyant weight in the slab (measured
+    0.71 of it with F_p, 0.91 with OpenFOAM's rho V DU/Dt, where the
+    exchange alone carries it; the beads are still settling into their slip
+    on the short pipe: 50 %)."""
     for _, summary, _ in (water, particles):
         b = summary["momentum_balance"]
         assert b["n_steps"] > 0 and b["length_m"] > 0.19
@@ -198,8 +201,9 @@ def test_momentum_balance_closes_and_the_wall_holds_the_water_back(particles, wa
     assert abs(water[1]["momentum_residual_fraction"]) < 1e-3
     assert abs(particles[1]["momentum_residual_fraction"]) < 0.02
     b = particles[1]["momentum_balance"]
-    assert b["exchange_N"] < 0 and b["solids_buoyant_weight_N"] < 0
-    assert b["exchange_N"] == pytest.approx(b["solids_buoyant_weight_N"], rel=0.5)
+    assert b["exchange_N"] < 0 and b["solids_buoyant_weight_N"] < 0 and b["pressure_on_solids_N"] > 0
+    assert b["exchange_N"] - b["pressure_on_solids_N"] == pytest.approx(b["solids_buoyant_weight_N"], rel=0.5)
+    assert abs(water[1]["momentum_balance"]["pressure_on_solids_N"]) < 1e-9
 
 
 def test_particles_add_their_weight_to_the_pressure_drop(particles, water):
@@ -208,8 +212,9 @@ def test_particles_add_their_weight_to_the_pressure_drop(particles, water):
     (rho_p - rho_f) alpha_p / rho_f, within 3 combined standard errors plus
     0.01 (the water run's window is 0-0.1 s, start-up included, the
     particles' 0.1-0.2 s: water gives 1.5854 +- 0.0248 over the first and
-    1.5783 +- 0.0017 over the second).  Measured: 1.5786 +- 0.0155 against
-    1.5783 + 0.0073 on the same window.  Before the momentum fixes it
+    1.5783 +- 0.0017 over the second).  Measured: 1.5832 +- 0.0171 against
+    1.5783 + 0.0073 on the same window (1.5786 +- 0.0155 with OpenFOAM's
+    rho V DU/Dt instead of the paper's F_p).  Before the momentum fixes it
     was 1.4925 +- 0.040, whose noise this tolerance would still have let
     through: the momentum-balance test above is the one that caught that
     (residual -6 %).  And the swing of the pressure drop: the injected volume

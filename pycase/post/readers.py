@@ -2,6 +2,7 @@
 (through PyFoam's log analyser) and the particle cloud (through pyvista)."""
 from __future__ import annotations
 
+import math
 import re
 from pathlib import Path
 
@@ -41,19 +42,28 @@ def surface_field_value(run_dir: Path, name: str) -> dict[str, np.ndarray]:
     return out
 
 
+# Columns older momentumBalance files lack, with the value they stood for:
+# before the pressure-gradient option every run gave the water the whole gradient.
+MOMENTUM_BALANCE_DEFAULTS = {"pressureOnSolids_N": 0.0}
+
+
 def momentum_balance(run_dir: Path, name: str = "momentumBalance") -> dict:
     """Per-CFD-step output of the momentumBalance function object:
     {'header': {key: value} (the slab's face layers, areas, volume),
     't': ..., column: ...}.  Restart folders are merged, the later start
-    winning for a repeated time; a line cut by an interruption is skipped."""
-    rows: dict[float, list[float]] = {}
+    winning for a repeated time; a line cut by an interruption is skipped.
+    A column an older file lacks is MOMENTUM_BALANCE_DEFAULTS' value there
+    (NaN for any other)."""
+    rows: dict[float, dict[str, float]] = {}
     header: dict[str, float] = {}
-    columns: list[str] = []
+    names: dict[str, None] = {}
     folder = run_dir / "postProcessing" / name
     for path in sorted(folder.glob("*/momentumBalance.dat"), key=lambda p: float(p.parent.name)):
+        columns: list[str] = []
         for line in path.read_text().splitlines():
             if line.startswith("# Time"):
                 columns = line[1:].split()[1:]
+                names.update(dict.fromkeys(columns))
             elif line.startswith("#"):  # "# zLow_m   : 1.7", or a title
                 key, _, value = line[1:].partition(":")
                 try:
@@ -63,12 +73,14 @@ def momentum_balance(run_dir: Path, name: str = "momentumBalance") -> dict:
             elif line.strip():
                 values = [float(v) for v in line.split()]
                 if len(values) == len(columns) + 1:
-                    rows[values[0]] = values[1:]
+                    rows[values[0]] = dict(zip(columns, values[1:]))
     if not rows:
         raise FileNotFoundError(f"no output of function object {name!r} under {folder}")
+    names.update(dict.fromkeys(MOMENTUM_BALANCE_DEFAULTS))
     times = np.array(sorted(rows))
-    data = np.array([rows[t] for t in times])
-    return {"header": header, "t": times, **{c: data[:, i] for i, c in enumerate(columns)}}
+    return {"header": header, "t": times,
+            **{c: np.array([rows[t].get(c, MOMENTUM_BALANCE_DEFAULTS.get(c, math.nan)) for t in times])
+               for c in names}}
 
 
 def collision_counts(run_dir: Path, cloud: str = "kinematicCloud") -> dict[str, np.ndarray]:

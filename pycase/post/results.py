@@ -151,7 +151,8 @@ def pressure_drop(run_dir: Path, cfg) -> dict:
 
 
 # momentumBalance's columns in its order (N unless named) and their summary.json keys
-BALANCE_TERMS = {"pressure_N": "pressure_N", "gravity_N": "gravity_N", "viscous_N": "viscous_N",
+BALANCE_TERMS = {"pressure_N": "pressure_N", "gravity_N": "gravity_N",
+                 "pressureOnSolids_N": "pressure_on_solids_N", "viscous_N": "viscous_N",
                  "wallShear_N": "wall_shear_N", "exchange_N": "exchange_N", "momentumFlux_N": "momentum_flux_N",
                  "unsteady_N": "unsteady_N", "residual_N": "residual_N",
                  "solidsVolume_m3": "solids_volume_m3", "solidsBuoyantWeight_N": "solids_buoyant_weight_N",

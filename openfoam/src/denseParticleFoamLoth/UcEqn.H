@@ -1,16 +1,24 @@
 // Volume-averaged carrier momentum (paper Eq. 2), divided by rho_c:
 //   d(alpha_c U)/dt + div(alpha_c phi U) - U (d alpha_c/dt + div(alpha_c phi))
-//     = -grad p + div(alpha_c nuEff dev(2 S)) + f_pf/rho_c,
-// with p the kinematic dynamic pressure (p_static - rho_c g.x)/rho_c, so the
-// water feels the whole -grad p_static/rho_c + g, not alpha_c times it
-// (DPMFoam's form).  The particles carry their buoyancy in their gravity
-// force, m g (1 - rho_c/rho_p), and OpenFOAM's rho_c V DU/Dt
-// (carrierPressureGradient); neither is returned to the water, and the
-// mixture then carries its weight rho_m g and the pressure gradient once
-// (the momentumBalance function object checks the balance every step).
+//     = -s grad p + div(alpha_c nuEff dev(2 S)) + f_pf/rho_c,
+// with p the kinematic pressure less the water's hydrostatic head,
+// (p_static - rho_c g.x)/rho_c, and s the water's share of its gradient
+// (carrierPressureShare, pressureGradientForm.H):
+//   - paper form (the cloud has fullPressureGradient, the default case):
+//     s = alpha_c.  The water feels -alpha_c grad p_static + alpha_c rho_c g,
+//     the particles m g - V_p grad p_static (gravity's buoyancy factor and
+//     -V_p rho_c grad p), and f_pf returns only drag, lift and virtual mass;
+//   - DPMFoam's form (carrierPressureGradient): s = 1.  The water feels the
+//     whole -grad p_static + rho_c g, the particles m g (1 - rho_c/rho_p) and
+//     rho_c V DU_c/Dt, neither returned.
+// Either way the mixture carries its weight rho_m g and the pressure
+// gradient once (the momentumBalance function object checks the water's
+// share every step).
 // The implicit particle source (drag coefficient) is in the matrix; the
 // pressure gradient and the net particle force enter through face fluxes
-// (phicForces), which keeps them consistent with the pressure equation.
+// (phicForces), which keeps them consistent with the pressure equation;
+// their cell values come from pipeCfdDem::reconstruct (OpenFOAM's formula,
+// cellReconstruct.H: v1912's own can alias its operands).
 // Without g in the flux the discretisation cannot drive spurious currents
 // (measured: 0.05 m/s in still water on the coarse O-grid with g in the
 // flux, none without).
@@ -36,9 +44,9 @@ if (pimple.momentumPredictor())
     (
         UcEqn
      ==
-        fvc::reconstruct
+        pipeCfdDem::reconstruct
         (
-            phicForces/rAUcf - fvc::snGrad(p)*mesh.magSf()
+            phicForces/rAUcf - carrierPressureShare*fvc::snGrad(p)*mesh.magSf()
         )
     );
 }

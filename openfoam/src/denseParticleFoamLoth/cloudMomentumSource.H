@@ -15,6 +15,10 @@
 // the pressure-plane slab (momentumBalance function object).
 alphacf = fvc::interpolate(alphac);
 alphaPhic = alphacf*phic;
+if (particlesTakePressureGradient)
+{
+    carrierPressureShare = alphacf;
+}
 
 fvVectorMatrix cloudSU(cloud.SU(Uc));
 if (cloud.solution().coupled())

@@ -147,6 +147,8 @@ surfaceScalarField alphaPhic
     alphacf*phic
 );
 
+#include "pressureGradientForm.H"
+
 autoPtr<PhaseIncompressibleTurbulenceModel<singlePhaseTransportModel>>
 carrierTurbulence
 (

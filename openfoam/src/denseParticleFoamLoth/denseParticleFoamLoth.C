@@ -24,11 +24,16 @@ Description
         particles injected in it (solidsDisplacingInletVelocity), so the
         mixture enters at U_f without pushing the column every step.
 
-    The pressure p is the kinematic dynamic pressure, (p_static - rho_c g.x)/
-    rho_c: the water's own weight is balanced exactly by the hydrostatic head
-    and is left out of both (see UcEqn.H); gravity acts on the particles
-    (with their buoyancy) and through them on the water.  The outlet carries a
-    fixed value, the inlet and wall fixedFluxPressure.
+    The pressure p is the kinematic pressure less the water's hydrostatic
+    head, (p_static - rho_c g.x)/rho_c: the water's own weight is balanced
+    exactly by that head and is left out of both (see UcEqn.H).  Gravity acts
+    on the particles with their buoyancy, and the pressure gradient is
+    shared as the cloud's pressure-gradient force says
+    (pressureGradientForm.H): with the paper's F_p = -V_p grad p
+    (fullPressureGradient) the water takes -alpha_c grad p and the particles
+    the rest; with OpenFOAM's rho_c V DU_c/Dt (carrierPressureGradient) the
+    water takes all of it.  The outlet carries a fixed value, the inlet and
+    wall fixedFluxPressure.
 
     The fluid fraction and the cloud's momentum and turbulence sources are
     spread by the divided method (each particle's 64 parts, libpipeCfdDem's
@@ -45,6 +50,7 @@ Description
 #include "pimpleControl.H"
 #include "pipeCloud.H"
 #include "pipeCfdDemInfo.H"
+#include "cellReconstruct.H"
 
 int main(int argc, char *argv[])
 {

@@ -1,5 +1,7 @@
 // Pressure equation of the volume-averaged continuity (paper Eq. 1):
-// d(alpha_c)/dt + div(alpha_c U_c) = 0.
+// d(alpha_c)/dt + div(alpha_c U_c) = 0, with the water's velocity
+// U_c = HbyA - (1/A) s grad p + forces, s its share of the pressure gradient
+// (carrierPressureShare: alpha_c in the paper's form, 1 in DPMFoam's).
 {
     volVectorField HbyA(constrainHbyA(rAUc*UcEqn.H(), Uc, p));
 
@@ -18,13 +20,14 @@
     phiHbyA += phicForces;
 
     // Pressure boundary values consistent with the flux
-    constrainPressure(p, Uc, phiHbyA, rAUcf);
+    const surfaceScalarField pressureFluxCoeff(carrierPressureShare*rAUcf);
+    constrainPressure(p, Uc, phiHbyA, pressureFluxCoeff);
 
     while (pimple.correctNonOrthogonal())
     {
         fvScalarMatrix pEqn
         (
-            fvm::laplacian(alphacf*rAUcf, p)
+            fvm::laplacian(alphacf*carrierPressureShare*rAUcf, p)
          ==
             fvc::ddt(alphac) + fvc::div(alphacf*phiHbyA)
         );
@@ -39,7 +42,7 @@
             p.relax();
 
             Uc = HbyA
-              + rAUc*fvc::reconstruct((phicForces - pEqn.flux()/alphacf)/rAUcf);
+              + rAUc*pipeCfdDem::reconstruct((phicForces - pEqn.flux()/alphacf)/rAUcf);
             Uc.correctBoundaryConditions();
         }
     }

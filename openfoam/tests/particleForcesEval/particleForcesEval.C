@@ -9,7 +9,9 @@ Description
     prescribed carrier flow, U_c = (Uc0 + shear x + strain z) e_z (uniform
     shear gives the uniform vorticity -shear e_y, strain a convective
     acceleration U_z strain e_z), with water properties and a uniform carrier
-    volume fraction alpha (default 1), and
+    volume fraction alpha (default 1), and a uniform gradient G of the
+    pressure less the water's hydrostatic head (-pressureGradient, Pa/m;
+    the solver's kinematic p = G.x/rho_c), and
     prints one JSON object: the carrier velocity and vorticity seen at the
     particle, Re_p, and for each force its explicit part Su and implicit
     coefficient Sp (F = Su + Sp (U_c - U_p)), and its non-coupled part
@@ -21,7 +23,7 @@ Description
 Usage
     particleForcesEval -case DIR [-position "(x y z)"] [-Up "(u v w)"]
         [-spin "(wx wy wz)"] [-Uc0 U] [-shear S] [-strain A] [-d D] [-rhoP RHO]
-        [-alpha ALPHA]
+        [-alpha ALPHA] [-pressureGradient "(gx gy gz)"]
         [-steps N -dt DT]
 \*---------------------------------------------------------------------------*/
 
@@ -42,6 +44,12 @@ int main(int argc, char *argv[])
     argList::addOption("d", "scalar", "particle diameter");
     argList::addOption("rhoP", "scalar", "particle density");
     argList::addOption("alpha", "scalar", "carrier volume fraction (uniform; default 1)");
+    argList::addOption
+    (
+        "pressureGradient",
+        "vector",
+        "gradient of the pressure less the hydrostatic head, Pa/m (uniform; default 0)"
+    );
     argList::addOption("steps", "label", "then apply the cloud functions' postMove this many times");
     argList::addOption("dt", "scalar", "step of those postMove calls");
 
@@ -63,6 +71,7 @@ int main(int argc, char *argv[])
     const scalar d(args.getOrDefault<scalar>("d", 2e-3));
     const scalar rhoP(args.getOrDefault<scalar>("rhoP", 2450));
     const scalar alpha(args.getOrDefault<scalar>("alpha", 1));
+    const vector pressureGradient(args.getOrDefault<vector>("pressureGradient", Zero));
 
     auto carrierField = [&](const word& name, const dimensionSet& dims, const scalar value)
     {
@@ -73,9 +82,19 @@ int main(int argc, char *argv[])
             dimensionedScalar(name, dims, value)
         );
     };
-    volScalarField rhoc(carrierField("rho.water", dimDensity, 998.2));
+    const scalar rhoWater = 998.2;
+    volScalarField rhoc(carrierField("rho.water", dimDensity, rhoWater));
     volScalarField muc(carrierField("mu.water", dimDynamicViscosity, 1e-3));
     volScalarField alphac(carrierField("alpha.water", dimless, alpha));
+
+    // The solver's p: kinematic, the hydrostatic head removed
+    volScalarField pressure(carrierField("p", dimPressure/dimDensity, 0));
+    pressure.primitiveFieldRef() = (mesh.C().primitiveField() & pressureGradient)/rhoWater;
+    forAll(pressure.boundaryField(), patchi)
+    {
+        pressure.boundaryFieldRef()[patchi] ==
+            (mesh.C().boundaryField()[patchi] & pressureGradient)/rhoWater;
+    }
 
     volVectorField Uc
     (
@@ -124,9 +143,14 @@ int main(int argc, char *argv[])
         fvc::curl(Uc)()[celli]
     );
 
+    // The cached pressure gradient in the particle's cell (fullPressureGradient)
+    const volVectorField* gradpPtr = mesh.findObject<volVectorField>("gradp");
+    const vector gradpCell(gradpPtr ? (*gradpPtr)[celli] : vector::zero);
+
     Sout.precision(12);
     Sout<< "{\"Uc\": [" << td.Uc().x() << ", " << td.Uc().y() << ", " << td.Uc().z()
         << "], \"omega_cell\": [" << omega.x() << ", " << omega.y() << ", " << omega.z()
+        << "], \"gradp_cell\": [" << gradpCell.x() << ", " << gradpCell.y() << ", " << gradpCell.z()
         << "], \"Re\": " << Re << ", \"mass\": " << mass << ", \"forces\": {";
     const char* sep = "";
     forAll(cloud.forces(), i)

@@ -14,9 +14,11 @@ Description
 #include "SaffmanMeiLiftForcePaper.H"
 #include "MagnusLiftForce.H"
 #include "CarrierPressureGradientForce.H"
+#include "FullPressureGradientForce.H"
 
 makeParticleForceModelType(DiFeliceDragForce, pipeCloud);
 makeParticleForceModelType(LothLiftForce, pipeCloud);
 makeParticleForceModelType(SaffmanMeiLiftForcePaper, pipeCloud);
 makeParticleForceModelType(MagnusLiftForce, pipeCloud);
 makeParticleForceModelType(CarrierPressureGradientForce, pipeCloud);
+makeParticleForceModelType(FullPressureGradientForce, pipeCloud);

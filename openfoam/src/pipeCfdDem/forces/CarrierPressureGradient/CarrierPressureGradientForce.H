@@ -12,11 +12,12 @@ Description
     part plus its own acceleration: in developed pipe flow DU_c/Dt = 0, and
     the particle does not feel the frictional part of the gradient.
 
-    The solver's carrier momentum carries the whole -grad p (DPMFoam's form,
-    denseParticleFoamLoth/UcEqn.H): returning this force to the water as
-    well would count it twice, and OpenFOAM's own `pressureGradient` is a
-    coupled force (it enters the particle source on the water).  This class
-    computes the same force as a non-coupled one.
+    With this force the solver gives the water the whole -grad p
+    (DPMFoam's form, denseParticleFoamLoth/pressureGradientForm.H):
+    returning this force to the water as well would count it twice, and
+    OpenFOAM's own `pressureGradient` is a coupled force (it enters the
+    particle source on the water).  This class computes the same force as a
+    non-coupled one.  The paper's form is fullPressureGradient.
 
     Dictionary:
         carrierPressureGradient

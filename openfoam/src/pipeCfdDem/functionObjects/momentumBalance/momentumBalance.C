@@ -6,6 +6,8 @@
 #include "addToRunTimeSelectionTable.H"
 #include "fvcDdt.H"
 #include "fvcDiv.H"
+#include "fvcSnGrad.H"
+#include "cellReconstruct.H"
 #include "surfaceInterpolate.H"
 #include "fvMatrices.H"
 #include "processorPolyPatch.H"
@@ -27,7 +29,7 @@ namespace
     // The columns of the output, in order (momentumBalance.H)
     const Foam::wordList columnNames
     ({
-        "pressure_N", "gravity_N", "viscous_N", "wallShear_N", "exchange_N",
+        "pressure_N", "gravity_N", "pressureOnSolids_N", "viscous_N", "wallShear_N", "exchange_N",
         "momentumFlux_N", "unsteady_N", "residual_N", "solidsVolume_m3",
         "solidsBuoyantWeight_N", "tauWall_Pa", "alphaWall", "nutWall_m2_s",
         "kWallCell_m2_s2"
@@ -35,7 +37,7 @@ namespace
 
     enum column
     {
-        cPressure, cGravity, cViscous, cWallShear, cExchange, cMomentumFlux,
+        cPressure, cGravity, cPressureOnSolids, cViscous, cWallShear, cExchange, cMomentumFlux,
         cUnsteady, cResidual, cSolidsVolume, cSolidsWeight, cTauWall,
         cAlphaWall, cNutWall, cKWall, nColumns
     };
@@ -341,6 +343,24 @@ bool Foam::functionObjects::momentumBalance::execute()
     values_[cPressure] = layerSum(low_, pStatic) - layerSum(high_, pStatic);
     values_[cGravity] = rho_*g.z()*slabVolume_;
 
+    // The solids' part of the pressure force, with the solver's operator
+    // (UcEqn.H): the water takes s grad p, s = carrierPressureShare
+    scalar onSolids = 0;
+    const surfaceScalarField* share =
+        mesh_.findObject<surfaceScalarField>("carrierPressureShare");
+    if (share)
+    {
+        const volVectorField solidsGradient
+        (
+            pipeCfdDem::reconstruct((1 - *share)*fvc::snGrad(p)*mesh_.magSf())
+        );
+        for (const label celli : slabCells_)
+        {
+            onSolids -= solidsGradient[celli].z()*V[celli];
+        }
+    }
+    values_[cPressureOnSolids] = rho_*returnReduce(onSolids, sumOp<scalar>());
+
     // The solver's operators, evaluated at the step's final velocity
     volVectorField& Uref = const_cast<volVectorField&>(U);
     const volVectorField viscousPerVolume(turbulence.divDevReff(Uref) & U);
@@ -401,7 +421,8 @@ bool Foam::functionObjects::momentumBalance::execute()
     values_[cKWall] = returnReduce(kWall, sumOp<scalar>())/wallArea_;
 
     values_[cResidual] =
-        values_[cPressure] + values_[cGravity] + values_[cViscous]
+        values_[cPressure] + values_[cGravity] - values_[cPressureOnSolids]
+      + values_[cViscous]
       + values_[cExchange] - values_[cMomentumFlux] - values_[cUnsteady];
 
     computed_ = true;

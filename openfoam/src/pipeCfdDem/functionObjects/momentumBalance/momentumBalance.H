@@ -18,13 +18,23 @@ Description
     The carrier momentum equation the solver solves (UcEqn.H, pEqn.H) is, in
     static pressure and per unit volume,
         rho (d(alpha U)/dt + div(alpha phi U) - U (d alpha/dt + div(alpha phi)))
-          = -grad p_s + rho g + div(alpha rho nuEff dev(2 S)) + f_pf,
-    with gravity on the whole volume (the particles carry their buoyancy in
-    their gravity force, m g (1 - rho/rho_p)).  Integrated over the slab,
-    every term in N, +z up:
+          = -grad p_s + rho g + (1 - s) rho grad p
+            + div(alpha rho nuEff dev(2 S)) + f_pf,
+    with s the water's share of the gradient of the solver's p (kinematic,
+    hydrostatic head removed): the registered face field carrierPressureShare,
+    alpha in the paper's form (the particles take -V_p grad p), 1 in
+    DPMFoam's (taken as 1 when the field does not exist).  Gravity acts on
+    the whole volume: the particles carry their buoyancy in their gravity
+    force, m g (1 - rho/rho_p).  Integrated over the slab, every term in N,
+    +z up:
         pressure     sum_low p_s A - sum_high p_s A (face values, the static
-                     pressure rho (p + g.x) from the solver's kinematic p);
+                     pressure rho (p + g.x) from the solver's kinematic p):
+                     the mixture's pressure force;
         gravity      rho g_z V_slab;
+        pressureOnSolids
+                     the part of the pressure force the solids take instead
+                     of the water, -rho sum reconstruct((1 - s) snGrad(p)
+                     |S_f|) V, the solver's operator (0 in DPMFoam's form);
         viscous      -rho sum (divDevRhoReff(U) & U) V: what the solver's
                      stress operator gives, walls and face layers together;
         wallShear    the part of it through the wall faces, -rho sum Sf.R
@@ -38,14 +48,15 @@ Description
                      divergence-free flux);
         unsteady     rho sum (ddt(alpha, U) - ddt(alpha) U) V;
     and the residual
-        pressure + gravity + viscous + exchange - momentumFlux - unsteady,
+        pressure + gravity - pressureOnSolids + viscous + exchange
+      - momentumFlux - unsteady,
     which a converged step closes to its discretisation error.  The mixture
     view adds the solids' buoyant weight in the slab, (rho_p - rho) g_z
-    sum (1 - alpha) V, which the exchange carries when the particles are
-    in equilibrium.  tauWall is -wallShear over the wall area (Pa, positive
-    when the wall holds the upflow back); alphaWall, nutWall and kWallCell
-    are the wall faces' area means of alpha and nut and of k in their
-    cells (what the wall function builds the shear from).
+    sum (1 - alpha) V, which exchange - pressureOnSolids carries when the
+    particles are in equilibrium.  tauWall is -wallShear over the wall area
+    (Pa, positive when the wall holds the upflow back); alphaWall, nutWall
+    and kWallCell are the wall faces' area means of alpha and nut and of k
+    in their cells (what the wall function builds the shear from).
 
     Writes one line per CFD step to
         postProcessing/<name>/<startTime>/momentumBalance.dat
