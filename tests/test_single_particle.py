@@ -79,15 +79,16 @@ def test_settling_from_rest_follows_the_drag_law(tmp_path, built):
     #   (rho_p + C_vm rho_f) V dv/dt = (rho_p - rho_f) V g - (pi/8) rho_f d^2 C_d0 v^2
     # with Dallavalle's C_d0 (Di Felice at eps = 1) and C_vm = 0.5 (the case's
     # virtual mass).  It reaches 0.39, 0.76 and 0.96 of terminal at 0.02, 0.05
-    # and 0.1 s: the solver's velocity must follow within 2 % (the fluid
-    # fraction at the particle, as in the terminal test), with the fluid
-    # forces evaluated once per CFD step (the case's default) and at every
-    # DEM sub-step (OpenFOAM's way).  Measured: +0.9, +0.1 and -0.3 %; the
-    # early excess is what a head start of one CFD step (0.2 ms) gives
-    # (+1.9 % at 0.01 s): v1912 tracks an injected parcel over its first step
-    # twice, at injection and again in the cloud's move (README Limits).  The
-    # two ways differ by the change of the drag coefficient over one 2e-4 s
-    # step: measured under 0.05 %, asserted 0.1 %.
+    # and 0.1 s: the solver's velocity must follow within 0.5 %, with the
+    # fluid forces evaluated once per CFD step (the case's default) and at
+    # every DEM sub-step (OpenFOAM's way).  Measured: -0.01, -0.11 and -0.27 %
+    # at 0.02, 0.05 and 0.1 s (the fluid fraction at the particle, eps ~ 0.99
+    # in its cell, as in the terminal test).  The bead starts when it is
+    # injected: v1912 tracked an injected parcel over its first step twice,
+    # which gave it a head start of one CFD step (+1.9 % at 0.01 s, +0.9 % at
+    # 0.02 s) until PipeParcel::move took the injection time as its start.
+    # The two ways differ by the change of the drag coefficient over one
+    # 2e-4 s step: measured under 0.05 %, asserted 0.1 %.
     d, rho_p, cvm = 2e-3, 2450.0, 0.5
     nu = WATER_VISCOSITY / WATER_DENSITY
     volume = math.pi * d**3 / 6
@@ -96,14 +97,14 @@ def test_settling_from_rest_follows_the_drag_law(tmp_path, built):
         drag = math.pi / 8 * WATER_DENSITY * d**2 * (0.63 * v[0] + 4.8 * math.sqrt(max(v[0], 0) * nu / d)) ** 2
         return [((rho_p - WATER_DENSITY) * volume * G - drag) / ((rho_p + cvm * WATER_DENSITY) * volume)]
 
-    times = [0.02, 0.05, 0.1]
+    times = [0.01, 0.02, 0.05, 0.1]
     reference = solve_ivp(dvdt, (0, 0.1), [0.0], t_eval=times, rtol=1e-10, atol=1e-12).y[0]
     velocities = {}
     for mode in ("perCfdStep", "perDemStep"):
         case, _ = still_water_case(tmp_path, rho_p, end_time=0.1, fluid_forces=mode, write_interval=0.01)
         clouds = cloud_at_times(case, times)
         velocities[mode] = np.array([-clouds[t]["U"][0, 2] for t in times])
-        np.testing.assert_allclose(velocities[mode], reference, rtol=0.02)
+        np.testing.assert_allclose(velocities[mode], reference, rtol=0.005)
     np.testing.assert_allclose(velocities["perCfdStep"], velocities["perDemStep"], rtol=1e-3)
     print("v/v_ref:", {m: np.round(v / reference, 5).tolist() for m, v in velocities.items()},
           "reference (m/s):", np.round(reference, 4).tolist())

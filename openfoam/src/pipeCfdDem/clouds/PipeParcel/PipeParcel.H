@@ -51,6 +51,12 @@ class PipeParcel
     scalar massEff_ = 0;
     label forcesStep_ = -1;
 
+    //- Injection: whether the parcel has been through the injection model's
+    //  move (a parcel read from a restart or another processor has), and
+    //  the time it enters the pipe, until a tracking step has reached it
+    bool injected_ = false;
+    scalar entryTime_ = -GREAT;
+
 public:
 
     typedef typename ParcelType::trackingData trackingData;
@@ -85,7 +91,8 @@ public:
         bool newFormat = true
     )
     :
-        ParcelType(mesh, is, readFields, newFormat)
+        ParcelType(mesh, is, readFields, newFormat),
+        injected_(true)
     {}
 
     PipeParcel(const PipeParcel& p)
@@ -97,7 +104,9 @@ public:
         coupledForce_(p.coupledForce_),
         nonCoupledForce_(p.nonCoupledForce_),
         massEff_(p.massEff_),
-        forcesStep_(p.forcesStep_)
+        forcesStep_(p.forcesStep_),
+        injected_(p.injected_),
+        entryTime_(p.entryTime_)
     {}
 
     PipeParcel(const PipeParcel& p, const polyMesh& mesh)
@@ -109,7 +118,9 @@ public:
         coupledForce_(p.coupledForce_),
         nonCoupledForce_(p.nonCoupledForce_),
         massEff_(p.massEff_),
-        forcesStep_(p.forcesStep_)
+        forcesStep_(p.forcesStep_),
+        injected_(p.injected_),
+        entryTime_(p.entryTime_)
     {}
 
     virtual autoPtr<particle> clone() const
@@ -170,6 +181,61 @@ public:
                 << exit(FatalIOError);
         }
         return mode == "perCfdStep";
+    }
+
+    //- The parcel's tracking (CollidingParcel::move), starting at its
+    //  injection time.  v1912's InjectionModel::inject moves a new parcel
+    //  over the rest of the CFD step it is injected in, from its injection
+    //  time, before adding it to the cloud; the cloud's motion then moves
+    //  every parcel over the whole step again, so each injected particle
+    //  started up to one CFD step ahead (+1.9 % of the velocity of a bead
+    //  settling from rest at 0.01 s).  Here the injection's move only
+    //  records the injection time; the DEM sub-steps that end before it
+    //  leave the parcel where it is, and the one containing it tracks it
+    //  from there (its step fraction set to the part already gone).  The
+    //  waiting parcel is in the cloud meanwhile, where the contact search
+    //  sees it at its insertion place (chosen free of overlaps).
+    template<class TrackCloudType>
+    bool move(TrackCloudType& cloud, trackingData& td, const scalar trackTime)
+    {
+        if (!injected_)
+        {
+            injected_ = true;
+            entryTime_ = cloud.db().time().value() - trackTime;
+            td.keepParticle = true;
+            td.switchProcessor = false;
+            return true;
+        }
+        if (entryTime_ > -0.5*GREAT)
+        {
+            // This (sub-)step's interval: the time is at its end
+            const scalar end = cloud.db().time().value();
+            const scalar start = end - trackTime;
+            const scalar tol = 1e-9*trackTime;
+            if (entryTime_ >= end - tol)
+            {
+                td.keepParticle = true;
+                td.switchProcessor = false;
+                return true;
+            }
+            if (td.part() == trackingData::tpLinearTrack)
+            {
+                if (entryTime_ > start + tol)
+                {
+                    this->stepFraction() = (entryTime_ - start)/trackTime;
+                }
+                entryTime_ = -GREAT;
+            }
+            else if (entryTime_ > start + tol)
+            {
+                // The first half velocity step of the containing sub-step:
+                // the parcel has no contact force yet
+                td.keepParticle = true;
+                td.switchProcessor = false;
+                return true;
+            }
+        }
+        return ParcelType::move(cloud, td, trackTime);
     }
 
     //- OpenFOAM's parcel step (KinematicParcel::calc and calcVelocity: the
