@@ -78,11 +78,11 @@ def test_settling_from_rest_follows_the_drag_law(tmp_path, built):
     # A 2 mm bead (rho 2450) released from rest in still water, integrated here:
     #   (rho_p + C_vm rho_f) V dv/dt = (rho_p - rho_f) V g - (pi/8) rho_f d^2 C_d0 v^2
     # with Dallavalle's C_d0 (Di Felice at eps = 1) and C_vm = 0.5 (the case's
-    # virtual mass).  It reaches 0.39, 0.76 and 0.96 of terminal at 0.02, 0.05
-    # and 0.1 s: the solver's velocity must follow within 0.5 %, with the
+    # virtual mass).  It reaches 0.21, 0.39, 0.76 and 0.96 of terminal at 0.01,
+    # 0.02, 0.05 and 0.1 s: the solver's velocity must follow within 0.5 %, with the
     # fluid forces evaluated once per CFD step (the case's default) and at
-    # every DEM sub-step (OpenFOAM's way).  Measured: -0.01, -0.11 and -0.27 %
-    # at 0.02, 0.05 and 0.1 s (the fluid fraction at the particle, eps ~ 0.99
+    # every DEM sub-step (OpenFOAM's way).  Measured: +0.01, -0.01, -0.11 and
+    # -0.27 % at 0.01, 0.02, 0.05 and 0.1 s (the fluid fraction at the particle, eps ~ 0.99
     # in its cell, as in the terminal test).  The bead starts when it is
     # injected: v1912 tracked an injected parcel over its first step twice,
     # which gave it a head start of one CFD step (+1.9 % at 0.01 s, +0.9 % at
