@@ -16,7 +16,7 @@ from pathlib import Path
 from foamlib import FoamFile
 
 from . import foamenv
-from .config import WALL_FUNCTIONS, CaseConfig
+from .config import VOLUME_SPREADS, WALL_FUNCTIONS, CaseConfig
 from .mesh import cell_centre_z, ogrid
 
 
@@ -34,6 +34,7 @@ def case_parameters(cfg: CaseConfig) -> dict:
         "cloudCoupled": True,
         "liftModel": cfg.lift,
         "pressureGradientForce": cfg.pressure_gradient,
+        "volumeSpread": VOLUME_SPREADS[cfg.volume_spread],
         "injectionModel": "inletPatch",
         "manualInjectionUz": 0.0,  # m/s, the manual injection's particle velocity
         "collisionModel": "pipePairCollision",
@@ -230,11 +231,13 @@ def retime(run_dir: Path, cfg: CaseConfig) -> Path | None:
 
 
 def stored_config(record: dict) -> CaseConfig:
-    """The case of a case.json record.  A run written before the
-    pressure-gradient option existed ran with OpenFOAM's rho_f V DU_f/Dt:
-    its case says so, and resuming it keeps that force."""
+    """The case of a case.json record.  A run written before an option
+    existed ran with what it had: OpenFOAM's rho_f V DU_f/Dt before the
+    pressure-gradient option, the plain divided method before the volume
+    spread; its case says so, and resuming it keeps them."""
     data = dict(record["config"])
     data.setdefault("pressure_gradient", "carrier-acceleration")
+    data.setdefault("volume_spread", "divided")
     return CaseConfig.from_dict(data)
 
 

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from . import foamenv, models, report, runner, studies
 from .casegen import disk_estimate, read_config
-from .config import LIFT_MODELS, PRESETS, PRESSURE_GRADIENT_FORCES, TABLE2, WALL_FUNCTIONS, ConfigError, load_config_file, make_config, retimed
+from .config import LIFT_MODELS, PRESETS, PRESSURE_GRADIENT_FORCES, TABLE2, VOLUME_SPREADS, WALL_FUNCTIONS, ConfigError, load_config_file, make_config, retimed
 from .models import MODELS
 from .post import post_process
 
@@ -63,6 +63,10 @@ def _parser() -> argparse.ArgumentParser:
                      help="pressure-gradient force on the particles: full, the paper's -V_p grad p with the "
                           "frictional gradient (default); carrier-acceleration, OpenFOAM's rho_f V DU_f/Dt "
                           "(DPMFoam's form)")
+    run.add_argument("--volume-spread", choices=list(VOLUME_SPREADS),
+                     help="how a particle's volume reaches the cells: axial-spline, its 64 parts each shared with "
+                          "the axial neighbours by a quadratic B-spline (default); divided, each part in the cell "
+                          "holding it (the paper's)")
     run.add_argument("--np", type=int, dest="n_procs", help="MPI processes, axial decomposition (default: the preset's)")
     _timing_options(run)
     run.add_argument("--dt-dem", type=float, metavar="S",
@@ -144,7 +148,7 @@ def _parser() -> argparse.ArgumentParser:
 
 
 # Options that describe the case (not allowed with --config or --resume)
-CASE_OPTIONS = ("case", "cv", "uf", "dp", "preset", "lift", "pressure_gradient", "n_procs", "end_time", "window", "dt_dem", "seed",
+CASE_OPTIONS = ("case", "cv", "uf", "dp", "preset", "lift", "pressure_gradient", "volume_spread", "n_procs", "end_time", "window", "dt_dem", "seed",
                 "turbulence_modulation", "wall_function")
 
 
@@ -185,7 +189,8 @@ def _config_from_args(args):
         dp=None if args.dp is None else args.dp / 1000.0,
         end_time=args.end_time, window=args.window, n_procs=args.n_procs, lift=args.lift, dt_dem=args.dt_dem, seed=args.seed,
         turbulence_modulation=None if args.turbulence_modulation is None else args.turbulence_modulation == "on",
-        wall_function=args.wall_function, pressure_gradient=args.pressure_gradient)
+        wall_function=args.wall_function, pressure_gradient=args.pressure_gradient,
+        volume_spread=args.volume_spread)
 
 
 def _default_out(cfg) -> Path:
@@ -194,7 +199,8 @@ def _default_out(cfg) -> Path:
     modulation = "" if cfg.turbulence_modulation else "_no-modulation"
     wall = "" if cfg.wall_function == "standard" else f"_wall-{cfg.wall_function}"
     pressure = "" if cfg.pressure_gradient == "full" else f"_pg-{cfg.pressure_gradient}"
-    return Path("runs") / f"{cfg.preset}-{name}{lift}{pressure}{modulation}{wall}"
+    spread = "" if cfg.volume_spread == "axial-spline" else f"_spread-{cfg.volume_spread}"
+    return Path("runs") / f"{cfg.preset}-{name}{lift}{pressure}{spread}{modulation}{wall}"
 
 
 def cmd_run(args) -> int:

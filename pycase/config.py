@@ -116,6 +116,7 @@ class CaseConfig:
     dp: float = 2.0e-3  # m
     lift: str = "loth"  # lift set: see LIFT_MODELS
     pressure_gradient: str = "full"  # pressure-gradient force: see PRESSURE_GRADIENT_FORCES
+    volume_spread: str = "axial-spline"  # how a particle's volume reaches the cells: see VOLUME_SPREADS
     preset: str = "quick"
     table2_row: int | None = None
     n_procs: int = 1
@@ -220,6 +221,8 @@ class CaseConfig:
         need(self.lift in LIFT_MODELS, "lift", self.lift, "unknown lift set", ", ".join(LIFT_MODELS))
         need(self.pressure_gradient in PRESSURE_GRADIENT_FORCES, "pressure_gradient", self.pressure_gradient,
              "unknown pressure-gradient force", ", ".join(PRESSURE_GRADIENT_FORCES))
+        need(self.volume_spread in VOLUME_SPREADS, "volume_spread", self.volume_spread,
+             "unknown volume spread", ", ".join(VOLUME_SPREADS))
         if self.table2_row is not None:
             need(self.table2_row in TABLE2, "table2_row", self.table2_row, "no such Table 2 row", "1-9")
         need(isinstance(self.cv, (int, float)) and math.isfinite(self.cv) and 0 <= self.cv < 0.60,
@@ -347,6 +350,14 @@ LIFT_MODELS = ("loth", "saffman-magnus", "none")
 # (DPMFoam's form, every run before the option existed).
 PRESSURE_GRADIENT_FORCES = ("full", "carrier-acceleration")
 
+# How a particle's volume (and its sources) reach the cells -> the cloud's
+# volumeSpread method.  "divided": the paper's 64 parts, each in the cell
+# holding it; "axial-spline": the same parts, each shared with the cell's two
+# axial neighbours by the quadratic B-spline of its axial position, so that
+# the solids below a cross-section change smoothly as particles move (README,
+# Models: the fluid fraction).
+VOLUME_SPREADS = {"axial-spline": "axialSpline", "divided": "divided"}
+
 # Paper Table 2: row -> (C_v, U_f m/s, d m).  Rows 2, 6 and 9 are the same case.
 TABLE2 = {
     1: (0.010, 4.5, 2.0e-3),
@@ -398,7 +409,8 @@ def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: flo
                 lift: str | None = None, n_procs: int | None = None, dt_dem: float | None = None,
                 dt_cfd: float | None = None, window: float | None = None,
                 seed: int | None = None, turbulence_modulation: bool | None = None,
-                wall_function: str | None = None, pressure_gradient: str | None = None) -> CaseConfig:
+                wall_function: str | None = None, pressure_gradient: str | None = None,
+                volume_spread: str | None = None) -> CaseConfig:
     """A validated config from a preset, optionally a Table 2 row, and overrides (SI)."""
     if preset not in PRESETS:
         raise ConfigError("preset", preset, "unknown preset", ", ".join(PRESETS))
@@ -420,7 +432,8 @@ def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: flo
             raise ConfigError("case", table2_row, "no such Table 2 row", "1-9")
         data["cv"], data["uf"], data["dp"] = TABLE2[table2_row]
         data["table2_row"] = table2_row
-    for name, value in (("cv", cv), ("uf", uf), ("dp", dp), ("lift", lift), ("pressure_gradient", pressure_gradient)):
+    for name, value in (("cv", cv), ("uf", uf), ("dp", dp), ("lift", lift), ("pressure_gradient", pressure_gradient),
+                        ("volume_spread", volume_spread)):
         if value is not None:
             data[name] = value
     if end_time is not None or window is not None:

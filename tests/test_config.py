@@ -159,6 +159,7 @@ BAD_CONFIGS = [
     (lambda c: setattr(c, "seed", -3), "seed"),
     (lambda c: setattr(c, "seed", 1.5), "seed"),
     (lambda c: setattr(c, "pressure_gradient", "openfoam"), "pressure_gradient"),
+    (lambda c: setattr(c, "volume_spread", "gaussian"), "volume_spread"),
 ]
 
 
@@ -210,6 +211,28 @@ def test_pressure_gradient_force_default_and_older_runs(tmp_path):
     old = make_config("smoke", pressure_gradient="carrier-acceleration")
     assert FoamFile(casegen.generate(old, tmp_path / "old") / "system" / "caseParameters")[
         "pressureGradientForce"] == "carrier-acceleration"
+
+
+def test_volume_spread_default_and_older_runs(tmp_path):
+    """The axial spline is the default and reaches the cloud's volumeSpread
+    entry (through caseParameters); a run directory written before the option
+    existed ran with the plain divided method and keeps it when read back."""
+    import json
+
+    from foamlib import FoamFile
+
+    from pycase import casegen
+    cfg = make_config("smoke")
+    assert cfg.volume_spread == "axial-spline"
+    case = casegen.generate(cfg, tmp_path / "new")
+    assert FoamFile(case / "system" / "caseParameters")["volumeSpread"] == "axialSpline"
+    assert "$volumeSpread" in (case / "constant" / "kinematicCloudProperties").read_text()
+    record = json.loads((case / "case.json").read_text())
+    del record["config"]["volume_spread"]
+    (case / "case.json").write_text(json.dumps(record))
+    assert casegen.read_config(case).volume_spread == "divided"
+    old = make_config("smoke", volume_spread="divided")
+    assert FoamFile(casegen.generate(old, tmp_path / "old") / "system" / "caseParameters")["volumeSpread"] == "divided"
 
 
 BAD_CONFIG_FILES = [

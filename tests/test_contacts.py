@@ -36,10 +36,10 @@ def hertz_time(m_star, r_star, v):
 
 
 def dem_case(tmp, *, dt_cfd=FINE, dt_dem=FINE, e=0.85, mu_pp=0.1, mu_pw=0.2, mu_roll=0.0, gravity=None, cv=0.01,
-             uf=4.5, injection=False, n_procs=1):
+             uf=4.5, injection=False, n_procs=1, volume_spread=None):
     """The smoke case's mesh and cloud with only the contact models (no fluid
     forces, no dispersion, no fluid torque), optionally gravity and injection."""
-    cfg = make_config("smoke", cv=cv, uf=uf, n_procs=n_procs)
+    cfg = make_config("smoke", cv=cv, uf=uf, n_procs=n_procs, volume_spread=volume_spread)
     cfg.timing.dt_cfd, cfg.timing.dt_dem = dt_cfd, dt_dem
     cfg.material.restitution_pp = cfg.material.restitution_pw = e
     cfg.material.friction_pp, cfg.material.friction_pw = mu_pp, mu_pw

@@ -40,7 +40,7 @@ def with_dispersion(case, model):
 def test_sphere_on_a_cell_corner_gives_each_cell_one_eighth(tmp_path, built):
     # (0, 0, 0.3) is a corner of 8 core cells (the O-grid's core lines x = 0,
     # y = 0 and the face layer z = 0.3 m); the 64 parts are 8 per octant.
-    case, cfg = dem_case(tmp_path)
+    case, cfg = dem_case(tmp_path, volume_spread="divided")
     state = contacts.evolve(case, [particle((0.0, 0.0, Z0))], steps=0, cells=True)[0]
     cells = state.cells
     assert len(cells) == 8
@@ -50,12 +50,13 @@ def test_sphere_on_a_cell_corner_gives_each_cell_one_eighth(tmp_path, built):
     assert state.solid == pytest.approx(VP, rel=1e-12)
 
 
+@pytest.mark.parametrize("spread", ["divided", "axial-spline"])
 @pytest.mark.parametrize("n_procs", [1, 2])
-def test_solid_volume_is_conserved(tmp_path, built, n_procs):
+def test_solid_volume_is_conserved(tmp_path, built, n_procs, spread):
     """Particles in the core, touching and overlapping the faceted wall, and
     straddling z = 0.3 m (the processor cut on 2 processes): the cells hold
     exactly the particles' volume, sum (1 - alpha) V = sum V_p to 1e-10."""
-    case, cfg = dem_case(tmp_path, n_procs=n_procs)
+    case, cfg = dem_case(tmp_path, n_procs=n_procs, volume_spread=spread)
     rng = np.random.default_rng(7)
     pts = [particle((0.0, 0.0, Z0)), particle((2e-3, -1e-3, Z0 + 2e-4))]
     for k in range(0, 32, 3):  # at the wall: touching, and half a radius into it
@@ -119,17 +120,85 @@ def test_uniform_particles_give_a_flat_solid_fraction(tmp_path, built):
     assert alpha[-1] < expected - 10 * sigma  # the wall ring holds less
 
 
-def test_parts_across_the_processor_cut_reach_the_other_side(tmp_path, built):
+@pytest.mark.parametrize("spread", ["divided", "axial-spline"])
+@pytest.mark.parametrize("z", [Z0, Z0 + 0.4e-3, Z0 - 4.6e-3])
+def test_parts_across_the_processor_cut_reach_the_other_side(tmp_path, built, spread, z):
     # A particle centred on the cut at z = 0.3 m: half of it in the cells
-    # below, half above, exactly as in the serial run (cell by cell).
-    at = particle((3e-3, 1e-3, Z0))
-    serial = contacts.evolve(dem_case(tmp_path / "s")[0], [at], steps=0, cells=True)[0].cells
-    parallel = contacts.evolve(dem_case(tmp_path / "p", n_procs=2)[0], [at], steps=0, n_procs=2, cells=True)[0].cells
+    # below, half above (by symmetry, for either spread), and cell by cell
+    # the same as the serial run: also off the cut, where the spline's shares
+    # reach the cell beyond the one across the cut (z - 4.6 mm: parts in the
+    # cell below the cut's cell, shares two cells up).
+    at = particle((3e-3, 1e-3, z))
+    serial = contacts.evolve(dem_case(tmp_path / "s", volume_spread=spread)[0], [at], steps=0, cells=True)[0].cells
+    parallel = contacts.evolve(dem_case(tmp_path / "p", n_procs=2, volume_spread=spread)[0], [at], steps=0,
+                               n_procs=2, cells=True)[0].cells
     for cells in (serial, parallel):
-        below = cells[cells[:, 2] < Z0, 4].sum()
-        assert below == pytest.approx(VP / 2, rel=1e-12)
+        assert cells[:, 4].sum() == pytest.approx(VP, rel=1e-12)
+        if z == Z0:
+            assert cells[cells[:, 2] < Z0, 4].sum() == pytest.approx(VP / 2, rel=1e-12)
+    if spread == "axial-spline":
+        assert np.ptp(serial[:, 2]) > 0.015  # three layers or more: the spline did spread
     order = lambda c: c[np.lexsort(c[:, :3].T)]  # noqa: E731
     np.testing.assert_allclose(order(parallel)[:, :5], order(serial)[:, :5], rtol=1e-9, atol=1e-18)
+
+
+def _layers(cells):
+    """Solid volume per axial cell layer (rows of demEval's cells output)."""
+    z = np.round(cells[:, 2], 6)
+    layers = np.unique(z)
+    return layers, np.array([cells[z == layer, 4].sum() for layer in layers])
+
+
+@pytest.mark.parametrize("xi", [-0.5, -0.2, 0.0, 0.3, 0.5])
+def test_axial_spline_shares_hand_numbers(tmp_path, built, xi):
+    """A small bead (d 0.1 mm, so its 64 parts lie within 0.05 mm of its centre,
+    0.005 of the smoke mesh's 10 mm cells) in one core cell, at axial offset
+    xi (cell lengths) from the mid-plane of the cell layer 0.30-0.31 m: the
+    quadratic B-spline gives the layer below 0.5 (0.5 - xi)^2 of its volume,
+    its own 0.75 - xi^2 and the layer above 0.5 (0.5 + xi)^2, written out here.
+    Tolerance 1e-4 of the volume: the parts' spread about the centre shifts the
+    quadratic shares by about (0.005)^2/4 (and the mesh's 1e-6 m rounding)."""
+    d = 1e-4
+    case, cfg = dem_case(tmp_path, volume_spread="axial-spline")
+    z = Z0 + 0.005 + xi * 0.01
+    state = contacts.evolve(case, [particle((0.8e-3, 0.8e-3, z), d=d)], steps=0, cells=True)[0]
+    vp = math.pi * d**3 / 6
+    layers, solid = _layers(state.cells)
+    expected = {Z0 - 0.005: 0.5 * (0.5 - xi) ** 2, Z0 + 0.005: 0.75 - xi**2, Z0 + 0.015: 0.5 * (0.5 + xi) ** 2}
+    got = dict(zip(layers, solid / vp))
+    for layer, share in expected.items():
+        assert got.get(round(layer, 6), 0.0) == pytest.approx(share, abs=1e-4), (layer, got)
+    assert sum(got.values()) == pytest.approx(1.0, rel=1e-12)
+    assert len(np.unique(np.round(state.cells[:, :2], 6), axis=0)) == 1  # one cell across the section
+    # Direction: the bead above its layer's mid-plane gives more to the layer above
+    if xi != 0:
+        assert np.sign(got.get(round(Z0 + 0.015, 6), 0.0) - got.get(round(Z0 - 0.005, 6), 0.0)) == np.sign(xi)
+
+
+@pytest.mark.parametrize("offset", [-1e-7, 1e-7, -3.7e-3, 2.1e-3])
+def test_axial_spline_centre_of_mass_and_continuity(tmp_path, built, offset):
+    """A 2 mm bead near the face z = 0.31 m: the shares' axial centre of mass,
+    sum_c V_c z_c / V_p, is the bead's own z to round-off (the spline
+    reproduces linear functions on uniform cells and the parts' centroids
+    average to the centre); the divided method's is the parts' cells' centres,
+    a staircase in z.  And the solids below the face are continuous as the bead centre crosses it: 0.1
+    micron either side, the bead's own cell changes, and the volume below the
+    face must match the other side's to 1e-4 of V_p (it moves by about
+    V_p x 1.5 x 1e-7 m / 10 mm = 1.5e-5 V_p in that distance)."""
+    face = Z0 + 0.01
+    z = face + offset
+    case, cfg = dem_case(tmp_path, volume_spread="axial-spline")
+    cells = contacts.evolve(case, [particle((0.8e-3, 0.8e-3, z))], steps=0, cells=True)[0].cells
+    assert cells[:, 4].sum() == pytest.approx(VP, rel=1e-12)
+    assert (cells[:, 4] * cells[:, 2]).sum() / VP == pytest.approx(z, abs=1e-12)
+    below = cells[cells[:, 2] < face, 4].sum() / VP
+    # Hand value of the share below the face for the bead's centre itself
+    # (cell 0.30-0.31 or 0.31-0.32): the parts' spread moves it by < 1e-3
+    xi = (z - (face - 0.005)) / 0.01 if z < face else (z - (face + 0.005)) / 0.01
+    below_centre = (0.75 - xi**2 + 0.5 * (0.5 - xi) ** 2) if z < face else 0.5 * (0.5 - xi) ** 2
+    assert below == pytest.approx(below_centre, abs=2e-3)
+    if abs(offset) < 1e-6:
+        assert below == pytest.approx(0.5, abs=1e-4)  # the same from either side: continuous
 
 
 @pytest.mark.parametrize("n_procs", [1, 2])
@@ -155,27 +224,41 @@ def test_momentum_balance(tmp_path, built, n_procs):
         np.testing.assert_allclose(after.momentum_source, -lost, atol=1e-10 * scale)
 
 
-def test_crowe_sources_of_one_particle(tmp_path, built):
+@pytest.mark.parametrize("spread", ["divided", "axial-spline"])
+def test_crowe_sources_of_one_particle(tmp_path, built, spread):
     """A 0.5 mm bead at 0.5 m/s in still water, inside one core cell, no
     forces (its velocity stays): Re = 0.5*5e-4/nu = 249.5,
     f_p = 1 + 0.15 Re^0.687, C'_eps3 = 1.92*0.085*Re^1.416 (PHYSICS.md 4),
         S_k   = 3 pi mu d f_p |u - v|^2 / V_cell,
-        S_eps = rho C'_eps3 nu^2 f_p |u - v|^2 / (d V_cell)."""
+        S_eps = rho C'_eps3 nu^2 f_p |u - v|^2 / (d V_cell).
+    With the axial spline the cell and its two axial neighbours share those
+    totals (S V_cell summed), spread as the bead's volume is but from where
+    the bead was during the step: the sources' axial centre of mass lies
+    below the volume's (the bead's end position) by at most the step's
+    travel, v dt = 0.1 mm."""
     d, v = 0.5e-3, 0.5
-    case, cfg = dem_case(tmp_path, dt_cfd=PAPER_CFD, dt_dem=PAPER_DEM)
+    case, cfg = dem_case(tmp_path, dt_cfd=PAPER_CFD, dt_dem=PAPER_DEM, volume_spread=spread)
     state = contacts.evolve(case, [particle((0.8e-3, 0.8e-3, 0.3048), (0, 0, v), d=d)], steps=1, cells=True)[-1]
     sources = state.cells[state.cells[:, 5] > 0]
-    assert len(sources) == 1
-    volume = sources[0, 3]
+    assert len(sources) == (1 if spread == "divided" else 3)
+    volume = sources[:, 3]
     mu, rho = WATER_VISCOSITY, RHO_DEMEVAL
     nu = mu / rho
     re = v * d / nu
     fp = 1 + 0.15 * re**0.687
     ceps3 = 1.92 * 0.085 * re**1.416
-    assert sources[0, 5] == pytest.approx(3 * math.pi * mu * d * fp * v**2 / volume, rel=1e-9)
-    assert sources[0, 6] == pytest.approx(rho * ceps3 * nu**2 * fp * v**2 / (d * volume), rel=1e-9)
-    # Both sources sit where the particle's volume is
-    assert sources[0, 4] == pytest.approx(math.pi * d**3 / 6, rel=1e-12)
+    assert (sources[:, 5] * volume).sum() == pytest.approx(3 * math.pi * mu * d * fp * v**2, rel=1e-9)
+    assert (sources[:, 6] * volume).sum() == pytest.approx(rho * ceps3 * nu**2 * fp * v**2 / d, rel=1e-9)
+    # Both sources sit where the particle's volume is, in its shares
+    vp = math.pi * d**3 / 6
+    assert sources[:, 4].sum() == pytest.approx(vp, rel=1e-12)
+    if spread == "divided":
+        return
+    z_volume = (sources[:, 4] * sources[:, 2]).sum() / vp
+    assert z_volume == pytest.approx(0.3048 + v * PAPER_CFD, abs=1e-9)  # its end position, exactly
+    for column in (5, 6):
+        z_source = (sources[:, column] * volume * sources[:, 2]).sum() / (sources[:, column] * volume).sum()
+        assert 0 < z_volume - z_source <= v * PAPER_CFD * (1 + 1e-6)
 
 
 K, EPSILON = 0.01, 1.0  # m^2/s^2, m^2/s^3: sigma = sqrt(2k/3) = 0.0816 m/s, eddy times ~2 ms

@@ -217,11 +217,13 @@ def test_particles_add_their_weight_to_the_pressure_drop(particles, water):
     rho V DU/Dt instead of the paper's F_p).  Before the momentum fixes it
     was 1.4925 +- 0.040, whose noise this tolerance would still have let
     through: the momentum-balance test above is the one that caught that
-    (residual -6 %).  And the swing of the pressure drop: the injected volume
-    used to push the whole column every step (standard deviation 6.5 times
-    the mean on smoke, 19.4 kPa round 3.0 kPa); the inlet now lets that much
-    less water in (measured 1.3 times, 4.0 kPa round 3.1 kPa; the rest is the
-    divided method's parts crossing cell faces, README Limits)."""
+    (residual -6 %).  And the swing of the pressure drop from step to step,
+    within 10 % of its mean (issue 19's target): the injected volume used to
+    push the whole column every step (standard deviation 6.5 times the mean
+    on smoke, 19.4 kPa round 3.0 kPa); the inlet now lets that much less
+    water in (1.3 times, 3.8 kPa round 3.1 kPa, the rest from the divided
+    method's parts crossing cell faces one at a time), and the axial spline
+    moves each part's volume smoothly (measured 39 Pa round 3.1 kPa, 1.3 %)."""
     (out, p_sum, _), (_, w_sum, _) = particles, water
     b = p_sum["momentum_balance"]
     alpha_p = b["solids_volume_m3"] / (b["area_m2"] * b["length_m"])  # in-situ, between the planes
@@ -233,9 +235,11 @@ def test_particles_add_their_weight_to_the_pressure_drop(particles, water):
     from pycase.post.readers import surface_field_value
 
     low, high = surface_field_value(out, "pressurePlaneLow"), surface_field_value(out, "pressurePlaneHigh")
-    window = low["t"] > p_sum["averaging_window_s"][0]
+    window = (low["t"] >= p_sum["averaging_window_s"][0] - 1e-9) & (low["t"] <= p_sum["averaging_window_s"][1] + 1e-9)
     dp = (low["areaAverage(p)"] - high["areaAverage(p)"])[window] * WATER_DENSITY + column
-    assert np.std(dp) < 3 * np.mean(dp)
+    assert p_sum["pressure"]["dp_Pa_step_std"] == pytest.approx(np.std(dp), rel=1e-9)  # the summary's, by hand
+    assert p_sum["pressure"]["dp_Pa_step_change_rms"] == pytest.approx(np.sqrt(np.mean(np.diff(dp) ** 2)), rel=1e-9)
+    assert np.std(dp) < 0.10 * np.mean(dp)
 
 
 def test_single_phase_friction_near_colebrook(water):

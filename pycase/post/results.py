@@ -138,10 +138,16 @@ def pressure_drop(run_dir: Path, cfg) -> dict:
     dp = (low["areaAverage(p)"] - high["areaAverage(p)"]) * cfg.rho_f + column
     dp_mean, dp_err = batch_mean(dp[window])
     u_mean, u_err = batch_mean(high["areaAverage(U.water)"][window, 2])
+    # How much dp moves from one CFD step to the next: the standard deviation
+    # of the window's step values and the rms change between consecutive steps
+    # (sqrt(2) x the standard deviation for white noise, ~0 for a smooth signal)
+    steps = dp[window]
     return {
         "series": {"t": t, "dp_series_Pa": dp},
         "z_low_m": params["zPressureLow"], "z_high_m": params["zPressureHigh"],
         "dp_Pa": dp_mean, "dp_Pa_stderr": dp_err,
+        "dp_Pa_step_std": float(np.std(steps)) if len(steps) > 1 else math.nan,
+        "dp_Pa_step_change_rms": float(np.sqrt(np.mean(np.diff(steps) ** 2))) if len(steps) > 1 else math.nan,
         "water_column_Pa": column,
         "I_total": dp_mean / column, "I_total_stderr": dp_err / column,
         "I_excess": (dp_mean - column) / column, "I_excess_stderr": dp_err / column,

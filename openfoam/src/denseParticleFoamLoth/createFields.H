@@ -119,10 +119,11 @@ Info<< "Constructing particle cloud " << cloudName << endl;
 Foam::pipeCloud cloud(cloudName, rhoc, Uc, muc, g);
 
 // The divided method's bookkeeping: the fluid fraction and the cloud's
-// carrier sources spread over the cells holding each particle's 64 parts.
+// carrier sources spread over the cells holding each particle's 64 parts
+// (and along the axis by the cloud's volumeSpread entry).
 Foam::pipeCfdDem::dividedCoupling& coupling
 (
-    Foam::pipeCfdDem::dividedCoupling::New(mesh)
+    Foam::pipeCfdDem::dividedCoupling::New(mesh, cloud.particleProperties())
 );
 
 // Lower bound of the fluid fraction, from the cloud's packing limit.

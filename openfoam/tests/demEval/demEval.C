@@ -103,7 +103,10 @@ int main(int argc, char *argv[])
     );
 
     pipeCloud cloud("kinematicCloud", rhoc, Uc, muc, g);
-    pipeCfdDem::dividedCoupling& coupling(pipeCfdDem::dividedCoupling::New(mesh));
+    pipeCfdDem::dividedCoupling& coupling
+    (
+        pipeCfdDem::dividedCoupling::New(mesh, cloud.particleProperties())
+    );
 
     if (args.found("particles"))
     {
@@ -177,11 +180,14 @@ int main(int argc, char *argv[])
             const scalarField& solidV = coupling.solidVolume(cloud);
             const scalarField Sk(coupling.kSource(1)().field());
             const scalarField Seps(coupling.epsilonSource(1)().field());
+            // Cell centres are built collectively (their processor patches):
+            // on every processor, not only on those holding solids
+            const volVectorField& C = mesh.C();
             forAll(solidV, celli)
             {
                 if (solidV[celli] > 0 || Sk[celli] > 0)
                 {
-                    const point& c = mesh.C()[celli];
+                    const point& c = C[celli];
                     localCells.append
                     (
                         FixedList<scalar, 7>

@@ -6,6 +6,7 @@
 #include "processorPolyPatch.H"
 #include "mathematicalConstants.H"
 #include "PstreamBuffers.H"
+#include "syncTools.H"
 
 namespace Foam
 {
@@ -65,7 +66,11 @@ const Foam::List<Foam::vector>& Foam::pipeCfdDem::dividedCoupling::unitParts()
 }
 
 
-Foam::pipeCfdDem::dividedCoupling::dividedCoupling(const fvMesh& mesh)
+Foam::pipeCfdDem::dividedCoupling::dividedCoupling
+(
+    const fvMesh& mesh,
+    const dictionary& cloudProperties
+)
 :
     regIOobject
     (
@@ -79,6 +84,8 @@ Foam::pipeCfdDem::dividedCoupling::dividedCoupling(const fvMesh& mesh)
         )
     ),
     mesh_(mesh),
+    axialSpline_(false),
+    axis_(0, 0, 1),
     solidVolume_(mesh.nCells(), 0),
     kEnergy_(mesh.nCells(), 0),
     epsEnergy_(mesh.nCells(), 0),
@@ -88,18 +95,173 @@ Foam::pipeCfdDem::dividedCoupling::dividedCoupling(const fvMesh& mesh)
     remoteK_(mesh.boundaryMesh().size()),
     remoteEps_(mesh.boundaryMesh().size())
 {
+    // Two slots per processor face: the cell across it, and the cell beyond
+    // that one (the spline's far share)
     forAll(mesh.boundaryMesh(), patchi)
     {
         const polyPatch& pp = mesh.boundaryMesh()[patchi];
         if (isA<processorPolyPatch>(pp))
         {
-            remoteSolid_[patchi].setSize(pp.size(), 0);
-            remoteUTrans_[patchi].setSize(pp.size(), Zero);
-            remoteUCoeff_[patchi].setSize(pp.size(), 0);
-            remoteK_[patchi].setSize(pp.size(), 0);
-            remoteEps_[patchi].setSize(pp.size(), 0);
+            remoteSolid_[patchi].setSize(2*pp.size(), 0);
+            remoteUTrans_[patchi].setSize(2*pp.size(), Zero);
+            remoteUCoeff_[patchi].setSize(2*pp.size(), 0);
+            remoteK_[patchi].setSize(2*pp.size(), 0);
+            remoteEps_[patchi].setSize(2*pp.size(), 0);
         }
     }
+    setSpread(cloudProperties);
+}
+
+
+void Foam::pipeCfdDem::dividedCoupling::setSpread
+(
+    const dictionary& cloudProperties
+)
+{
+    const dictionary& dict = cloudProperties.subOrEmptyDict("volumeSpread");
+    const word method(dict.getOrDefault<word>("method", "divided"));
+    if (method == "axialSpline")
+    {
+        axialSpline_ = true;
+    }
+    else if (method != "divided")
+    {
+        FatalIOErrorInFunction(dict)
+            << "volumeSpread method " << method << " is not known; "
+            << "allowed: divided (each of a particle's 64 parts in the cell "
+            << "holding it), axialSpline (and shared with the axial "
+            << "neighbours by the quadratic B-spline)" << exit(FatalIOError);
+    }
+    axis_ = dict.getOrDefault<vector>("axis", vector(0, 0, 1));
+    if (mag(axis_) < SMALL)
+    {
+        FatalIOErrorInFunction(dict)
+            << "volumeSpread axis " << axis_ << " has no direction"
+            << exit(FatalIOError);
+    }
+    axis_ /= mag(axis_);
+
+    const label nCells = mesh_.nCells();
+    lowerNbr_ = identity(nCells);
+    upperNbr_ = identity(nCells);
+    hasAxialFaces_.setSize(nCells, false);
+    axialCentre_.setSize(nCells, 0);
+    axialLength_.setSize(nCells, 0);
+    acrossLength_.setSize(mesh_.nBoundaryFaces(), 0);
+    farCells_.setSize(mesh_.boundaryMesh().size());
+    forAll(mesh_.boundaryMesh(), patchi)
+    {
+        const polyPatch& pp = mesh_.boundaryMesh()[patchi];
+        if (isA<processorPolyPatch>(pp))
+        {
+            farCells_[patchi] = pp.faceCells();   // no far share: unused
+        }
+    }
+    Info<< "dividedCoupling: volumeSpread " << method;
+    if (!axialSpline_)
+    {
+        Info<< endl;
+        return;
+    }
+    Info<< " along " << axis_ << endl;
+
+    const vectorField& Cf = mesh_.faceCentres();
+    const vectorField& Sf = mesh_.faceAreas();
+    const labelList& owner = mesh_.faceOwner();
+    const labelList& neighbour = mesh_.faceNeighbour();
+    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
+    // A face counts as axial when its normal is within about 2.6 degrees of
+    // the axis (extruded pipe meshes have them exactly normal)
+    const scalar axialCos = 0.999;
+    labelList lowerFace(nCells, -1), upperFace(nCells, -1);
+    forAll(mesh_.cells(), celli)
+    {
+        for (const label facei : mesh_.cells()[celli])
+        {
+            const scalar outward = (owner[facei] == celli ? 1 : -1);
+            const scalar cosine = outward*(Sf[facei] & axis_)/mag(Sf[facei]);
+            if (cosine > axialCos)
+            {
+                upperFace[celli] = facei;
+            }
+            else if (cosine < -axialCos)
+            {
+                lowerFace[celli] = facei;
+            }
+        }
+        if (lowerFace[celli] < 0 || upperFace[celli] < 0)
+        {
+            continue;
+        }
+        hasAxialFaces_[celli] = true;
+        const scalar zLow = Cf[lowerFace[celli]] & axis_;
+        const scalar zHigh = Cf[upperFace[celli]] & axis_;
+        axialCentre_[celli] = 0.5*(zLow + zHigh);
+        axialLength_[celli] = zHigh - zLow;
+        auto across = [&](const label facei) -> label
+        {
+            if (mesh_.isInternalFace(facei))
+            {
+                return owner[facei] == celli ? neighbour[facei] : owner[facei];
+            }
+            if (isA<processorPolyPatch>(patches[patches.whichPatch(facei)]))
+            {
+                return -1 - facei;
+            }
+            return celli;   // inlet or outlet: the share stays in the cell
+        };
+        lowerNbr_[celli] = across(lowerFace[celli]);
+        upperNbr_[celli] = across(upperFace[celli]);
+    }
+
+    // The axial length of the cell across each processor face
+    syncTools::swapBoundaryCellList(mesh_, axialLength_, acrossLength_);
+
+    // On the receiving side: the cell beyond each processor face's cell,
+    // across that cell's opposite axial face (the cell itself if there is
+    // none inside this processor)
+    forAll(patches, patchi)
+    {
+        const processorPolyPatch* pp = isA<processorPolyPatch>(patches[patchi]);
+        if (!pp)
+        {
+            continue;
+        }
+        labelList& far = farCells_[patchi];
+        forAll(far, i)
+        {
+            const label facei = pp->start() + i;
+            const label celli = far[i];
+            label beyond = celli;
+            if (lowerFace[celli] == facei)
+            {
+                beyond = upperNbr_[celli];
+            }
+            else if (upperFace[celli] == facei)
+            {
+                beyond = lowerNbr_[celli];
+            }
+            far[i] = (beyond >= 0 ? beyond : celli);
+        }
+    }
+}
+
+
+Foam::pipeCfdDem::dividedCoupling&
+Foam::pipeCfdDem::dividedCoupling::New
+(
+    const fvMesh& mesh,
+    const dictionary& cloudProperties
+)
+{
+    dividedCoupling* ptr =
+        mesh.thisDb().getObjectPtr<dividedCoupling>(objectName);
+    if (!ptr)
+    {
+        ptr = new dividedCoupling(mesh, cloudProperties);
+        ptr->store();
+    }
+    return *ptr;
 }
 
 
@@ -110,8 +272,11 @@ Foam::pipeCfdDem::dividedCoupling::New(const fvMesh& mesh)
         mesh.thisDb().getObjectPtr<dividedCoupling>(objectName);
     if (!ptr)
     {
-        ptr = new dividedCoupling(mesh);
-        ptr->store();
+        FatalErrorInFunction
+            << "no " << objectName << " on mesh " << mesh.name()
+            << ": the application creates it from the cloud's properties "
+            << "(dividedCoupling::New(mesh, cloudProperties))"
+            << abort(FatalError);
     }
     return *ptr;
 }
@@ -167,6 +332,91 @@ Foam::label Foam::pipeCfdDem::dividedCoupling::walk
 }
 
 
+void Foam::pipeCfdDem::dividedCoupling::append
+(
+    const label at,
+    const scalar w,
+    DynamicList<label>& where,
+    DynamicList<scalar>& weights
+)
+{
+    const label i = where.find(at);
+    if (i < 0)
+    {
+        where.append(at);
+        weights.append(w);
+    }
+    else
+    {
+        weights[i] += w;
+    }
+}
+
+
+void Foam::pipeCfdDem::dividedCoupling::spreadPart
+(
+    const point& x,
+    const label at,
+    const scalar w,
+    DynamicList<label>& where,
+    DynamicList<scalar>& weights
+) const
+{
+    if (!axialSpline_)
+    {
+        append(at, w, where, weights);
+        return;
+    }
+    // Quadratic B-spline of the offset xi (cell lengths) from the mid-plane
+    // of the cell holding the part: shares of the lower, own, upper cells
+    auto spline = [](const scalar xi, scalar& lower, scalar& own, scalar& upper)
+    {
+        const scalar s = min(max(xi, -0.5), 0.5);
+        lower = 0.5*sqr(0.5 - s);
+        own = 0.75 - sqr(s);
+        upper = 0.5*sqr(0.5 + s);
+    };
+    scalar lower, own, upper;
+    if (at >= 0)
+    {
+        if (!hasAxialFaces_[at])
+        {
+            append(at, w, where, weights);
+            return;
+        }
+        spline
+        (
+            ((x & axis_) - axialCentre_[at])/axialLength_[at], lower, own, upper
+        );
+        append(lowerNbr_[at], w*lower, where, weights);
+        append(at, w*own, where, weights);
+        append(upperNbr_[at], w*upper, where, weights);
+        return;
+    }
+    // Beyond processor face f of cell c: the part lies in the cell across,
+    // whose axial length came from the other side; c is one of its axial
+    // neighbours, and the far one is on the other processor too
+    const label facei = -1 - at;
+    const label celli = mesh_.faceOwner()[facei];
+    const label acrossFar = -1 - mesh_.nFaces() - facei;
+    const scalar length = acrossLength_[facei - mesh_.nInternalFaces()];
+    const bool above = (upperNbr_[celli] == at);
+    const bool below = (lowerNbr_[celli] == at);
+    if (!hasAxialFaces_[celli] || length <= 0 || !(above || below))
+    {
+        append(at, w, where, weights);
+        return;
+    }
+    const scalar sign = (above ? 1 : -1);
+    const scalar centre =
+        axialCentre_[celli] + sign*0.5*(axialLength_[celli] + length);
+    spline(sign*((x & axis_) - centre)/length, lower, own, upper);
+    append(celli, w*lower, where, weights);
+    append(at, w*own, where, weights);
+    append(acrossFar, w*upper, where, weights);
+}
+
+
 void Foam::pipeCfdDem::dividedCoupling::locate
 (
     const point& x,
@@ -181,17 +431,8 @@ void Foam::pipeCfdDem::dividedCoupling::locate
     const scalar w = 1.0/nParts;
     for (const vector& part : unitParts())
     {
-        const label at = walk(x + R*part, celli);
-        const label i = where.find(at);
-        if (i < 0)
-        {
-            where.append(at);
-            weights.append(w);
-        }
-        else
-        {
-            weights[i] += w;
-        }
+        const point xPart(x + R*part);
+        spreadPart(xPart, walk(xPart, celli), w, where, weights);
     }
 }
 
@@ -214,9 +455,18 @@ void Foam::pipeCfdDem::dividedCoupling::add
         }
         else
         {
-            const label facei = -1 - where[i];
-            const label patchi = mesh_.boundaryMesh().whichPatch(facei);
-            remote[patchi][facei - mesh_.boundaryMesh()[patchi].start()] +=
+            // -1 - face: the cell across a processor face; -1 - nFaces -
+            // face: the cell beyond that one (second half of the slots)
+            label facei = -1 - where[i];
+            label slot = 0;
+            if (facei >= mesh_.nFaces())
+            {
+                facei -= mesh_.nFaces();
+                slot = 1;
+            }
+            const polyPatch& pp =
+                mesh_.boundaryMesh()[mesh_.boundaryMesh().whichPatch(facei)];
+            remote[pp.index()][slot*pp.size() + facei - pp.start()] +=
                 weights[i]*amount;
         }
     }
@@ -254,9 +504,11 @@ void Foam::pipeCfdDem::dividedCoupling::exchange
             UIPstream fromNeighbour(pp->neighbProcNo(), pBufs);
             const Field<Type> received(fromNeighbour);
             const labelUList& faceCells = pp->faceCells();
-            forAll(received, i)
+            const labelList& far = farCells_[patchi];
+            forAll(faceCells, i)
             {
                 cellField[faceCells[i]] += received[i];
+                cellField[far[i]] += received[faceCells.size() + i];
             }
             remote[patchi] = Zero;
         }

@@ -20,6 +20,26 @@ Description
     is held against that boundary face and, once per step, sent to the cell
     on the other side of it: neither lost nor counted twice.
 
+    Along the pipe axis a part's volume can be spread further
+    (volumeSpread { method axialSpline; axis (0 0 1); } in the cloud's
+    properties): the part's cell and its two axial neighbours, across the
+    cell's faces normal to the axis, share it by the quadratic B-spline of
+    the part's axial offset xi from the cell's mid-plane in cell lengths,
+        lower 0.5 (0.5 - xi)^2,  own 0.75 - xi^2,  upper 0.5 (0.5 + xi)^2.
+    Why: with each part wholly in one cell, the solids below any cross-
+    section change in steps of V_p/64 as parts cross it, and the water's
+    flux through it, set by incompressibility, jumps with every step; the
+    spline makes the solids below a section a smooth function of the part
+    positions (continuous, with a continuous derivative), and its weights
+    reproduce the part's axial position exactly on uniform cells (sum w z =
+    z), so the solids' axial first moment moves with the particles.  Across
+    the cross-section the parts stay in the cells holding them (the divided
+    method).  An inlet or outlet face folds its share back into the cell; a
+    processor face sends the shares to the cell across it and the one
+    beyond (held in the second half of that patch's remote fields).
+    method divided (the default when the entry is absent) is the plain
+    divided method.
+
     One object per mesh, registered under objectName; dividedCoupling::New
     finds or creates it.
 \*---------------------------------------------------------------------------*/
@@ -50,6 +70,31 @@ private:
 
     const fvMesh& mesh_;
 
+    //- Spread parts along the axis by the quadratic B-spline
+    //  (volumeSpread method axialSpline)
+    bool axialSpline_;
+
+    //- Unit vector of the pipe axis
+    vector axis_;
+
+    //- Per cell: where the shares across its lower and upper axial faces go:
+    //  a cell, -1 - face for a processor face, the cell itself for another
+    //  boundary; both the cell itself where it has no faces normal to the
+    //  axis (hasAxialFaces_ false)
+    labelList lowerNbr_, upperNbr_;
+    boolList hasAxialFaces_;
+
+    //- Per cell: axial coordinate of its mid-plane and its axial length
+    scalarField axialCentre_, axialLength_;
+
+    //- Per boundary face (index face - nInternalFaces): the axial length of
+    //  the cell across a processor face (0 elsewhere)
+    scalarField acrossLength_;
+
+    //- Per processor-patch face: the receiving side's cell beyond its face
+    //  cell (the far share), sized for processor patches only
+    List<labelList> farCells_;
+
     //- Per-step accumulations in this processor's cells
     scalarField solidVolume_;   //!< m^3
     scalarField kEnergy_;       //!< J, sum of 3 pi mu d f_p |u-v|^2 dt
@@ -65,6 +110,29 @@ private:
 
     //- Length of the CFD step the energies were accumulated over
     scalar stepTime_ = 0;
+
+    //- Read volumeSpread; for the spline, the cells' axial neighbours
+    void setSpread(const dictionary& cloudProperties);
+
+    //- Add weight w at location at (merged with an existing entry)
+    static void append
+    (
+        const label at,
+        const scalar w,
+        DynamicList<label>& where,
+        DynamicList<scalar>& weights
+    );
+
+    //- A part at x, located by walk at `at`: its weight w, spread along the
+    //  axis when axialSpline_
+    void spreadPart
+    (
+        const point& x,
+        const label at,
+        const scalar w,
+        DynamicList<label>& where,
+        DynamicList<scalar>& weights
+    ) const;
 
     //- The cell of point x, walking from celli; -1 - face for a point beyond
     //  a processor face; celli for a point beyond any other boundary
@@ -102,18 +170,33 @@ public:
     //- The 64 part centroids of the unit sphere (volume centroids)
     static const List<vector>& unitParts();
 
-    explicit dividedCoupling(const fvMesh& mesh);
+    //- From the cloud's properties (their volumeSpread entry)
+    dividedCoupling(const fvMesh& mesh, const dictionary& cloudProperties);
 
-    //- The mesh's object, created on first use
+    //- The mesh's object, created on first use from the cloud's properties
+    static dividedCoupling& New
+    (
+        const fvMesh& mesh,
+        const dictionary& cloudProperties
+    );
+
+    //- The mesh's object, which must exist (created by the solver)
     static dividedCoupling& New(const fvMesh& mesh);
+
+    //- Whether parts are spread along the axis
+    bool axialSpline() const
+    {
+        return axialSpline_;
+    }
 
     virtual bool writeData(Ostream&) const
     {
         return true;
     }
 
-    //- Cells (>= 0) or processor faces (-1 - face) of the parts of the
-    //  sphere (centre x, radius R, in cell celli) and their weights
+    //- Cells (>= 0) or processor faces (-1 - face; -1 - nFaces - face for
+    //  the cell beyond the one across) of the parts of the sphere (centre
+    //  x, radius R, in cell celli) and their weights
     void locate
     (
         const point& x,
