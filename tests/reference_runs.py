@@ -10,6 +10,7 @@ import numpy as np
 
 from pycase import cli
 from pycase.post.readers import read_columns, read_results
+from pycase.post.results import area_mean
 
 REFERENCE = Path(__file__).parent / "reference"
 
@@ -24,6 +25,13 @@ PROFILES = ("alpha_p", "Uz_fluid_m_s", "u_rms_m_s", "Uz_particle_m_s")
 # the run-to-run spread (floors as in the serial/parallel comparison)
 N_SIGMA = 4.0
 FLOORS = {"alpha_p": 0.0, "Uz_fluid_m_s": 0.09, "u_rms_m_s": 0.01, "Uz_particle_m_s": 0.1, "I_total": 0.0}
+# A velocity profile as a whole: its area mean over the rings within N_SIGMA
+# combined errors plus 0.05 m/s (about 1 % of the velocity; a ring's batch
+# error of 2-3 samples understates the spread, as in the serial/parallel
+# comparison), so that a 5 % change of the whole profile fails where each
+# ring's own tolerance would let it through
+AREA_MEAN_PROFILES = ("Uz_fluid_m_s", "Uz_particle_m_s")
+AREA_MEAN_FLOOR = 0.05
 
 
 def make_run(out: Path, name: str) -> tuple[Path, dict, dict]:
@@ -55,6 +63,11 @@ def differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -> list[st
         for i in np.flatnonzero(both & (np.abs(prof[name] - ref_prof[name]) > tol)):
             out.append(f"{name} ring {i} (r/R {prof['r_over_R'][i]:.3f}): {prof[name][i]:.5g}, reference "
                        f"{ref_prof[name][i]:.5g} +- {tol[i]:.3g}")
+    for name in AREA_MEAN_PROFILES:
+        (a, ea), (b, eb) = (area_mean(x[name], np.nan_to_num(x[f"{name}_stderr"])) for x in (prof, ref_prof))
+        tol = N_SIGMA * math.hypot(ea, eb) + AREA_MEAN_FLOOR
+        if np.isfinite(a) and np.isfinite(b) and abs(a - b) > tol:
+            out.append(f"{name} area mean: {a:.5g}, reference {b:.5g} +- {tol:.3g}")
     p, q = summary["pressure"], ref["pressure"]
     tol = N_SIGMA * math.hypot(p["I_total_stderr"], q["I_total_stderr"]) + FLOORS["I_total"]
     if abs(p["I_total"] - q["I_total"]) > tol:

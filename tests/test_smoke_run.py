@@ -82,6 +82,14 @@ def test_reference_comparison_catches_a_change(particles):
     shifted = json.loads(json.dumps(summary))
     shifted["pressure"]["I_total"] += 5 * N_SIGMA * math.sqrt(2) * summary["pressure"]["I_total_stderr"]
     assert [p.split(":")[0] for p in differences((shifted, prof), (summary, prof))] == ["I_total"]
+    # Issue 19's floors: a 3 % change in I_total fails, and so does a 5 % change
+    # of either velocity profile as a whole
+    shifted["pressure"]["I_total"] = 1.03 * summary["pressure"]["I_total"]
+    assert [p.split(":")[0] for p in differences((shifted, prof), (summary, prof))] == ["I_total"]
+    for name in ("Uz_fluid_m_s", "Uz_particle_m_s"):
+        scaled = {k: v.copy() for k, v in prof.items()}
+        scaled[name] = 1.05 * prof[name]
+        assert f"{name} area mean" in [p.split(":")[0] for p in differences((summary, scaled), (summary, prof))], name
 
 
 def test_contract_files(particles):
@@ -186,10 +194,11 @@ def test_momentum_balance_closes_and_the_wall_holds_the_water_back(particles, wa
     Directions: the wall drags the upflow down (tau_w > 0, wall force < 0),
     the particles pull the water down (exchange < 0) and, with the paper's
     F_p = -V_p grad p, take part of the pressure force from it (pressure on
-    solids > 0): together about their buoyant weight in the slab (measured
-    0.71 of it with F_p, 0.91 with OpenFOAM's rho V DU/Dt, where the
-    exchange alone carries it; the beads are still settling into their slip
-    on the short pipe: 50 %)."""
+    solids > 0): together about their buoyant weight in the slab, within
+    20 % (measured 0.95 of it with F_p and the axial spline; 0.79 with the
+    divided method's pressure pulses, which held part of the weight; 0.91 with
+    OpenFOAM's rho V DU/Dt, where the exchange alone carries it; the beads
+    are still settling into their slip on the short pipe)."""
     for _, summary, _ in (water, particles):
         b = summary["momentum_balance"]
         assert b["n_steps"] > 0 and b["length_m"] > 0.19
@@ -202,7 +211,7 @@ def test_momentum_balance_closes_and_the_wall_holds_the_water_back(particles, wa
     assert abs(particles[1]["momentum_residual_fraction"]) < 0.02
     b = particles[1]["momentum_balance"]
     assert b["exchange_N"] < 0 and b["solids_buoyant_weight_N"] < 0 and b["pressure_on_solids_N"] > 0
-    assert b["exchange_N"] - b["pressure_on_solids_N"] == pytest.approx(b["solids_buoyant_weight_N"], rel=0.5)
+    assert b["exchange_N"] - b["pressure_on_solids_N"] == pytest.approx(b["solids_buoyant_weight_N"], rel=0.2)
     assert abs(water[1]["momentum_balance"]["pressure_on_solids_N"]) < 1e-9
 
 
