@@ -78,7 +78,9 @@ def test_reference_comparison_catches_a_change(particles):
     moved = {k: v.copy() for k, v in prof.items()}
     tol = N_SIGMA * math.sqrt(2) * prof["Uz_fluid_m_s_stderr"][0] + FLOORS["Uz_fluid_m_s"]
     moved["Uz_fluid_m_s"][0] += 5 * tol
-    assert [p.split(" ring")[0] for p in differences((summary, moved), (summary, prof))] == ["Uz_fluid_m_s"]
+    found = differences((summary, moved), (summary, prof))  # the ring, and with it the profile's area mean
+    assert any(p.startswith("Uz_fluid_m_s ring 0 ") for p in found)
+    assert all(p.startswith("Uz_fluid_m_s") for p in found), found
     shifted = json.loads(json.dumps(summary))
     shifted["pressure"]["I_total"] += 5 * N_SIGMA * math.sqrt(2) * summary["pressure"]["I_total_stderr"]
     assert [p.split(":")[0] for p in differences((shifted, prof), (summary, prof))] == ["I_total"]
