@@ -4,7 +4,7 @@ VENV  := .venv
 PY    := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: deps build test run bench reference clean
+.PHONY: deps build test run bench reference docs clean
 
 deps: $(STAMP)
 	@bash openfoam/deps.sh
@@ -20,8 +20,13 @@ $(STAMP): pyproject.toml
 build: deps
 	@bash openfoam/Allwmake
 
+# Two pytest workers, one test module each at a time (--dist loadfile: a
+# module's fixture runs are made once): the smoke runs of
+# test_smoke_run.py and of test_parallel_and_interrupted_runs.py then share
+# the two cores.  TEST_WORKERS=0 runs in one process.
+TEST_WORKERS ?= 2
 test: build
-	@$(PY) -m pytest -ra $(PYTEST_ARGS)
+	@$(PY) -m pytest -ra -n $(TEST_WORKERS) --dist loadfile $(PYTEST_ARGS)
 
 run: build
 	@$(VENV)/bin/run-case run --preset quick $(RUN_ARGS)
@@ -35,5 +40,10 @@ reference: build
 bench: build
 	@$(PY) -m pycase.bench
 
+# The documentation site (docs/, mkdocs.yml) into build/site; strict: a
+# broken link or anchor fails (the test suite builds it the same way)
+docs: $(STAMP)
+	@$(VENV)/bin/mkdocs build --strict --quiet
+
 clean:
-	rm -rf openfoam/platforms openfoam/src/*/Make/linux64* openfoam/src/*/lnInclude runs
+	rm -rf build openfoam/platforms openfoam/src/*/Make/linux64* openfoam/src/*/lnInclude runs

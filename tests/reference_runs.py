@@ -7,6 +7,7 @@ import math
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from pycase import cli
 from pycase.post.readers import read_columns, read_results
@@ -123,3 +124,36 @@ def exact_differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -> l
         if a.shape != b.shape or not np.allclose(a, b, rtol=1e-7, atol=0, equal_nan=True):
             out.append(f"{name}: {np.array2string(a, precision=8)}, reference {np.array2string(b, precision=8)}")
     return out
+
+
+def assert_same_statistics(run: tuple[dict, dict], reference: tuple[dict, dict]) -> None:
+    """A run of the smoke case that differs from the reference run (or from
+    another run of that case) only in its random draws (a run on 2
+    processes, an interrupted and resumed run): the same particles injected
+    (the injection is exact), escaped counts within Poisson noise (3 sigma),
+    the profiles within 4 combined standard errors (batch means; plus 2 % of
+    the velocity scale for the water's profiles, whose batch errors of a
+    0.1 s window understate the run-to-run spread), the particles'
+    area-mean axial velocity, I_total and dp within 4 combined standard
+    errors, and the run's own momentum balance closed (the momentum-balance
+    test's 2 %)."""
+    (summary, prof), (other, other_prof) = run, reference
+    p, q = summary["particles"], other["particles"]
+    assert p["balance_error"] == 0
+    assert p["injected"] == q["injected"]
+    assert abs(p["escaped"] - q["escaped"]) <= 3 * math.sqrt(p["escaped"] + q["escaped"])
+    assert summary["pressure"]["Uz_fluid_mean_plane_m_s"] == pytest.approx(4.5, rel=0.01)
+    for name, floor in (("alpha_p", 0.0), ("Uz_fluid_m_s", 0.09), ("u_rms_m_s", 0.01)):
+        err = np.hypot(prof[f"{name}_stderr"], other_prof[f"{name}_stderr"])
+        assert np.all(np.abs(prof[name] - other_prof[name]) <= 4 * err + floor), name
+    # The particles' axial velocity as the area mean over the rings: a ring's
+    # mean is over a handful of beads in 2-3 samples, whose batch error is
+    # unreliable (measured, serial against 2 processes: ring 1 apart by
+    # 0.19 m/s against 4 sigma = 0.12 m/s; the area means 4.417 +- 0.021 and
+    # 4.480 +- 0.012 m/s); plus 0.05 m/s, 1 % of the velocity, for the same reason
+    (va, ea), (vb, eb) = (area_mean(x["Uz_particle_m_s"], x["Uz_particle_m_s_stderr"]) for x in (prof, other_prof))
+    assert abs(va - vb) <= 4 * math.hypot(ea, eb) + 0.05
+    a, b = summary["pressure"], other["pressure"]
+    assert abs(a["I_total"] - b["I_total"]) <= 4 * math.hypot(a["I_total_stderr"], b["I_total_stderr"])
+    assert abs(a["dp_Pa"] - b["dp_Pa"]) <= 4 * math.hypot(a["dp_Pa_stderr"], b["dp_Pa_stderr"])
+    assert abs(summary["momentum_residual_fraction"]) < 0.02

@@ -3,8 +3,8 @@ paper's random walk, run by the compiled cloud in still water (demEval).
 
 Independent numbers: particle volumes pi d^3/6, symmetry (a sphere centred on
 a cell corner puts 1/8 of its volume in each of the 8 cells), the momentum
-the particles lose, Crowe's formulas (PHYSICS.md 4) written out here, and the
-random walk's variance 2k/3 and eddy time (PHYSICS.md 5).
+the particles lose, Crowe's formulas (docs/models.md, Turbulence modulation) written out here, and the
+random walk's variance 2k/3 and eddy time (docs/models.md, Random walk).
 """
 import math
 
@@ -16,7 +16,7 @@ from scipy.spatial import cKDTree
 
 from pycase import contacts
 from pycase.config import WATER_VISCOSITY
-from pycase.contacts import POS, TTURB, UTURB, VEL
+from pycase.contacts import UTURB, VEL
 from pycase.post.results import equal_area_edges, ring_means
 
 from test_contacts import D, FINE, PAPER_CFD, PAPER_DEM, Z0, dem_case, facet_normal, inscribed, particle
@@ -228,7 +228,7 @@ def test_momentum_balance(tmp_path, built, n_procs):
 def test_crowe_sources_of_one_particle(tmp_path, built, spread):
     """A 0.5 mm bead at 0.5 m/s in still water, inside one core cell, no
     forces (its velocity stays): Re = 0.5*5e-4/nu = 249.5,
-    f_p = 1 + 0.15 Re^0.687, C'_eps3 = 1.92*0.085*Re^1.416 (PHYSICS.md 4),
+    f_p = 1 + 0.15 Re^0.687, C'_eps3 = 1.92*0.085*Re^1.416 (docs/models.md, Turbulence modulation),
         S_k   = 3 pi mu d f_p |u - v|^2 / V_cell,
         S_eps = rho C'_eps3 nu^2 f_p |u - v|^2 / (d V_cell).
     With the axial spline the cell and its two axial neighbours share those

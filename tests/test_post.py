@@ -71,7 +71,7 @@ def test_profile_plane_particles_says_whether_the_window_had_particles(tmp_path)
     folder = tmp_path / "postProcessing" / "lagrangian" / "kinematicCloud" / "slabSampler"
     for t, n in (("0.4", 0), ("0.45", 0), ("0.5", 2), ("0.55", 5), ("0.6", 4)):
         (folder / t).mkdir(parents=True)
-        rows = "".join(f"0 0 2.2 0 0 4.5 0.002\n" for _ in range(n))
+        rows = "".join("0 0 2.2 0 0 4.5 0.002\n" for _ in range(n))
         (folder / t / "particles.dat").write_text("# x y z Ux Uy Uz d\n" + rows)
     record = profile_plane_particles(tmp_path, cfg)
     assert record["window_counts"] == [2, 5, 4] and record["first_sample_with_particles_s"] == 0.5

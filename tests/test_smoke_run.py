@@ -3,13 +3,7 @@ conservation and physical sanity.  These are the CI's OpenFOAM runs."""
 import csv
 import json
 import math
-import re
 import shutil
-import signal
-import subprocess
-import sys
-import time
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -17,14 +11,12 @@ import pytest
 from pycase import cli, runner
 from pycase.casegen import disk_estimate, read_config
 from pycase.config import WATER_DENSITY, WATER_VISCOSITY
-from pycase.post.results import area_mean
 from pycase.validation import colebrook_friction_factor
 from reference_runs import (FLOORS, N_SIGMA, RUNS, differences, exact_differences, machine_kind, make_run,
                             read_reference, read_run)
 
 pytestmark = pytest.mark.solver
 G = 9.81
-RUN_CASE = Path(sys.executable).parent / "run-case"
 
 
 def run(tmp_path_factory, name, *argv):
@@ -254,7 +246,7 @@ def test_particles_add_their_weight_to_the_pressure_drop(particles, water):
 
 
 def test_single_phase_friction_near_colebrook(water):
-    # PHYSICS.md 7: 4.5 m/s in D = 30.4 mm, Re = 1.37e5, f = 0.0169, ~5.6 kPa/m.
+    # docs/models.md, The case: 4.5 m/s in D = 30.4 mm, Re = 1.37e5, f = 0.0169, ~5.6 kPa/m.
     _, summary, _ = water
     d, u = 0.0304, summary["inputs"]["uf_m_s"]
     re = WATER_DENSITY * u * d / WATER_VISCOSITY
@@ -284,106 +276,6 @@ def test_profiles_directions(particles, water):
     assert np.isfinite(prof["Uz_particle_m_s"]).sum() >= 3
     assert np.nanmin(prof["Uz_particle_m_s"]) > 0
     assert math.isfinite(summary["mean_slip_velocity_m_s"])
-
-
-def test_parallel_run_matches_serial(particles, tmp_path_factory, built):
-    """The smoke case on 2 processes (cut at z = 0.3 m, between the pressure
-    planes) has the serial run's statistics (assert_same_statistics)."""
-    out, summary, prof = run(tmp_path_factory, "smoke_np2", "--np", "2")
-    assert (out / "processor1").exists() and (out / "log.reconstructPar").exists()
-    assert_same_statistics((summary, prof), particles[1:])
-
-
-def assert_same_statistics(run_a, run_b):
-    """Two runs of one case that differ only in their random draws: the same
-    particles injected (the injection is exact), escaped counts within
-    Poisson noise (3 sigma), the profiles within 4 combined standard errors
-    (batch means; plus 2 % of the velocity scale for the water's profiles,
-    whose batch errors of a 0.1 s window understate the run-to-run spread),
-    the particles' area-mean axial velocity, I_total and dp within 4
-    combined standard errors."""
-    (summary, prof), (other, other_prof) = run_a, run_b
-    p, q = summary["particles"], other["particles"]
-    assert p["balance_error"] == 0
-    assert p["injected"] == q["injected"]
-    assert abs(p["escaped"] - q["escaped"]) <= 3 * math.sqrt(p["escaped"] + q["escaped"])
-    assert summary["pressure"]["Uz_fluid_mean_plane_m_s"] == pytest.approx(4.5, rel=0.01)
-    for name, floor in (("alpha_p", 0.0), ("Uz_fluid_m_s", 0.09), ("u_rms_m_s", 0.01)):
-        err = np.hypot(prof[f"{name}_stderr"], other_prof[f"{name}_stderr"])
-        assert np.all(np.abs(prof[name] - other_prof[name]) <= 4 * err + floor), name
-    # The particles' axial velocity as the area mean over the rings: a ring's
-    # mean is over a handful of beads in 2-3 samples, whose batch error is
-    # unreliable (measured, serial against 2 processes: ring 1 apart by
-    # 0.19 m/s against 4 sigma = 0.12 m/s; the area means 4.417 +- 0.021 and
-    # 4.480 +- 0.012 m/s); plus 0.05 m/s, 1 % of the velocity, for the same reason
-    (va, ea), (vb, eb) = (area_mean(p_["Uz_particle_m_s"], p_["Uz_particle_m_s_stderr"]) for p_ in (prof, other_prof))
-    assert abs(va - vb) <= 4 * math.hypot(ea, eb) + 0.05
-    # The pressure drop (I_total is dp over the water column) within 4 combined standard errors,
-    # and both runs' momentum converged (the momentum-balance test's 2 %)
-    a, b = summary["pressure"], other["pressure"]
-    assert abs(a["I_total"] - b["I_total"]) <= 4 * math.hypot(a["I_total_stderr"], b["I_total_stderr"])
-    assert abs(a["dp_Pa"] - b["dp_Pa"]) <= 4 * math.hypot(a["dp_Pa_stderr"], b["dp_Pa_stderr"])
-    for run in (summary, other):
-        assert abs(run["momentum_residual_fraction"]) < 0.02
-
-
-def _solver_time(log):
-    times = re.findall(r"^Time = ([0-9.e+-]+)$", log.read_text(errors="replace"), re.M) if log.exists() else []
-    return float(times[-1]) if times else 0.0
-
-
-@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL], ids=["SIGTERM", "SIGKILL"])
-def test_interrupted_run_resumes_to_the_same_result(sig, particles, tmp_path_factory):
-    """run-case killed at a random time (SIGTERM: the solver writes the time
-    it reached and stops; SIGKILL: nothing is written, the solver dies with
-    its pipe) and resumed with --resume: the result matches the uninterrupted
-    run's statistics (assert_same_statistics)."""
-    out = tmp_path_factory.mktemp(f"interrupted_{sig.name}") / "run"
-    t_stop = np.random.default_rng().uniform(0.06, 0.14)
-    proc = subprocess.Popen([str(RUN_CASE), "run", "--preset", "smoke", "--quiet", "--out", str(out)],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    log = out / "log.denseParticleFoamLoth"
-    deadline = time.monotonic() + 300
-    while _solver_time(log) < t_stop and proc.poll() is None and time.monotonic() < deadline:
-        time.sleep(0.2)
-    assert proc.poll() is None, proc.communicate()[0]
-    # A second run on the directory is refused while the first holds it
-    assert cli.main(["run", "--resume", str(out), "--quiet"]) == 1
-    proc.send_signal(sig)
-    text = proc.communicate(timeout=300)[0]
-    stopped = runner.latest_time(out)
-    if sig == signal.SIGTERM:
-        assert proc.returncode == 130, text
-        assert "stopped on request" in text and "--resume" in text
-        assert stopped >= t_stop - 1e-9  # written where it stopped, not at the last 0.05 s
-    else:
-        assert proc.returncode == -signal.SIGKILL
-        # The orphaned solver dies at its next write to the closed pipe; until
-        # then it holds the directory's lock (a resume is refused meanwhile)
-        deadline = time.monotonic() + 60
-        while runner.lock_holders(out) and time.monotonic() < deadline:
-            time.sleep(0.2)
-        assert not runner.lock_holders(out)
-        # Only the regular writes: the last multiple of the 0.05 s write
-        # interval the solver reached (`stopped < t_stop` raced: a t_stop just
-        # below 0.1 s let the solver reach and write 0.1 s before the kill)
-        # (the step of the log's last "Time =" may have been cut before its write)
-        stopped = runner.latest_time(out)
-        reached = _solver_time(log)
-        regular = {round(math.floor(t / 0.05 + 1e-6) * 0.05, 9) for t in (reached, reached - 2e-4)}
-        assert round(stopped, 9) in regular, (stopped, reached)
-    assert stopped < 0.2
-    assert cli.main(["run", "--resume", str(out), "--quiet"]) == 0
-    # Written at the end time and on the 0.05 s grid (the fields and the
-    # profile plane), also after a stop between writes
-    assert runner.latest_time(out) == pytest.approx(0.2)
-    sampled = [float(p.name) for p in (out / "postProcessing" / "profilePlane").iterdir()]
-    assert all(abs(t / 0.05 - round(t / 0.05)) < 1e-6 for t in sampled), sorted(sampled)
-    assert max(sampled) == pytest.approx(0.2)
-    summary, prof = read_run(out)
-    assert summary["simulated_time_s"] == pytest.approx(0.2)
-    assert_same_statistics((summary, prof), particles[1:])
-    assert not (out / runner.LOCK_NAME).exists()
 
 
 def test_rerun_resumes_without_recomputing(water, capsys):

@@ -1,0 +1,107 @@
+"""The smoke case run otherwise than in one go: on 2 processes, and
+interrupted twice (SIGTERM, then SIGKILL) and resumed.  Each must give the
+statistics of the stored serial reference run (tests/reference/smoke*),
+within its random draws (reference_runs.assert_same_statistics).  Apart
+from test_smoke_run.py so that the two modules' runs share the CI's two
+cores (make test runs pytest on 2 workers, one module per worker)."""
+import math
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from pycase import cli, runner
+from reference_runs import assert_same_statistics, read_reference, read_run
+
+pytestmark = pytest.mark.solver
+RUN_CASE = Path(sys.executable).parent / "run-case"
+WRITE_INTERVAL = 0.05  # s, the smoke preset's field writes
+CFD_STEP = 2e-4        # s
+# A hang guard only: the serial smoke run takes 5-6 min for its 0.2 s on one
+# free core, and shares the cores with the other pytest worker here
+DEADLINE_S = 1800
+
+
+def test_parallel_run_matches_serial(tmp_path, built):
+    """The smoke case on 2 processes (cut at z = 0.3 m, between the pressure
+    planes) has the serial run's statistics."""
+    out = tmp_path / "run"
+    assert cli.main(["run", "--preset", "smoke", "--quiet", "--out", str(out), "--np", "2"]) == 0
+    assert (out / "processor1").exists() and (out / "log.reconstructPar").exists()
+    assert_same_statistics(read_run(out), read_reference("smoke"))
+
+
+def _solver_time(log: Path) -> float:
+    times = re.findall(r"^Time = ([0-9.e+-]+)$", log.read_text(errors="replace"), re.M) if log.exists() else []
+    return float(times[-1]) if times else 0.0
+
+
+def _start(argv: list[str], log: Path, t_stop: float) -> subprocess.Popen:
+    """run-case started as a user starts it, returned once its solver has reached t_stop."""
+    proc = subprocess.Popen([str(RUN_CASE), *argv], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    deadline = time.monotonic() + DEADLINE_S
+    while _solver_time(log) < t_stop and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.2)
+    assert proc.poll() is None, proc.communicate()[0]
+    assert _solver_time(log) >= t_stop, f"the solver did not reach {t_stop} s in {DEADLINE_S} s"
+    return proc
+
+
+def test_interrupted_run_resumes_to_the_same_result(tmp_path, built):
+    """run-case stopped twice at random times and resumed each time with
+    --resume: first by SIGTERM (the solver writes the time it reached and
+    stops), then by SIGKILL (nothing is written, the solver dies with its
+    pipe).  The result matches the uninterrupted run's statistics."""
+    out = tmp_path / "run"
+    log = out / "log.denseParticleFoamLoth"
+    rng = np.random.default_rng()
+    # The kill comes after the next regular write following the SIGTERM's, so
+    # that the SIGKILL leaves a regular write as the latest time
+    t_term = rng.uniform(0.03, 0.07)
+    t_kill = rng.uniform(0.11, 0.15)
+
+    proc = _start(["run", "--preset", "smoke", "--quiet", "--out", str(out)], log, t_term)
+    # A second run on the directory is refused while the first holds it
+    assert cli.main(["run", "--resume", str(out), "--quiet"]) == 1
+    proc.send_signal(signal.SIGTERM)
+    text = proc.communicate(timeout=300)[0]
+    assert proc.returncode == 130, text
+    assert "stopped on request" in text and "--resume" in text
+    written = runner.latest_time(out)
+    assert t_term - 1e-9 <= written < 2 * WRITE_INTERVAL  # where it stopped, not at the last regular write
+
+    proc = _start(["run", "--resume", str(out), "--quiet"], log, t_kill)
+    proc.send_signal(signal.SIGKILL)
+    proc.communicate(timeout=300)
+    assert proc.returncode == -signal.SIGKILL
+    # The orphaned solver dies at its next write to the closed pipe; until
+    # then it holds the directory's lock (a resume is refused meanwhile)
+    deadline = time.monotonic() + 60
+    while runner.lock_holders(out) and time.monotonic() < deadline:
+        time.sleep(0.2)
+    assert not runner.lock_holders(out)
+    # Only the regular writes: the last multiple of the write interval the
+    # solver reached (the step of the log's last "Time =" may have been cut
+    # before its write)
+    killed_at = runner.latest_time(out)
+    reached = _solver_time(log)
+    regular = {round(math.floor(t / WRITE_INTERVAL + 1e-6) * WRITE_INTERVAL, 9) for t in (reached, reached - CFD_STEP)}
+    assert round(killed_at, 9) in regular, (killed_at, reached)
+    assert written < killed_at < 0.2
+
+    assert cli.main(["run", "--resume", str(out), "--quiet"]) == 0
+    # Written at the end time and on the write grid (the fields and the
+    # profile plane), also after a stop between writes
+    assert runner.latest_time(out) == pytest.approx(0.2)
+    sampled = [float(p.name) for p in (out / "postProcessing" / "profilePlane").iterdir()]
+    assert all(abs(t / WRITE_INTERVAL - round(t / WRITE_INTERVAL)) < 1e-6 for t in sampled), sorted(sampled)
+    assert max(sampled) == pytest.approx(0.2)
+    summary, prof = read_run(out)
+    assert summary["simulated_time_s"] == pytest.approx(0.2)
+    assert_same_statistics((summary, prof), read_reference("smoke"))
+    assert not (out / runner.LOCK_NAME).exists()
