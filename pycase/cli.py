@@ -14,7 +14,7 @@ from . import foamenv, models, report, runner, studies
 from .casegen import disk_estimate, read_config
 from .config import LIFT_MODELS, PRESETS, PRESSURE_GRADIENT_FORCES, TABLE2, VOLUME_SPREADS, WALL_FUNCTIONS, ConfigError, load_config_file, make_config, retimed
 from .models import MODELS
-from .post import post_process
+from .run import Run
 
 
 def _timing_options(parser, end_note: str = "") -> None:
@@ -147,6 +147,31 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
+def help_pages(width: int = 100) -> list[tuple[str, str]]:
+    """Every command's --help text, as (command, text), the top level first:
+    the docs' CLI page is made from it, so that it cannot drift from the
+    parser.  `width` fixes argparse's line length (it follows the terminal
+    otherwise)."""
+    def formatter(prog):
+        return argparse.HelpFormatter(prog, width=width)
+
+    pages = []
+
+    def walk(parser: argparse.ArgumentParser, name: str) -> None:
+        if parser.formatter_class is argparse.HelpFormatter:
+            parser.formatter_class = formatter
+        pages.append((name, parser.format_help()))
+        for action in parser._actions:  # argparse keeps its subcommands there
+            if isinstance(action, argparse._SubParsersAction):
+                for sub_name, sub in action.choices.items():
+                    walk(sub, f"{name} {sub_name}")
+
+    top = _parser()
+    top.formatter_class = lambda prog: argparse.RawDescriptionHelpFormatter(prog, width=width)
+    walk(top, "run-case")
+    return pages
+
+
 # Options that describe the case (not allowed with --config or --resume)
 CASE_OPTIONS = ("case", "cv", "uf", "dp", "preset", "lift", "pressure_gradient", "volume_spread", "n_procs", "end_time", "window", "dt_dem", "seed",
                 "turbulence_modulation", "wall_function")
@@ -209,22 +234,20 @@ def cmd_run(args) -> int:
         print(f"run-case: warning: {warning}", file=sys.stderr)
     if args.resume is not None and args.out is not None and args.out.resolve() != args.resume.resolve():
         raise ConfigError("out", str(args.out), "--resume continues in its own directory", f"{args.resume} or no --out")
-    out = args.resume or args.out or _default_out(cfg)
-    retiming = out.exists() and args.resume is not None and studies.check_retiming(cfg, out)
-    if out.exists():
-        if not retiming:
-            studies.check_same_case(cfg, out)
-        print(f"run-case: resuming {out} from t = {runner.latest_time(out):g} s"
+    run = Run(args.resume or args.out or _default_out(cfg), cfg)
+    retiming = run.check(retime=args.resume is not None)
+    if run.path.exists():
+        print(f"run-case: resuming {run.path} from t = {run.latest_time:g} s"
               + (f" to the new end time {cfg.timing.end_time:g} s" if retiming else ""))
     else:
-        print(f"run-case: {out}: C_v {cfg.cv * 100:g} %, U_f {cfg.uf:g} m/s, d {cfg.dp * 1000:g} mm, "
+        print(f"run-case: {run.path}: C_v {cfg.cv * 100:g} %, U_f {cfg.uf:g} m/s, d {cfg.dp * 1000:g} mm, "
               f"preset {cfg.preset}, {cfg.injection_rate:.1f} particles/s")
         disk = disk_estimate(cfg)
         kept = "every field time" if cfg.timing.keep_times == 0 else f"the last {disk['times_kept']} field times"
         print(f"run-case: expected disk use {disk['total'] / 1e6:.0f} MB ({kept}, "
               f"{disk['per_time_last'] / 1e6:.1f} MB each once the pipe is full; timing.keep_times sets how many)")
-    summary, _ = studies.run_or_resume(cfg, out, quiet=args.quiet, retime=retiming,
-                                       log=lambda line: print(line, file=sys.stderr))
+    summary = run.run(quiet=args.quiet, retime=retiming, log=lambda line: print(line, file=sys.stderr))
+    out = run.path
     p = summary["pressure"]
     print(f"run-case: done in {summary['wall_time_s']['solver_s']:.0f} s: dp = {p['dp_Pa']:.0f} +- "
           f"{p['dp_Pa_stderr']:.0f} Pa, I_total = {p['I_total']:.3f}, particles in pipe "
@@ -320,9 +343,7 @@ def cmd_convergence(args) -> int:
 
 
 def cmd_post(args) -> int:
-    if not (args.run_dir / "case.json").exists():
-        raise ConfigError("run_dir", str(args.run_dir), "not a run directory (no case.json)", "a directory made by run-case run")
-    summary = post_process(args.run_dir)
+    summary = Run(args.run_dir).post()
     print(json.dumps({k: summary[k] for k in ("dp_Pa", "I_total", "I_excess")}, indent=2))
     return 0
 
@@ -336,7 +357,7 @@ def cmd_status(args) -> int:
                               "a directory made by run-case run, or a study folder")
         runs += found
     for run_dir in runs:
-        print(f"run-case: {run_dir}: {runner.run_status(run_dir)}")
+        print(f"run-case: {run_dir}: {Run(run_dir).status()}")
     return 0
 
 

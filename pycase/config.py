@@ -14,7 +14,7 @@ from dataclasses import dataclass, field, fields
 
 from . import dem
 
-WATER_DENSITY = 998.2  # kg/m^3 (PHYSICS.md 7)
+WATER_DENSITY = 998.2  # kg/m^3 (docs/models.md, The case)
 WATER_VISCOSITY = 1.0e-3  # Pa s
 
 
@@ -121,7 +121,7 @@ class CaseConfig:
     table2_row: int | None = None
     n_procs: int = 1
     seed: int = 1  # random draws (injection positions, random walk)
-    turbulence_modulation: bool = True  # Crowe's S_k, S_eps (PHYSICS.md 4)
+    turbulence_modulation: bool = True  # Crowe's S_k, S_eps (docs/models.md, Turbulence modulation)
     wall_function: str = "standard"  # k-epsilon wall treatment: see WALL_FUNCTIONS
     material: Material = field(default_factory=Material)
     mesh: Mesh = field(default_factory=Mesh)
@@ -141,7 +141,7 @@ class CaseConfig:
 
     @property
     def injection_rate(self) -> float:
-        """Particles per second, N = C_v U_f A / V_p (PHYSICS.md 7)."""
+        """Particles per second, N = C_v U_f A / V_p (docs/models.md, The case)."""
         return self.cv * self.uf * self.pipe_area / self.particle_volume
 
     @property

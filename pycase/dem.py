@@ -1,4 +1,4 @@
-"""DEM time-step checks, made before a run is written (PHYSICS.md 3).
+"""DEM time-step checks, made before a run is written (docs/models.md, Contacts).
 
 The DEM step must resolve the contacts: at most 40 % of the Rayleigh step
 (paper Eq. 25) and at least 6 steps per Hertz contact at the expected impact

@@ -10,7 +10,7 @@ import subprocess
 
 from . import foamenv
 
-# model -> the inputs it takes (CLI option names, as in PHYSICS.md)
+# model -> the inputs it takes (CLI option names, as in docs/models.md)
 MODELS = {
     "difelice": ("re",),
     "loth": ("re", "omega_star", "spin_star"),

@@ -1,7 +1,7 @@
 """`run-case report DIR`: a Markdown report (report.md beside its PNG figures)
 of one run, the Table 2 matrix, the lift or modulation study, or a mesh or
 time study.  For a study it checks the
-paper's conclusions (PHYSICS.md 8) against the numbers: a trend counts as
+paper's conclusions (docs/models.md, What the paper concludes) against the numbers: a trend counts as
 shown when each step of it exceeds twice the combined standard error, as
 contradicted when a step goes the other way by that much, and as
 inconclusive otherwise.  Nothing in the verdicts is written by hand.
@@ -99,7 +99,7 @@ def not_at_the_plane(runs: dict[str, dict]) -> str | None:
 
 
 def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
-    """(conclusion, evidence, verdict) for PHYSICS.md 8, items 2-4."""
+    """(conclusion, evidence, verdict) for docs/models.md, What the paper concludes, items 2-4."""
     with open(folder / "summary.csv") as f:
         lines = {int(line["row"]): line for line in csv.DictReader(f)}
     # only runs with results (failed, interrupted or not started ones have none)
@@ -174,7 +174,7 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
 
 
 def lift_checks(folder: Path) -> list[tuple[str, str, str]]:
-    """PHYSICS.md 8, item 1."""
+    """docs/models.md, What the paper concludes, item 1."""
     with open(folder / "summary.csv") as f:
         # only runs with results (failed, interrupted or not started ones have none)
         lines = {line["lift"]: line for line in csv.DictReader(f) if line["status"] in ("done", "skipped")}
@@ -208,10 +208,10 @@ def lift_checks(folder: Path) -> list[tuple[str, str, str]]:
 
 
 def modulation_checks(folder: Path) -> list[tuple[str, str, str]]:
-    """What Crowe's modulation (PHYSICS.md 4) changes in one case: each
+    """What Crowe's modulation (docs/models.md, Turbulence modulation) changes in one case: each
     quantity with the modulation on against off, and whether the difference
     exceeds SIGMAS combined standard errors.  The paper's u_RMS falling with
-    C_v (PHYSICS.md 8.2) needs the modulation to lower u_RMS."""
+    C_v (docs/models.md, What the paper concludes, item 2) needs the modulation to lower u_RMS."""
     with open(folder / "summary.csv") as f:
         lines = {line["turbulence_modulation"]: line for line in csv.DictReader(f)
                  if line["status"] in ("done", "skipped")}
@@ -308,14 +308,14 @@ def report(path: Path) -> Path:
         with open(path / "summary.csv") as f:
             table = list(csv.DictReader(f))
         if any(line["row"] for line in table):
-            title, checks, heading = "Table 2 matrix", table2_checks(path), "The paper's conclusions (PHYSICS.md 8)"
+            title, checks, heading = "Table 2 matrix", table2_checks(path), "The paper's conclusions (docs/models.md, What the paper concludes)"
             columns = ["conclusion", "these results", "verdict"]
         elif all(line["run"].startswith("modulation-") for line in table):
             title, checks, heading = ("Turbulence modulation study", modulation_checks(path),
                                       "What the modulation changes (on against off)")
             columns = ["quantity", "these results", "difference"]
         else:
-            title, checks, heading = "Lift study", lift_checks(path), "The paper's conclusions (PHYSICS.md 8)"
+            title, checks, heading = "Lift study", lift_checks(path), "The paper's conclusions (docs/models.md, What the paper concludes)"
             columns = ["conclusion", "these results", "verdict"]
         lines += [f"# {title}: {path.name}", "",
                   f"SIGMAS = {SIGMAS:g}: a step of a trend counts when it exceeds {SIGMAS:g} combined standard "

@@ -20,13 +20,13 @@ from pathlib import Path
 
 import numpy as np
 
-from . import casegen, foamenv, plots, runner
+from . import plots, runner
 from .atomic import atomic_write
 from .config import TABLE2, CaseConfig, ConfigError, make_config, retimed
-from .post import post_process
 from .post.results import area_mean
+from .run import Run
 
-# Ceramic spheres of the lift validation (paper Fig. 2; PHYSICS.md 7)
+# Ceramic spheres of the lift validation (paper Fig. 2; docs/models.md, The case)
 LIFT_STUDY_DP = 2.32e-3
 LIFT_STUDY_MODELS = ("none", "saffman-magnus", "loth")
 
@@ -71,81 +71,6 @@ class RunResult:
         return self.status in ("done", "skipped")
 
 
-# Settings that do not change the case's results: a run directory may be
-# resumed with others (e.g. one written before the setting existed)
-NOT_THE_CASE = (("timing", "keep_times"),)
-
-
-def same_case(a: CaseConfig, b: CaseConfig) -> bool:
-    def identity(cfg):
-        data = cfg.to_dict()
-        for group, key in NOT_THE_CASE:
-            data[group].pop(key, None)
-        return data
-    return identity(a) == identity(b)
-
-
-def check_same_case(cfg: CaseConfig, out: Path) -> None:
-    """An existing run directory may only be resumed with its own inputs."""
-    existing = casegen.read_config(out) if (Path(out) / "case.json").exists() else None
-    if existing is None or not same_case(existing, cfg):
-        raise ConfigError("out", str(out), "directory exists and holds another case",
-                          "a new directory, or the same inputs to resume this one")
-
-
-# The settings a run continued past its end time changes (run-case run --resume DIR --end-time T)
-RETIMING = (("timing", "end_time"), ("timing", "average_start"), ("timing", "average_end"))
-
-
-def check_retiming(cfg: CaseConfig, out: Path) -> bool:
-    """Whether cfg continues the run in `out` to another end time or window
-    (False: it is the run's own case).  Refused unless only RETIMING differs,
-    and when the run has written times beyond the new end time (they would
-    not be what its results are of)."""
-    existing = casegen.read_config(out)
-    if same_case(existing, cfg):
-        return False
-    untimed = [CaseConfig.from_dict(c.to_dict()) for c in (existing, cfg)]
-    for c in untimed:
-        for group, key in RETIMING:
-            setattr(getattr(c, group), key, 0.0)
-    if not same_case(*untimed):
-        raise ConfigError("out", str(out), "directory exists and holds another case",
-                          "a new directory, or the same inputs to resume this one")
-    written = runner.latest_time(out)
-    if cfg.timing.end_time < written - 1e-9:
-        raise ConfigError("end_time", cfg.timing.end_time, f"{out} has written times up to {written:g} s",
-                          f">= {written:g} s (a new run directory for a shorter run)")
-    return True
-
-
-def run_or_resume(cfg: CaseConfig, out: Path, quiet: bool = False, log=print,
-                  retime: bool = False, status_log=None) -> tuple[dict, bool]:
-    """Generate and run `out`, or resume it if it holds the same case; returns
-    (summary, resumed).  A directory holding another case is refused; one
-    whose files or solver build are not the current ones resumes with a
-    warning.  retime: cfg is the run's case with another end time and window
-    (check_retiming said so); the run continues to it, its old results kept.
-    quiet, status_log: the solver's progress (runner.run_solver)."""
-    out = Path(out)
-    resumed = out.exists()
-    if resumed and retime:
-        with runner.run_lock(out):
-            kept = casegen.retime(out, cfg)
-        log(f"run-case: {out}: end time now {cfg.timing.end_time:g} s, averaged over "
-            f"{cfg.timing.average_start:g}-{cfg.timing.average_end:g} s"
-            + (f"; the results of the old end time are in {kept}" if kept else ""))
-    if resumed:
-        check_same_case(cfg, out)
-        for warning in casegen.resume_warnings(out):
-            log(f"run-case: warning: {warning}")
-    else:
-        foamenv.check_built()
-        casegen.generate(cfg, out)
-    timings = runner.run_case(out, quiet=quiet, log=status_log)
-    return post_process(out, timings), resumed
-
-
 def table2_plan(preset: str, n_procs: int | None = None, end_time: float | None = None,
                 window: float | None = None) -> list[PlannedRun]:
     """The nine rows of Table 2 as seven runs: rows with the same C_v, U_f and
@@ -178,7 +103,7 @@ def modulation_plan(preset: str, n_procs: int | None = None, end_time: float | N
                     window: float | None = None, **case) -> list[PlannedRun]:
     """One case (a Table 2 row or C_v/U_f/d; the preset's unless given) with
     Crowe's turbulence modulation on and off (the paper's with / without
-    modulation comparison; PHYSICS.md 4)."""
+    modulation comparison; docs/models.md, Turbulence modulation)."""
     return [PlannedRun(f"modulation-{word}", make_config(preset, n_procs=n_procs, end_time=end_time, window=window,
                                                          turbulence_modulation=on, **case),
                        (), f"turbulence modulation {word}")
@@ -202,12 +127,12 @@ def run_plan(plan: list[PlannedRun], folder: Path, jobs: int = 1, quiet: bool = 
         out = folder / run.name
         if runner.STOP.is_set():  # a stop was requested: start nothing new
             return RunResult(run, out, "interrupted", "not started (a stop was requested)")
-        if runner.is_finished(out, run.cfg) and same_case(casegen.read_config(out), run.cfg):
+        if Run(out, run.cfg).finished:
             log(f"run-case: {run.name}: finished before, skipped")
             return RunResult(run, out, "skipped", summary=json.loads((out / "results" / "summary.json").read_text()))
         try:
             log(f"run-case: {run.name}: {run.label} ({'resuming' if out.exists() else 'starting'})")
-            summary, _ = run_or_resume(run.cfg, out, quiet=quiet, log=log, status_log=log)
+            summary = Run(out, run.cfg).run(quiet=quiet, log=log, status_log=log)
         except runner.Interrupted as e:
             log(f"run-case: {run.name}: interrupted: {e}")
             return RunResult(run, out, "interrupted", str(e).splitlines()[0])
@@ -275,7 +200,7 @@ def write_summary(folder: Path, results: list[RunResult], by_row: bool) -> Path:
 def _as_found(run: PlannedRun, folder: Path) -> RunResult:
     """A planned run that was not asked for this time: its results if it finished before."""
     out = Path(folder) / run.name
-    if runner.is_finished(out, run.cfg) and same_case(casegen.read_config(out), run.cfg):
+    if Run(out, run.cfg).finished:
         return RunResult(run, out, "skipped", summary=json.loads((out / "results" / "summary.json").read_text()))
     return RunResult(run, out, "not run", "not among the rows asked for")
 

@@ -45,7 +45,7 @@ def test_dem_time_step_checks_hand_numbers():
     from pycase import dem
     # Rayleigh step, paper Eq. 25, d = 1 mm: G = 1e7/(2*1.3) = 3.846e6 Pa,
     # pi * 0.5e-3 * sqrt(2450/3.846e6) / (0.1631*0.3 + 0.8766) = 3.965e-5/0.92553 = 4.284e-5 s,
-    # so the paper's 2e-5 s DEM step is 46.7 % of it (PHYSICS.md 3: "47 %: warn").
+    # so the paper's 2e-5 s DEM step is 46.7 % of it (docs/models.md, Contacts: "47 %: warn").
     assert dem.rayleigh_time_step(0.5e-3, 2450, 1e7, 0.3) == pytest.approx(4.284e-5, rel=1e-3)
     # Hertz contact, 2 mm beads head on at 1 m/s: E* = 1e7/(2*0.91) = 5.495e6 Pa,
     # R* = 0.5 mm, m* = 2450*pi*0.002^3/12 = 5.131e-6 kg:

@@ -2,7 +2,7 @@
 the compiled cloud in still water (openfoam/tests/demEval, pycase.contacts).
 
 Reference numbers are written here, independent of the C++: Hertz's contact
-time T_h = 2.87 (m*^2/(R* E*^2 v))^(1/5) (PHYSICS.md 3), rigid-body impulse
+time T_h = 2.87 (m*^2/(R* E*^2 v))^(1/5) (docs/models.md, Contacts), rigid-body impulse
 theory for oblique impacts, and the restitution the contact law must give.
 The DEM step in the precise tests is 2e-6 s (100-160 steps per contact, so a
 contact time is read to about 1 %); the paper's 2e-5 s step is tested too.

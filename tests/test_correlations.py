@@ -1,5 +1,5 @@
 """The compiled correlations (pipeCorrelations.H, through correlationsEval)
-against hand values and analytic limits written here (PHYSICS.md 2, 4)."""
+against hand values and analytic limits written here (docs/models.md, Particle motion and Turbulence modulation)."""
 import math
 
 import pytest

@@ -1,5 +1,5 @@
 """The compiled force classes on one particle in a prescribed flow
-(particleForcesEval): magnitudes against the force formulas of PHYSICS.md 2
+(particleForcesEval): magnitudes against the force formulas of docs/models.md, Particle motion
 written out here, and directions.  Coefficients come from the C++
 correlations, which test_correlations.py pins to hand values; what is tested
 here is how each class assembles its force: prefactors, vectors, signs."""

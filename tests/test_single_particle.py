@@ -1,4 +1,4 @@
-"""Single particles in real solver runs (PHYSICS.md 2): a bead settling in
+"""Single particles in real solver runs (docs/models.md, Particle motion): a bead settling in
 still water reaches the Di Felice (Dallavalle) terminal velocity; a neutrally
 buoyant one stays at rest (buoyancy counted exactly once)."""
 import math

@@ -9,8 +9,10 @@ from pathlib import Path
 
 import pytest
 
-from pycase import cli, runner, studies
+import pycase.run
+from pycase import casegen, cli, runner, studies
 from pycase.config import TABLE2
+from pycase.run import same_case
 
 
 def test_table2_is_seven_runs_for_nine_rows():
@@ -52,13 +54,13 @@ class FakeSolver:
         if run_dir.name in self.fail:
             (run_dir / "0.05").mkdir(exist_ok=True)  # got some way, then died
             raise runner.RunError(f"{run_dir.name}: solver diverged (fake)")
-        cfg = studies.casegen.read_config(run_dir)
+        cfg = casegen.read_config(run_dir)
         (run_dir / f"{cfg.timing.end_time:g}").mkdir(exist_ok=True)
         return {"mesh_s": 0.0, "solver_s": 1.0}
 
     def post_process(self, run_dir, timings=None):
         run_dir = Path(run_dir)
-        cfg = studies.casegen.read_config(run_dir)
+        cfg = casegen.read_config(run_dir)
         i = 1.0 + 10 * cfg.cv + 0.01 * cfg.uf**2
         summary = {"pressure": {"dp_Pa": i * 4896.0, "dp_Pa_stderr": 10.0, "I_total": i, "I_total_stderr": 0.01,
                                 "I_excess": i - 1, "I_excess_stderr": 0.01},
@@ -90,8 +92,8 @@ def fake(monkeypatch):
     def install(fail=()):
         solver = FakeSolver(fail)
         monkeypatch.setattr(studies.runner, "run_case", solver.run_case)
-        monkeypatch.setattr(studies, "post_process", solver.post_process)
-        monkeypatch.setattr(studies.foamenv, "check_built", lambda: None)
+        monkeypatch.setattr(pycase.run, "post_process", solver.post_process)
+        monkeypatch.setattr(pycase.run.foamenv, "check_built", lambda: None)
         return solver
     return install
 
@@ -420,9 +422,9 @@ def test_same_case_ignores_what_does_not_change_results():
     from pycase.config import make_config
     a, b = make_config("smoke"), make_config("smoke")
     b.timing.keep_times = 7  # disk retention: a run written before or with another value resumes
-    assert studies.same_case(a, b)
+    assert same_case(a, b)
     b.cv = 0.02
-    assert not studies.same_case(a, b)
+    assert not same_case(a, b)
 
 
 def test_a_run_continues_to_a_later_end_time_and_keeps_its_old_results(tmp_path, fake, capsys):
@@ -495,7 +497,7 @@ def test_modulation_study_runs_the_case_on_and_off_and_reports_the_differences(t
     lines = read_summary(folder)
     assert [(line["run"], line["turbulence_modulation"], float(line["cv"])) for line in lines] == \
         [("modulation-off", "off", 0.05), ("modulation-on", "on", 0.05)]
-    assert studies.casegen.read_config(folder / "modulation-off").turbulence_modulation is False
+    assert casegen.read_config(folder / "modulation-off").turbulence_modulation is False
     assert (folder / "figures" / "modulation-study-profiles.png").exists()
     # The fake gives both runs the same results: the same within the noise
     # (u_RMS 0.05 (1 - r^2) on rings 0.3, 0.6, 0.9: mean 0.029, error

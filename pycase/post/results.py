@@ -1,4 +1,4 @@
-"""Radial profiles, pressure drop and run summary (ARCHITECTURE.md, run-directory contract).
+"""Radial profiles, pressure drop and run summary (docs/run-directory.md).
 
 Averages are over the config's window [average_start, average_end]; each
 quantity's standard error comes from batch means: the window's samples are cut

@@ -37,7 +37,7 @@ Description
 
     The fluid fraction and the cloud's momentum and turbulence sources are
     spread by the divided method (each particle's 64 parts, libpipeCfdDem's
-    dividedCoupling, PHYSICS.md 6).
+    dividedCoupling, docs/models.md, The fluid fraction).
 
     No physics formulas live here: forces, contacts, dispersion and the fluid
     fraction are the cloud's models (libpipeCfdDem and OpenFOAM's lagrangian

@@ -1,4 +1,4 @@
-// Fluid fraction by the divided method (PHYSICS.md 6): the solid volume of
+// Fluid fraction by the divided method (docs/models.md, The fluid fraction): the solid volume of
 // every particle's 64 parts in the cells holding them (dividedCoupling),
 // bounded below by the packing limit; then its face values and the flux
 // volume fraction when they exist.

@@ -9,7 +9,7 @@ Description
     them.  The parcel is the project's layer (PipeParcel: divided-method
     sources) on OpenFOAM's colliding kinematic parcel; clouds/makePipeCloud.C
     instantiates OpenFOAM's submodel families for this cloud, and every
-    project model registers for it (ARCHITECTURE.md, "Rules of the house").
+    project model registers for it (docs/contributing.md, "Rules of the house").
 \*---------------------------------------------------------------------------*/
 
 #ifndef pipeCloud_H

@@ -5,7 +5,7 @@ Class
     Foam::pipeCfdDem::hertzMindlinLaw
 
 Description
-    The Hertz-Mindlin (no slip) contact law as in EDEM (PHYSICS.md 3), the one
+    The Hertz-Mindlin (no slip) contact law as in EDEM (docs/models.md, Contacts), the one
     place its formulas live; the particle-particle and particle-wall models
     (hertzMindlinPair, hertzMindlinWall) only supply the geometry.
 

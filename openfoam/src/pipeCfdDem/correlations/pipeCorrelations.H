@@ -37,7 +37,7 @@ constexpr scalar tiny = 1e-12;
 
 // * * * * * * * * * * * *  Di Felice (1994) drag  * * * * * * * * * * * * //
 
-//- C_d0 = (0.63 + 4.8/sqrt(Re))^2, Re = eps d |u_r|/nu (PHYSICS.md 2)
+//- C_d0 = (0.63 + 4.8/sqrt(Re))^2, Re = eps d |u_r|/nu (docs/models.md, Particle motion)
 inline scalar diFeliceCd0(const scalar Re)
 {
     const scalar r = Foam::max(Re, tiny);

@@ -5,13 +5,13 @@ Class
     Foam::pipeCfdDem::dividedCoupling
 
 Description
-    The divided method (PHYSICS.md 6): every particle is cut into 64 parts
+    The divided method (docs/models.md, The fluid fraction): every particle is cut into 64 parts
     of equal volume, 4 radial shells of equal volume x 4 polar bands of equal
     area x 4 azimuthal quarters, each represented by its volume centroid;
     a part belongs to the cell holding its centroid.  The resulting weights
     (1/64 per part, merged per cell) spread the particle's volume (fluid
-    fraction), its momentum transfer and implicit drag coefficient (PHYSICS.md
-    1) and its Crowe turbulence sources (PHYSICS.md 4).
+    fraction), its momentum transfer and implicit drag coefficient (docs/models.md,
+    The fluid phase) and its Crowe turbulence sources (docs/models.md, Turbulence modulation).
 
     A part's cell is found by walking from the particle's own cell towards
     the centroid, across the face whose plane it lies furthest beyond; a part

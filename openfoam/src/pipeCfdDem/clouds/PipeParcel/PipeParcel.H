@@ -6,14 +6,14 @@ Class
 
 Description
     The project's parcel: a layer on OpenFOAM's colliding kinematic parcel
-    that hands its sources to the carrier by the divided method (PHYSICS.md
-    1, 4, 6).  Each parcel keeps the 64-part weights of its cells
+    that hands its sources to the carrier by the divided method (docs/models.md:
+    the fluid phase, turbulence modulation, the fluid fraction).  Each parcel keeps the 64-part weights of its cells
     (dividedCoupling::locate): computed with the fluid fraction at the end
     of a CFD step, used by every tracking step of the next one, so the
     fluid fraction, the momentum source and the turbulence sources are
     spread with the same weights.  calc() is OpenFOAM's parcel step with the
     momentum transfer and its implicit coefficient put in the weighted cells
-    instead of the parcel's own, the Crowe turbulence sources (PHYSICS.md 4)
+    instead of the parcel's own, the Crowe turbulence sources (docs/models.md, Turbulence modulation)
     accumulated the same way, and optionally (the cloud's solution entry
     fluidForces perCfdStep) the fluid forces evaluated once per CFD step.
     The weights and held forces are not written: a parcel read from a
@@ -241,7 +241,7 @@ public:
     //- OpenFOAM's parcel step (KinematicParcel::calc and calcVelocity: the
     //  fluid forces, the semi-implicit velocity update and the momentum
     //  transfer), with two changes:
-    //  - the carrier sources are spread by the parts (PHYSICS.md 6);
+    //  - the carrier sources are spread by the parts (docs/models.md, The fluid fraction);
     //  - with fluidForces perCfdStep, the forces (the drag coefficient Sp,
     //    the explicit forces Su, the effective mass) are those evaluated at
     //    the CFD step's first tracking step, as in a CFD-DEM coupling that
@@ -257,7 +257,7 @@ public:
         const scalar np0 = this->nParticle();
         const scalar mass0 = this->mass();
 
-        // Crowe sources (PHYSICS.md 4) with the velocities of this step's start
+        // Crowe sources (docs/models.md, Turbulence modulation) with the velocities of this step's start
         scalar kEnergy = 0, epsEnergy = 0;
         if (coupled)
         {

@@ -5,7 +5,7 @@ Class
     Foam::CollisionCounter
 
 Description
-    Counts collisions (paper Figs. 4, 8, 12; PHYSICS.md 3): one per complete
+    Counts collisions (paper Figs. 4, 8, 12; docs/models.md, Contacts): one per complete
     impact, counted by the contact models (hertzMindlinPair,
     hertzMindlinWall) when a contact begins, i.e. when a pair's overlap
     first becomes positive, particle-particle and particle-wall separately,

@@ -5,7 +5,7 @@ Class
     Foam::HertzMindlinPair
 
 Description
-    Particle-particle Hertz-Mindlin (no slip) contacts (PHYSICS.md 3), a pair
+    Particle-particle Hertz-Mindlin (no slip) contacts (docs/models.md, Contacts), a pair
     model of OpenFOAM's pairCollision.  The law is hertzMindlinLaw; here is
     the geometry: R* = R_A R_B/(R_A + R_B), m* = m_A m_B/(m_A + m_B), the
     normal from B to A, the contact point's relative velocity

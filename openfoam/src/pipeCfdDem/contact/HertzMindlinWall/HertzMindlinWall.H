@@ -5,7 +5,7 @@ Class
     Foam::HertzMindlinWall
 
 Description
-    Particle-wall Hertz-Mindlin (no slip) contacts (PHYSICS.md 3), a wall
+    Particle-wall Hertz-Mindlin (no slip) contacts (docs/models.md, Contacts), a wall
     model of OpenFOAM's pairCollision.  The law is hertzMindlinLaw with the
     wall's own elastic constants; R* and m* are the particle's, the normal
     points from the wall contact site to the particle centre, the contact

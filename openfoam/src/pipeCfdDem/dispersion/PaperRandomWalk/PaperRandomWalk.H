@@ -6,7 +6,7 @@ Class
 
 Description
     The paper's discrete random walk (Gosman & Ioannides; paper Eqs. 22-24,
-    PHYSICS.md 5): the fluid velocity seen by a particle is u = U + u' with
+    docs/models.md, Random walk): the fluid velocity seen by a particle is u = U + u' with
         u'_i = xi_i sqrt(2k/3),  xi_i independent standard normals,
     kept for one eddy interaction time
         tau = min(k/epsilon, C_mu^(3/4) k^(3/2)/(epsilon |u_r|)),

@@ -5,7 +5,7 @@ Class
     Foam::DiFeliceDragForce
 
 Description
-    Di Felice (1994) drag with the voidage at the particle (PHYSICS.md 2):
+    Di Felice (1994) drag with the voidage at the particle (docs/models.md, Particle motion):
         F = (pi/8) C_d0 rho_c d^2 eps^(2-chi) |u_r| u_r,
         Re = eps d |u_r|/nu, C_d0 and chi from correlations/pipeCorrelations.H.
     Returned as the implicit coefficient Sp of F = Sp (U_c - U_p), written

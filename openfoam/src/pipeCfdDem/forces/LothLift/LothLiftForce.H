@@ -6,7 +6,7 @@ Class
 
 Description
     Loth lift (Loth 2008; Loth & Dorgan 2009), shear and spin parts added
-    (paper Eq. 12 form, PHYSICS.md 2):
+    (paper Eq. 12 form, docs/models.md, Particle motion):
         F = (pi/8) rho_c d^2 |u_r| [ C_L,omega (u_r x omega_f)/|omega_f|
                                    + C_L,Omega (u_r x Omega_p)/|Omega_p| ],
     omega* = |omega_f| d/|u_r|, Omega* = |Omega_p| d/|u_r|, Re_p = |u_r| d/nu.

@@ -6,7 +6,7 @@ Class
 
 Description
     Magnus (spin) lift of Oesterle & Bui Dinh (1998), paper Eqs. 16-19
-    (PHYSICS.md 2), with the relative rotation Omega_rel = omega_f/2 - Omega_p:
+    (docs/models.md, Particle motion), with the relative rotation Omega_rel = omega_f/2 - Omega_p:
         F = (pi/8) rho_c d^3 (Re_p/Re_r) C_lm (Omega_rel x u_r),
     Re_r = |Omega_rel| d^2/nu (Rubinow-Keller at low Re).
     Coefficients: correlations/pipeCorrelations.H.  Inputs and dictionary:

@@ -5,7 +5,7 @@ Class
     Foam::SaffmanMeiLiftForcePaper
 
 Description
-    Saffman-Mei shear lift as the paper writes it (Eqs. 13-15, PHYSICS.md 2):
+    Saffman-Mei shear lift as the paper writes it (Eqs. 13-15, docs/models.md, Particle motion):
         F = 1.615 d^2 (rho_c mu_c/|omega_f|)^(1/2) C_ls (u_r x omega_f),
     beta = d |omega_f|/(2 |u_r|).  (OpenFOAM's SaffmanMeiLiftForce uses
     another fit; this one is selected as SaffmanMeiLift.)

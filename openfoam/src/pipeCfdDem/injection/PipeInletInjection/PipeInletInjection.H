@@ -5,7 +5,7 @@ Class
     Foam::PipeInletInjection
 
 Description
-    Particles injected over the pipe's inlet section (PHYSICS.md 7) at the
+    Particles injected over the pipe's inlet section (docs/models.md, The case) at the
     exact number rate N (1/s): after time t since the start of injection,
     floor(N t) particles have been inserted, never one overlapping another.
 

@@ -7,7 +7,7 @@ Class
 Description
     Particle data in a thin slab zMin <= z <= zMax (round the profile plane),
     written every `interval` seconds of simulated time, so that the particle
-    profiles need no full cloud output (PHYSICS.md 7).  The master writes
+    profiles need no full cloud output (docs/models.md, The case).  The master writes
         postProcessing/lagrangian/<cloud>/<name>/<time>/particles.dat
     with one line per particle: x y z Ux Uy Uz d.
 

@@ -6,7 +6,7 @@ Class
 
 Description
     The fluid torque on the particle spin (rotational drag, Dennis, Singh &
-    Ingham 1980; PHYSICS.md 2):
+    Ingham 1980; docs/models.md, Particle motion):
         T_f = (rho_c/2) (d/2)^5 C_R |Omega_rel| Omega_rel,
         Omega_rel = omega_f/2 - Omega_p,  Re_r = |Omega_rel| d^2/nu,
     i.e. T_f = k Omega_rel with k = mu_c d^3 (C_R Re_r)/64 (pi mu d^3 in the

@@ -6,7 +6,7 @@ Class
 
 Description
     OpenFOAM's standard k-epsilon with Crowe's turbulence modulation by the
-    particles (paper Eqs. 5-9, PHYSICS.md 4): the sources
+    particles (paper Eqs. 5-9, docs/models.md, Turbulence modulation): the sources
         S_k   = (1/V_cell) sum 3 pi mu d f_p |u - v|^2,
         S_eps = rho_c C'_eps3 (nu^2/V_cell) sum f_p |u - v|^2/d,
     spread over the cells by the divided method's weights and averaged over

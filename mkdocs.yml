@@ -1,0 +1,33 @@
+site_name: pipeCfdDem
+site_description: CFD-DEM of coarse particles in vertical pipe upflow (denseParticleFoamLoth and pycase)
+docs_dir: docs
+site_dir: build/site
+theme:
+  name: mkdocs
+strict: true
+hooks:
+  - docs/hooks/generated_pages.py
+exclude_docs: |
+  hooks/
+validation:
+  nav:
+    omitted_files: warn
+    not_found: warn
+    absolute_links: warn
+  links:
+    not_found: warn
+    anchors: warn
+    absolute_links: warn
+    unrecognized_links: warn
+nav:
+  - Home: index.md
+  - Getting started: getting-started.md
+  - The CLI: cli.md
+  - The run directory: run-directory.md
+  - The models: models.md
+  - Verification: verification.md
+  - Performance: performance.md
+  - Parallel runs and clusters: clusters.md
+  - Limits: limits.md
+  - Tests: testing.md
+  - Contributing: contributing.md
