@@ -38,7 +38,7 @@ from scipy.spatial import cKDTree
 from . import casegen, foamenv
 from .atomic import atomic_write
 from .config import make_config
-from .mesh import ogrid
+from .mesh import INSERTION_GAP, insertion_radius, ogrid
 
 WARMUP_STEPS = 3  # the first steps: parcels injected, contact lists built, solvers settling
 MEASURED_STEPS = 20
@@ -49,8 +49,8 @@ def prefill(cfg, n: int, seed: int = 1, batch: int = 20000) -> np.ndarray:
     0.1 % of d from the faceted wall and each other, 1 cm from the ends
     (random sequential addition)."""
     rng = np.random.default_rng(seed)
-    d = cfg.dp * (1 + casegen.INSERTION_GAP)
-    radius = casegen.insertion_radius(cfg)
+    d = cfg.dp * (1 + INSERTION_GAP)
+    radius = insertion_radius(cfg)
     z_lo, z_hi = 0.01, cfg.mesh.length - 0.01
     accepted = np.zeros((0, 3))
     while len(accepted) < n:

@@ -16,8 +16,9 @@ from pathlib import Path
 from foamlib import FoamFile
 
 from . import foamenv
+from .atomic import atomic_path, atomic_write
 from .config import VOLUME_SPREADS, WALL_FUNCTIONS, CaseConfig
-from .mesh import cell_centre_z, ogrid
+from .mesh import INSERTION_GAP, cell_centre_z, insertion_radius, ogrid
 
 
 def case_parameters(cfg: CaseConfig) -> dict:
@@ -81,17 +82,6 @@ def coarsest_cells(mesh, n_procs: int) -> int:
     slow mode of the pressure solve is along the pipe; GAMG's default of 10
     cells in all stalls it (measured: system/fvSolution)."""
     return max(10, 10 * mesh.n_axial // max(n_procs, 1))
-
-
-# Injected centres keep this relative clearance from the wall and from each
-# other (pipeInletInjection's default gap)
-INSERTION_GAP = 1e-3
-
-
-def insertion_radius(cfg: CaseConfig) -> float:
-    """Radius of the disc of injected particle centres: the faceted wall's
-    inscribed radius less d/2 (1 + gap), so that no particle touches the wall."""
-    return ogrid(cfg.mesh).inscribed_radius - 0.5 * cfg.dp * (1 + INSERTION_GAP)
 
 
 # Bytes on disk, measured on quick runs (binary fields): a written time takes
@@ -198,13 +188,11 @@ def resume_warnings(run_dir: Path) -> list[str]:
 
 def retime(run_dir: Path, cfg: CaseConfig) -> Path | None:
     """Give a run directory a new end time and averaging window (cfg: its
-    case with only those changed; studies.check_retiming says so): the
+    case with only those changed; Run.retimes says so): the
     solver's endTime in system/caseParameters and case.json (each written
     whole), the change recorded in case.json's "retimed".  Results of the
     old end time are kept: results/ moves to results-to-<end>s/, which is
     returned (None when there were none)."""
-    from .atomic import atomic_path, atomic_write
-
     run_dir = Path(run_dir)
     record = json.loads((run_dir / "case.json").read_text())
     old = stored_config(record).timing

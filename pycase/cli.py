@@ -8,10 +8,11 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from importlib import metadata
 from pathlib import Path
 
 from . import foamenv, models, report, runner, studies
-from .casegen import disk_estimate, read_config
+from .casegen import disk_estimate, git_commit, read_config
 from .config import LIFT_MODELS, PRESETS, PRESSURE_GRADIENT_FORCES, TABLE2, VOLUME_SPREADS, WALL_FUNCTIONS, ConfigError, load_config_file, make_config, retimed
 from .models import MODELS
 from .run import Run
@@ -41,9 +42,21 @@ def _study_case(args) -> dict:
                 dp=None if args.dp is None else args.dp / 1000.0)
 
 
+def _version() -> str:
+    """The package's version and the git commit of the checkout (pycase runs
+    from its checkout: the compiled solver lives there)."""
+    try:
+        number = metadata.version("pycase")
+    except metadata.PackageNotFoundError:
+        number = "unknown"
+    commit = git_commit()
+    return number + (f" (commit {commit[:12]})" if commit and commit != "unknown" else "")
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="run-case", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--version", action="version", version=f"run-case {_version()}")
     sub = p.add_subparsers(dest="command", required=True)
 
     run = sub.add_parser("run", help="generate, run and post-process one case")

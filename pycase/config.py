@@ -13,6 +13,7 @@ import math
 from dataclasses import dataclass, field, fields
 
 from . import dem
+from .mesh import insertion_radius
 
 WATER_DENSITY = 998.2  # kg/m^3 (docs/models.md, The case)
 WATER_VISCOSITY = 1.0e-3  # Pa s
@@ -151,8 +152,6 @@ class CaseConfig:
     @property
     def insertion_area_fraction(self) -> float:
         """Area of the disc of injected centres over the pipe section."""
-        from .casegen import insertion_radius
-
         return math.pi * insertion_radius(self) ** 2 / self.pipe_area
 
     @property

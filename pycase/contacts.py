@@ -12,6 +12,7 @@ from typing import NamedTuple
 import numpy as np
 
 from . import foamenv
+from .post.readers import collision_counts
 
 EVAL_APP = foamenv.PLATFORMS / "bin" / "demEval"
 # Columns of one particle in the output: tag, x, y, z, U, omega, d, the
@@ -71,7 +72,6 @@ def evolve(case: Path, particles, steps: int, every: int = 1, n_procs: int = 1, 
 
 def collision_totals(case: Path) -> dict[str, int]:
     """Collision counts of the whole demEval run (collisionCounter output)."""
-    from .post.readers import collision_counts
 
     counts = collision_counts(Path(case))
     return {name: int(counts[name].sum()) for name in ("pp_window", "pw_window", "pp_all", "pw_all")}

@@ -13,7 +13,10 @@ from dataclasses import dataclass
 
 from scipy.optimize import brentq
 
-from .config import Mesh
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # annotations only: the config validates with this module's geometry
+    from .config import CaseConfig, Mesh
 
 # Core edge arc mid-point radius relative to the square's corner radius a*sqrt(2):
 # a bulged core keeps the outer ring's thickness closer to uniform round the pipe.
@@ -107,3 +110,14 @@ def ogrid(mesh: Mesh) -> OGrid:
     grading = q ** -(mesh.n_radial - 1)
     return OGrid(radius, core_half, bulge, mesh.length, mesh.n_core, mesh.n_radial,
                  mesh.n_axial, grading)
+
+
+# Injected centres keep this relative clearance from the wall and from each
+# other (pipeInletInjection's default gap)
+INSERTION_GAP = 1e-3
+
+
+def insertion_radius(cfg: CaseConfig) -> float:
+    """Radius of the disc of injected particle centres: the faceted wall's
+    inscribed radius less d/2 (1 + gap), so that no particle touches the wall."""
+    return ogrid(cfg.mesh).inscribed_radius - 0.5 * cfg.dp * (1 + INSERTION_GAP)

@@ -16,6 +16,7 @@ from scipy.ndimage import uniform_filter1d  # noqa: E402
 
 from .atomic import atomic_path  # noqa: E402
 from .post.readers import read_columns  # noqa: E402
+from .validation import colebrook_friction_factor, log_law  # noqa: E402
 
 
 def _save(fig, path: Path) -> None:
@@ -192,7 +193,6 @@ def compare_runs(folder: Path, stem: str, title: str, runs: list[tuple[str, Path
 def single_phase_figure(folder: Path, title: str, runs: list[tuple[str, dict, dict]]) -> Path:
     """Water alone: u+ against y+ of every run with the log law (left) and the
     friction factor against Re with Colebrook's smooth-pipe curve (right)."""
-    from .validation import colebrook_friction_factor, log_law
 
     fig, (wall, moody) = plt.subplots(1, 2, figsize=(12, 4.5))
     y = np.logspace(0, 4, 200)

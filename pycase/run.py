@@ -14,7 +14,7 @@ from pathlib import Path
 
 from . import casegen, foamenv, runner
 from .config import CaseConfig, ConfigError, retimed
-from .post import post_process
+from .post.results import post_process
 from .post.readers import read_results
 
 # Settings that do not change the case's results: a run directory may be

@@ -24,16 +24,12 @@ import threading
 import time
 from pathlib import Path
 
-from PyFoam.LogAnalysis.FoamLogAnalyzer import FoamLogAnalyzer
-from PyFoam.LogAnalysis.RegExpLineAnalyzer import RegExpLineAnalyzer
 from rich.console import Console
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
 from . import foamenv
+from .logs import CONTINUITY, COURANT, KINETIC, MASS, RESIDUAL, TIME, latest_parcels, log_progress, solver_analyzer
 from .casegen import read_config
-
-PARCELS = r"^ *Current number of parcels *= *(\d+)"
-
 
 class RunError(RuntimeError):
     pass
@@ -177,13 +173,6 @@ def lock_holders(run_dir: Path) -> list[int]:
 
 
 # ---- watching the solver for divergence -----------------------------------
-_NUMBER = r"([-+0-9.eE]+|nan|-?inf)"
-_COURANT = re.compile(rf"^Courant Number mean: {_NUMBER} max: {_NUMBER}")
-_CONTINUITY = re.compile(rf"^time step continuity errors : sum local = {_NUMBER}")
-_RESIDUAL = re.compile(rf"Solving for (\S+), Initial residual = {_NUMBER}, Final residual = {_NUMBER}")
-_MASS = re.compile(rf"^ *Current mass in system *= *{_NUMBER}")
-_KINETIC = re.compile(rf"^ *Linear kinetic energy *= *{_NUMBER}")
-_TIME = re.compile(rf"^Time = {_NUMBER}$")
 
 
 class SolverWatch:
@@ -206,11 +195,11 @@ class SolverWatch:
     def line(self, text: str) -> str | None:
         """A diagnosis if this line shows divergence, else None."""
         text = text.strip()
-        if m := _TIME.match(text):
+        if m := TIME.match(text):
             self.time = float(m.group(1))
             return None
         when = f"at t = {self.time:g} s"
-        if m := _COURANT.match(text):
+        if m := COURANT.match(text):
             mean, peak = float(m.group(1)), float(m.group(2))
             if not (math.isfinite(mean) and math.isfinite(peak)):
                 return f"the Courant number is {peak} {when}: the velocity field holds NaN/inf ({self._cause()})"
@@ -218,18 +207,18 @@ class SolverWatch:
                 return (f"the Courant number reached {peak:.3g} (mean {mean:.3g}) {when}, beyond "
                         f"{self.COURANT_MAX:g}: the CFD step {self.dt_cfd:g} s is too large for this mesh and "
                         f"speed, or the velocity is blowing up ({self._cause()})")
-        elif m := _CONTINUITY.match(text):
+        elif m := CONTINUITY.match(text):
             err = float(m.group(1))
             if not math.isfinite(err) or err > self.CONTINUITY_MAX:
                 return (f"the continuity error reached {err:.3g} {when} (sound runs: < 1e-4): the pressure "
                         f"solution failed ({self._cause()})")
-        elif m := _RESIDUAL.search(text):
+        elif m := RESIDUAL.search(text):
             field, initial, final = m.group(1), float(m.group(2)), float(m.group(3))
             if not (math.isfinite(initial) and math.isfinite(final)):
                 return f"the {field} solver returned a residual of {final} {when}: {field} holds NaN/inf ({self._cause()})"
-        elif m := _MASS.match(text):
+        elif m := MASS.match(text):
             self.mass = float(m.group(1))
-        elif m := _KINETIC.match(text):
+        elif m := KINETIC.match(text):
             energy = float(m.group(1))
             if not math.isfinite(energy):
                 return f"the particles' kinetic energy is {energy} {when} (a particle's velocity is NaN/inf; {self._cause()})"
@@ -254,19 +243,6 @@ def run_tool(run_dir: Path, args: list[str], log_name: str | None = None) -> Non
     if proc.returncode != 0:
         tail = "".join(log.read_text(errors="replace").splitlines(keepends=True)[-25:])
         raise RunError(f"{' '.join(args)} failed (exit {proc.returncode}); see {log}:\n{tail}")
-
-
-def solver_analyzer() -> FoamLogAnalyzer:
-    analyzer = FoamLogAnalyzer(progress=False)
-    analyzer.addAnalyzer("parcels", RegExpLineAnalyzer("parcels", PARCELS, doTimelines=True, doFiles=False))
-    return analyzer
-
-
-def latest_parcels(analyzer: FoamLogAnalyzer) -> int | None:
-    """The cloud's last parcel count in the log; None before its first report
-    (a resumed run's first step prints its time before its cloud's count)."""
-    data = analyzer.getAnalyzer("parcels").lines.getLatestData()
-    return int(data["value 0"]) if data and "value 0" in data else None
 
 
 def _time_dirs(case: Path) -> list[float]:
@@ -395,39 +371,9 @@ class StatusLines:
 
 
 # ---- the state of a run directory (run-case status) -------------------------
-# The end of the solver log read for the rate: about 800 steps on the paper
-# mesh (50 lines a step), the last few minutes of wall time
-STATUS_TAIL_BYTES = 2_000_000
-_CLOCK = re.compile(rf"^ExecutionTime = {_NUMBER} s +ClockTime = {_NUMBER} s")
-_PARCELS = re.compile(PARCELS)
 # A running solver writes to its log every step; a log this long unchanged
 # means a suspended job (or a stuck one)
 QUIET_LOG_S = 300.0
-
-
-def log_progress(log: Path) -> dict:
-    """From the end of a solver log: the last time and parcel count, and the
-    rate in simulated seconds per wall-clock second (OpenFOAM's ClockTime)
-    over the steps of the tail since the solver's last start (None with fewer
-    than two steps)."""
-    size = log.stat().st_size
-    with open(log, "rb") as f:
-        f.seek(max(0, size - STATUS_TAIL_BYTES))
-        lines = f.read().decode(errors="replace").splitlines()
-    lines = lines[1:] if size > STATUS_TAIL_BYTES else lines  # the tail's first line may be cut
-    t = parcels = None
-    steps = []  # (ClockTime, time) at the end of each step
-    for line in (raw.rstrip() for raw in lines):
-        if line == "Create time":  # a (re)start: its ClockTime counts from 0 again
-            steps = []
-        elif m := _TIME.match(line):
-            t = float(m[1])
-        elif (m := _CLOCK.match(line)) and t is not None:
-            steps.append((float(m[2]), t))
-        elif m := _PARCELS.match(line):
-            parcels = int(m[1])
-    (c0, t0), (c1, t1) = (steps[0], steps[-1]) if len(steps) >= 2 else ((0.0, 0.0), (0.0, 0.0))
-    return {"time": t, "parcels": parcels, "rate": (t1 - t0) / (c1 - c0) if c1 > c0 and t1 > t0 else None}
 
 
 def run_status(run_dir: Path, now: float | None = None) -> str:

@@ -20,9 +20,12 @@ from pathlib import Path
 
 import numpy as np
 
-from . import plots, runner
+from . import plots, runner, validation
 from .atomic import atomic_write
 from .config import TABLE2, CaseConfig, ConfigError, make_config, retimed
+from .mesh import ogrid
+from .post import results as post_results  # the module: tests replace its window_results
+from .post.readers import read_results
 from .post.results import area_mean
 from .run import Run
 
@@ -290,9 +293,6 @@ def single_phase(preset: str, folder: Path, wall_function: str = "standard", end
     """Run (or resume) water alone at the three speeds; compare with Colebrook,
     the log law and Nikuradse's profiles (pycase.validation); write
     single_phase.csv and the figure."""
-    from . import validation
-    from .mesh import ogrid
-
     results = run_plan(single_phase_plan(preset, wall_function, end_time, n_procs), folder, jobs, quiet, log)
     lines, profiles = [], []
     for res in results:
@@ -344,8 +344,6 @@ def _case_config(preset, table2_row=None, cv=None, uf=None, dp=None, n_procs=Non
 
 def mesh_plan(preset: str, **case) -> list[PlannedRun]:
     """One case on the three meshes of MESH_STUDY."""
-    from .mesh import ogrid
-
     base = _case_config(preset, **case)
     plan = []
     for name, radial, axial in MESH_STUDY:
@@ -479,7 +477,6 @@ def _convergence_lines(entries: list[tuple[str, str, str, dict]], reference: tup
 
 
 def _results_of(run_dir: Path) -> dict:
-    from .post.readers import read_results
 
     summary, profiles = read_results(run_dir)
     return {"summary": summary, "profiles": profiles}
@@ -488,8 +485,6 @@ def _results_of(run_dir: Path) -> dict:
 def mesh_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = False,
                log=print, **case) -> tuple[list[dict], list[Path]]:
     """The case on three meshes; each compared with the finest (convergence.csv, figures)."""
-    from .mesh import ogrid
-
     plan = mesh_plan(preset, n_procs=n_procs, **case)
     results = run_plan(plan, folder, jobs, quiet, log)
     done = {r.run.name: _results_of(r.directory) for r in results if r.ok}
@@ -515,9 +510,6 @@ def time_study(preset: str, folder: Path, n_procs: int | None = None, quiet: boo
     window) ending at 1, 1.25 and 1.5 x (paper: 2-4, 3-5 and
     4-6 s; a run continued to 6 s passes through the 4 and 5 s runs' states);
     each window compared with the longest (convergence.csv, figures)."""
-    from .mesh import ogrid
-    from .post.results import window_results
-
     base = _case_config(preset, n_procs=n_procs, **case)
     length = base.timing.average_end - base.timing.average_start
     ends = [base.timing.end_time * f for f in TIME_STUDY_FACTORS]
@@ -528,7 +520,7 @@ def time_study(preset: str, folder: Path, n_procs: int | None = None, quiet: boo
         name = f"window-{end:g}s"
         if res.ok:
             window = retimed(cfg, end_time=end, window=length)
-            dirs.append((f"averaged {end - length:g}-{end:g} s", window_results(res.directory, window,
+            dirs.append((f"averaged {end - length:g}-{end:g} s", post_results.window_results(res.directory, window,
                                                                                  Path(folder) / name)))
             entries.append((name, "done", "", _results_of(dirs[-1][1])))
         else:

@@ -18,6 +18,9 @@ from pathlib import Path
 import numpy as np
 from scipy.optimize import brentq
 
+from .mesh import ogrid
+from .post.readers import plane_samples
+
 KAPPA, B_LOG = 0.41, 5.2
 
 
@@ -69,8 +72,6 @@ def wall_profile(run_dir: Path, cfg, u_tau: float) -> dict:
     wall units: y+ = (R - r) u_tau / nu, u+ = U_z / u_tau, for every cut face
     (the faceted wall: y from the inscribed circle's radius is within 0.5 %
     of R here), and the centre-line velocity."""
-    from .mesh import ogrid
-    from .post.readers import plane_samples
 
     samples = plane_samples(Path(run_dir))
     section = samples[max(samples)]

@@ -7,8 +7,9 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from pycase import bench, casegen
+from pycase import bench
 from pycase.config import make_config
+from pycase.mesh import INSERTION_GAP, insertion_radius
 
 pytestmark = pytest.mark.solver
 
@@ -18,8 +19,8 @@ def test_prefill_places_parcels_without_overlap():
     pts = bench.prefill(cfg, 2000)
     assert len(pts) == 2000
     dist, _ = cKDTree(pts).query(pts, k=2)
-    assert dist[:, 1].min() >= cfg.dp * (1 + casegen.INSERTION_GAP)
-    assert np.hypot(pts[:, 0], pts[:, 1]).max() <= casegen.insertion_radius(cfg)
+    assert dist[:, 1].min() >= cfg.dp * (1 + INSERTION_GAP)
+    assert np.hypot(pts[:, 0], pts[:, 1]).max() <= insertion_radius(cfg)
     assert pts[:, 2].min() >= 0.01 and pts[:, 2].max() <= cfg.mesh.length - 0.01
 
 

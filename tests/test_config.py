@@ -5,7 +5,8 @@ import math
 import pytest
 
 from pycase import cli
-from pycase.casegen import case_parameters, insertion_radius
+from pycase.casegen import case_parameters
+from pycase.mesh import insertion_radius
 from pycase.config import PRESETS, TABLE2, ConfigError, make_config
 
 
@@ -287,3 +288,17 @@ def test_config_file_round_trip(tmp_path):
     ref = make_config("smoke", cv=0.01, dp=1.5e-3)
     ref.material.restitution_pp = 0.9
     assert cfg == ref
+
+
+def test_version(capsys):
+    """run-case --version: the package's version (pyproject.toml's) and the checkout's commit."""
+    import subprocess
+    import tomllib
+    from pathlib import Path
+
+    with pytest.raises(SystemExit) as stop:
+        cli.main(["--version"])
+    assert stop.value.code == 0
+    commit = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
+    number = tomllib.loads((Path(__file__).parents[1] / "pyproject.toml").read_text())["project"]["version"]
+    assert capsys.readouterr().out.strip() == f"run-case {number} (commit {commit[:12]})"

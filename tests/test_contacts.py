@@ -16,7 +16,7 @@ from foamlib import FoamFile
 from pycase import casegen, contacts, foamenv
 from pycase.config import WATER_DENSITY, make_config
 from pycase.contacts import POS, SPIN, VEL
-from pycase.mesh import ogrid
+from pycase.mesh import insertion_radius, ogrid
 
 pytestmark = pytest.mark.solver
 
@@ -282,7 +282,7 @@ def test_injection_exact_rate_without_overlaps(tmp_path, built, cv, uf):
         pts = rows[:, POS]
         nearest, _ = cKDTree(pts).query(pts, k=2)
         assert nearest[:, 1].min() >= D * (1 - 1e-3)
-        assert np.hypot(pts[:, 0], pts[:, 1]).max() <= casegen.insertion_radius(cfg) + 1e-9
+        assert np.hypot(pts[:, 0], pts[:, 1]).max() <= insertion_radius(cfg) + 1e-9
     print(f"C_v {cv}, U_f {uf}: {len(states[-1][1])} particles, closest pair {nearest[:, 1].min() / D:.4f} d")
 
 

@@ -9,7 +9,8 @@ from foamlib import FoamFieldFile
 from pycase import casegen, foamenv
 from pycase.atomic import atomic_write
 from pycase.config import make_config
-from pycase.post.readers import solver_log, surface_field_value
+from pycase.logs import solver_log
+from pycase.post.readers import surface_field_value
 from pycase.post.results import area_mean, batch_mean, equal_area_edges, pressure_drop, radial_profiles, ring_means
 
 

@@ -7,7 +7,7 @@ import subprocess
 
 import pytest
 
-from pycase import runner
+from pycase import logs, runner
 from pycase.runner import LOCK_NAME, RunError, SolverWatch, StatusLines
 
 DIVIDER = b"\n// ************************************************************************* //\n"
@@ -205,7 +205,7 @@ def test_status_of_a_stopped_and_a_running_run(tmp_path):
     # (0.01 s a minute); 0.15 s left of the 0.2 s take 15 min.
     run_dir, log, cfg = _status_run(tmp_path)
     assert cfg.timing.end_time == 0.2
-    assert runner.log_progress(log) == {"time": 0.05, "parcels": 12, "rate": pytest.approx(0.01 / 60)}
+    assert logs.log_progress(log) == {"time": 0.05, "parcels": 12, "rate": pytest.approx(0.01 / 60)}
     assert runner.run_status(run_dir) == (
         f"stopped: t = 0.0500 / 0.2 s, written 0.05 s, 12 particles in the pipe, 0.01 s of simulated time a "
         f"minute; continue with run-case run --resume {run_dir}, about 15 min more")

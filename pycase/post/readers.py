@@ -8,7 +8,6 @@ from pathlib import Path
 
 import numpy as np
 
-from ..runner import solver_analyzer
 
 _VECTOR = re.compile(r"\(([^()]*)\)")
 
@@ -126,39 +125,6 @@ def plane_samples(run_dir: Path, name: str = "profilePlane", surface: str = "zPr
         except ValueError:
             continue
     return dict(sorted(out.items()))
-
-
-def solver_log(run_dir: Path, solver: str) -> dict:
-    """Particle bookkeeping from the solver log: the last cloud report; and
-    the solver's execution time summed over the log's runs (a resumed run
-    appends to the log, and each start counts its ExecutionTime from 0)."""
-    log = run_dir / f"log.{solver}"
-    analyzer = solver_analyzer()
-    injected = in_pipe = None
-    escaped: dict[str, int] = {}
-    patch = None
-    earlier_runs = wall_clock = 0.0
-    with open(log, errors="replace") as f:
-        for line in f:
-            analyzer.analyzeLine(line.rstrip("\n"))
-            s = line.strip()
-            if s.startswith("Current number of parcels"):
-                in_pipe = int(s.split("=")[1])
-                escaped = {}
-            elif s.startswith("- parcels added"):
-                injected = int(s.split("=")[1])
-            elif s.startswith("Parcel fate: patch"):
-                patch = s.split()[3]
-            elif s.startswith("- escape") and patch is not None:
-                escaped[patch] = int(s.split("=")[1].split(",")[0])
-                patch = None
-            elif s.startswith("ExecutionTime"):
-                wall_clock = float(s.split("=")[1].split()[0])
-            elif s == "Create time":  # a (re)start of the solver
-                earlier_runs, wall_clock = earlier_runs + wall_clock, 0.0
-    return {"time": float(analyzer.getTime() or 0.0), "particles_in_pipe": in_pipe or 0,
-            "particles_injected": injected or 0, "particles_escaped": escaped,
-            "execution_time_s": earlier_runs + wall_clock}
 
 
 def cloud_at_times(run_dir: Path, times: list[float], cloud: str = "kinematicCloud") -> dict[float, dict]:
