@@ -2,7 +2,8 @@
 # Installs and prepares what building against Debian's OpenFOAM v1912 needs:
 #   1. Debian packages (OpenFOAM binaries, compiler, MPI) through apt;
 #   2. the matching OpenFOAM source tree (headers) from Debian's source package,
-#      fetched with a repo-local apt source list so that /etc/apt is not edited;
+#      fetched with a repo-local apt source list (a deb-src line for the mirror
+#      /etc/apt already uses, debian_source_line.py) so that /etc/apt is not edited;
 #   3. wmake's tools built from that tree, and the lnInclude folders we compile against.
 # Idempotent: every step checks first and returns in about a second when done.
 set -euo pipefail
@@ -35,8 +36,8 @@ if [ ! -f "$FOAM_SOURCE_TREE/.unpacked" ]; then
     . /etc/os-release
     apt_dir="$deps/apt"
     mkdir -p "$apt_dir/lists/partial" "$apt_dir/parts"
-    echo "deb-src [signed-by=/usr/share/keyrings/debian-archive-keyring.gpg] http://deb.debian.org/debian $VERSION_CODENAME main" \
-        > "$apt_dir/sources.list"
+    # The machine's own Debian mirror and keyring (its apt configuration), not a fixed one
+    python3 "$here/debian_source_line.py" "$VERSION_CODENAME" > "$apt_dir/sources.list"
     apt_opts=(-o "Dir::Etc::SourceList=$apt_dir/sources.list" -o "Dir::Etc::SourceParts=$apt_dir/parts"
               -o "Dir::State::Lists=$apt_dir/lists")
     apt-get "${apt_opts[@]}" update -qq
