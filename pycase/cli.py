@@ -11,7 +11,7 @@ import sys
 from importlib import metadata
 from pathlib import Path
 
-from . import foamenv, models, report, runner, studies
+from . import bench, foamenv, models, report, runner, studies
 from .casegen import disk_estimate, git_commit, read_config
 from .config import LIFT_MODELS, PRESETS, PRESSURE_GRADIENT_FORCES, TABLE2, VOLUME_SPREADS, WALL_FUNCTIONS, ConfigError, load_config_file, make_config, retimed
 from .models import MODELS
@@ -42,6 +42,17 @@ def _study_case(args) -> dict:
                 dp=None if args.dp is None else args.dp / 1000.0)
 
 
+EPILOG = """examples:
+  run-case run --case 3 --preset quick          Table 2 row 3 on the quick mesh (runs/quick-row3)
+  run-case run --resume runs/quick-row3 --end-time 3 --window 1
+  run-case table2 --preset paper --jobs 1 --np 2
+  run-case status runs/quick-row3
+
+exit codes: 0 done; 1 a run failed (solver error, divergence, a refused lock);
+2 bad input (nothing was written or run); 130 stopped on request (Ctrl-C or
+SIGTERM: the solver wrote the time it reached; the same command resumes it)."""
+
+
 def _version() -> str:
     """The package's version and the git commit of the checkout (pycase runs
     from its checkout: the compiled solver lives there)."""
@@ -54,7 +65,7 @@ def _version() -> str:
 
 
 def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="run-case", description=__doc__,
+    p = argparse.ArgumentParser(prog="run-case", description=__doc__, epilog=EPILOG,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--version", action="version", version=f"run-case {_version()}")
     sub = p.add_subparsers(dest="command", required=True)
@@ -134,6 +145,11 @@ def _parser() -> argparse.ArgumentParser:
         conv.add_argument("--np", type=int, dest="n_procs", help="MPI processes per run (default: the preset's)")
         conv.add_argument("--out", type=Path, help=f"study folder (default runs/{name}-<preset>[-<case>][-<end>s][-w<window>s])")
         _timing_options(conv, "the first averaging window ends at this time" if name == "time-study" else "")
+
+    bench = sub.add_parser("bench", help="stock DPMFoam against denseParticleFoamLoth on the same pre-filled pipe "
+                                         "(make bench): bench/latest.json")
+    bench.add_argument("--out", type=Path, help="folder of the record (default bench/ in the checkout)")
+    bench.add_argument("--small", action="store_true", help="the smoke pipe, a few hundred parcels (a quick check)")
 
     post = sub.add_parser("post", help="post-process a run directory again")
     post.add_argument("run_dir", type=Path)
@@ -361,6 +377,11 @@ def cmd_post(args) -> int:
     return 0
 
 
+def cmd_bench(args) -> int:
+    argv = (["--out", str(args.out)] if args.out else []) + (["--small"] if args.small else [])
+    return bench.main(argv)
+
+
 def cmd_status(args) -> int:
     runs = []
     for path in args.paths:
@@ -401,7 +422,7 @@ def main(argv: list[str] | None = None) -> int:
             return {"run": cmd_run, "post": cmd_post, "models": cmd_models, "table2": cmd_study,
                     "lift-study": cmd_study, "modulation-study": cmd_study, "report": cmd_report,
                     "status": cmd_status, "single-phase": cmd_single_phase, "mesh-study": cmd_convergence,
-                    "time-study": cmd_convergence}[args.command](args)
+                    "time-study": cmd_convergence, "bench": cmd_bench}[args.command](args)
     except runner.Interrupted as e:
         print(f"run-case: {e}", file=sys.stderr)
         return 130

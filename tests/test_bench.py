@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from pycase import bench
+from pycase import bench, cli
 from pycase.config import make_config
 from pycase.mesh import INSERTION_GAP, insertion_radius
 
@@ -24,9 +24,11 @@ def test_prefill_places_parcels_without_overlap():
     assert pts[:, 2].min() >= 0.01 and pts[:, 2].max() <= cfg.mesh.length - 0.01
 
 
-def test_small_benchmark_record(tmp_path, built):
-    record = bench.benchmark(tmp_path, small=True, log=lambda *_: None)
-    assert json.loads((tmp_path / "smoke.json").read_text()) == record
+def test_small_benchmark_record(tmp_path, built, capsys):
+    """run-case bench --small (make bench's benchmark on the smoke pipe)."""
+    assert cli.main(["bench", "--small", "--out", str(tmp_path)]) == 0
+    assert "ours/stock" in capsys.readouterr().out
+    record = json.loads((tmp_path / "smoke.json").read_text())
     assert record["machine"]["cores"] >= 1 and record["git_commit"]
     entry = record["cases"]["2mm"]
     for solver in ("DPMFoam", "denseParticleFoamLoth", "denseParticleFoamLoth_np2"):
