@@ -29,5 +29,13 @@ export FOAM_APPBIN=/usr/bin
 export FOAM_USER_APPBIN="$PIPECFDDEM_ROOT/openfoam/platforms/bin"
 export FOAM_USER_LIBBIN="$PIPECFDDEM_ROOT/openfoam/platforms/lib"
 export PATH="$FOAM_USER_APPBIN:$WM_DIR:$PATH"
+# The compiler through ccache (deps.sh installs it): unchanged sources, in this
+# checkout or in another clone on the machine (CI's clean clone), compile in
+# seconds from the cache instead of minutes; the paths under the checkout are
+# hashed relative to it (CCACHE_BASEDIR).  Without ccache, the plain compiler.
+if [ -d /usr/lib/ccache ]; then
+    export PATH="/usr/lib/ccache:$PATH"
+    export CCACHE_BASEDIR="$PIPECFDDEM_ROOT"
+fi
 export LD_LIBRARY_PATH="$FOAM_USER_LIBBIN${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 unset _of_here
