@@ -353,8 +353,8 @@ PRESSURE_GRADIENT_FORCES = ("full", "carrier-acceleration")
 # volumeSpread method.  "divided": the paper's 64 parts, each in the cell
 # holding it; "axial-spline": the same parts, each shared with the cell's two
 # axial neighbours by the quadratic B-spline of its axial position, so that
-# the solids below a cross-section change smoothly as particles move (README,
-# Models: the fluid fraction).
+# the solids below a cross-section change smoothly as particles move (docs/models.md,
+# The fluid fraction).
 VOLUME_SPREADS = {"axial-spline": "axialSpline", "divided": "divided"}
 
 # Paper Table 2: row -> (C_v, U_f m/s, d m).  Rows 2, 6 and 9 are the same case.
@@ -370,7 +370,7 @@ TABLE2 = {
     9: (0.025, 4.5, 2.0e-3),
 }
 
-# Presets: what each trades against `paper` is in the README.
+# Presets: what each trades against `paper` is in docs/getting-started.md.
 PRESETS = {
     # A short pipe and coarse mesh, a few hundred particles, for tests and CI.
     "smoke": dict(

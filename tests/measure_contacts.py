@@ -1,5 +1,5 @@
 """Measure the contact models' restitution, energy and contact times (the
-numbers in the README and the issue notes).  Not a test: run it by hand,
+numbers in docs/models.md, Contacts).  Not a test: run it by hand,
     .venv/bin/python tests/measure_contacts.py
 (needs `make build`; a few seconds).  Uses the helpers of test_contacts.py."""
 import pathlib
