@@ -136,11 +136,13 @@ def _parser() -> argparse.ArgumentParser:
 
     for name, text in (("mesh-study", "one case on the paper's three meshes (about 6e4, 9e4, 1.1e5 cells on paper)"),
                        ("time-study", "one case averaged over windows ending at 1, 1.25 and 1.5 x the end time "
-                                      "(paper: 4, 5, 6 s)")):
+                                      "(paper: 4, 5, 6 s)"),
+                       ("coupling-study", "one case at CFD steps of 1e-3, 5e-4 and 2e-4 s (the paper's), the DEM "
+                                          "step kept: each against the paper's step")):
         conv = sub.add_parser(name, help=text)
         conv.add_argument("--preset", default="quick", help=f"one of {', '.join(PRESETS)} (default quick)")
         _case_options(conv)
-        if name == "mesh-study":
+        if name in ("mesh-study", "coupling-study"):
             conv.add_argument("--jobs", type=int, default=1, metavar="J", help="runs at a time (default 1)")
         conv.add_argument("--np", type=int, dest="n_procs", help="MPI processes per run (default: the preset's)")
         conv.add_argument("--out", type=Path, help=f"study folder (default runs/{name}-<preset>[-<case>][-<end>s][-w<window>s])")
@@ -352,6 +354,8 @@ def cmd_convergence(args) -> int:
     case = dict(_study_case(args), end_time=args.end_time, window=args.window)
     if args.command == "mesh-study":
         lines, paths = studies.mesh_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs, **case)
+    elif args.command == "coupling-study":
+        lines, paths = studies.coupling_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs, **case)
     else:
         lines, paths = studies.time_study(args.preset, folder, n_procs=args.n_procs, **case)
     for line in lines:
@@ -422,7 +426,7 @@ def main(argv: list[str] | None = None) -> int:
             return {"run": cmd_run, "post": cmd_post, "models": cmd_models, "table2": cmd_study,
                     "lift-study": cmd_study, "modulation-study": cmd_study, "report": cmd_report,
                     "status": cmd_status, "single-phase": cmd_single_phase, "mesh-study": cmd_convergence,
-                    "time-study": cmd_convergence, "bench": cmd_bench}[args.command](args)
+                    "time-study": cmd_convergence, "coupling-study": cmd_convergence, "bench": cmd_bench}[args.command](args)
     except runner.Interrupted as e:
         print(f"run-case: {e}", file=sys.stderr)
         return 130

@@ -266,7 +266,7 @@ def _convergence_row(line: dict) -> list[str]:
         return f"{d} ± {percent(f'd_{name}_stderr')}" + (f" (p {p})" if p else "")
 
     i_total = number("I_total", ".4f")
-    return [line["run"], line["status"], line.get("n_cells", ""), line.get("end_time_s", ""),
+    return [line["run"], line["status"], line.get("n_cells", ""), line.get("dt_cfd_s", ""), line.get("end_time_s", ""),
             line.get("averaging_window_s", ""), f"{i_total} ± {number('I_total_stderr', '.4f')}" if i_total else "",
             difference("I_total"), difference("alpha_p", True), difference("alpha_p_mean"),
             difference("Uz_fluid_m_s", True), difference("Uz_particle_m_s", True), difference("u_rms_m_s", True),
@@ -330,9 +330,10 @@ def report(path: Path) -> Path:
     elif (path / "convergence.csv").exists():
         with open(path / "convergence.csv") as f:
             table = list(csv.DictReader(f))
-        kind = "Mesh" if table and table[0]["run"].startswith("mesh") else "Simulated-time"
+        first = table[0]["run"] if table else ""
+        kind = "Mesh" if first.startswith("mesh") else "Coupling-interval" if first.startswith("dt-") else "Simulated-time"
         lines += [f"# {kind} study: {path.name}", "",
-                  "Each run against the last (the finest mesh / the longest time): the largest difference over "
+                  "Each run against the last (the finest mesh / the longest time / the paper's CFD step): the largest difference over "
                   "the rings of each profile relative to the reference profile's largest value, of the "
                   "area-mean alpha_p (d_alpha_p_mean), of I and of the collision rates in the pressure window "
                   "(pp, pw) relative to the reference's, with the combined standard error on the same scale. "
@@ -344,7 +345,7 @@ def report(path: Path) -> Path:
                   "chance that noise alone gives differences as large (chi-square of the rings' differences "
                   f"in their errors), and it differs when p is below {P_SIGMAS:.2%}, the chance of a normal "
                   f"error beyond {SIGMAS:g} sigma.", ""]
-        header = ["run", "status", "cells", "end (s)", "window (s)", "I_total", "d I_total", "d α_p (ring)",
+        header = ["run", "status", "cells", "CFD step (s)", "end (s)", "window (s)", "I_total", "d I_total", "d α_p (ring)",
                   "d α_p (area mean)", "d water U_z", "d particle U_z", "d u_RMS", "d pp /s", "d pw /s",
                   "the paper's < 3 %", "verdict"]
         lines += _table(header, [_convergence_row(line) for line in table]) + [""]

@@ -325,6 +325,10 @@ MESH_STUDY = (("coarse", 10 / 12, 170 / 200), ("medium", 1.0, 1.0), ("fine", 14 
 # Simulated times of the time study, as multiples of the preset's end time
 # (paper: 4, 5 and 6 s, each averaged over the 2 s before it)
 TIME_STUDY_FACTORS = (1.0, 1.25, 1.5)
+# CFD steps of the coupling-interval study, the paper's last (the reference);
+# the DEM step stays the case's (2e-5 s: 50, 25 and 10 DEM steps a CFD step,
+# within the 10-100 that the paper's section 2.1 allows)
+COUPLING_STUDY_STEPS = (1e-3, 5e-4, 2e-4)
 PAPER_DIFFERENCE = 0.03  # the paper: profiles and I differ by less than 3 % between meshes
 SIGMAS = 2.0  # a difference counts when it exceeds this many combined standard errors
 # A profile's differences count when noise alone would give ones as large
@@ -351,6 +355,18 @@ def mesh_plan(preset: str, **case) -> list[PlannedRun]:
         cfg.mesh.n_radial = max(2, round(base.mesh.n_radial * radial))
         cfg.mesh.n_axial = max(2, round(base.mesh.n_axial * axial))
         plan.append(PlannedRun(f"mesh-{name}", cfg.validate(), (), f"{name} mesh, {ogrid(cfg.mesh).n_cells} cells"))
+    return plan
+
+
+def coupling_plan(preset: str, **case) -> list[PlannedRun]:
+    """One case at the CFD steps of COUPLING_STUDY_STEPS, the DEM step kept."""
+    base = _case_config(preset, **case)
+    plan = []
+    for dt in COUPLING_STUDY_STEPS:
+        cfg = CaseConfig.from_dict(base.to_dict())
+        cfg.timing.dt_cfd = dt
+        sub_steps = round(dt / cfg.timing.dt_dem)
+        plan.append(PlannedRun(f"dt-{dt:g}", cfg.validate(), (), f"CFD step {dt:g} s ({sub_steps} DEM steps)"))
     return plan
 
 
@@ -399,7 +415,7 @@ def relative_differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -
     return out
 
 
-CONVERGENCE_COLUMNS = ["run", "status", "reason", "n_cells", "end_time_s", "averaging_window_s", "I_total",
+CONVERGENCE_COLUMNS = ["run", "status", "reason", "n_cells", "dt_cfd_s", "end_time_s", "averaging_window_s", "I_total",
                        "I_total_stderr", "I_excess", "d_I_total", "d_I_total_stderr", "d_I_excess",
                        "d_I_excess_stderr", "d_alpha_p", "d_alpha_p_stderr", "d_alpha_p_mean",
                        "d_alpha_p_mean_stderr", "d_Uz_fluid_m_s",
@@ -500,6 +516,31 @@ def mesh_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = N
         paths += plots.compare_runs(Path(folder) / "figures", "mesh-study", title,
                                     [(r.run.label, r.directory) for r in runs],
                                     parameter=("cells (–)", [ogrid(r.run.cfg.mesh).n_cells for r in runs]))
+    return _read_convergence(folder), paths
+
+
+def coupling_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = False,
+                   log=print, **case) -> tuple[list[dict], list[Path]]:
+    """The case at CFD steps of 1e-3, 5e-4 and 2e-4 s (the paper's), each
+    compared with the paper's step (convergence.csv, figures): whether a
+    longer coupling interval changes the results beyond their noise."""
+    plan = coupling_plan(preset, n_procs=n_procs, **case)
+    results = run_plan(plan, folder, jobs, quiet, log)
+    done = {r.run.name: _results_of(r.directory) for r in results if r.ok}
+    paper_step = done.get(plan[-1].name)
+    reference = (paper_step["summary"], paper_step["profiles"]) if paper_step else None
+    entries = [(r.run.name, r.status, r.reason, done.get(r.run.name, {})) for r in results]
+    extra = [{"n_cells": ogrid(r.run.cfg.mesh).n_cells, "dt_cfd_s": r.run.cfg.timing.dt_cfd,
+              "end_time_s": r.run.cfg.timing.end_time} for r in results]
+    paths = [_write_convergence(folder, _convergence_lines(entries, reference, extra))]
+    runs = [r for r in results if r.ok]
+    if runs:
+        cfg = plan[-1].cfg
+        title = (f"Coupling interval: C_v {cfg.cv * 100:g} %, U_f {cfg.uf:g} m/s, d {cfg.dp * 1e3:g} mm "
+                 f"(preset {preset}, DEM step {cfg.timing.dt_dem:g} s)")
+        paths += plots.compare_runs(Path(folder) / "figures", "coupling-study", title,
+                                    [(r.run.label, r.directory) for r in runs],
+                                    parameter=("CFD step (s)", [r.run.cfg.timing.dt_cfd for r in runs]))
     return _read_convergence(folder), paths
 
 

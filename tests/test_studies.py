@@ -380,8 +380,9 @@ def test_mesh_study_without_its_reference_says_so(tmp_path, fake, capsys):
     assert cli.main(["report", str(out)]) == 0  # blank differences, the reason in the verdict
     rows = {cells[0]: cells for row in (out / "report.md").read_text().splitlines() if row.startswith("| mesh-")
             for cells in [[c.strip() for c in row.strip("|").split("|")]]}
-    assert rows["mesh-coarse"][5].startswith("1.") and rows["mesh-coarse"][6:15] == [""] * 9
-    assert rows["mesh-coarse"][15] == "no reference yet: mesh-fine has not finished"
+    assert rows["mesh-coarse"][3] == ""  # the CFD step column: the coupling study's
+    assert rows["mesh-coarse"][6].startswith("1.") and rows["mesh-coarse"][7:16] == [""] * 9
+    assert rows["mesh-coarse"][16] == "no reference yet: mesh-fine has not finished"
     assert rows["mesh-fine"][1] == "failed"
 
 
@@ -532,3 +533,32 @@ def test_modulation_study_runs_the_case_on_and_off_and_reports_the_differences(t
 ])
 def test_a_study_folder_names_its_case_and_timing(argv, folder):
     assert cli._study_folder(cli._parser().parse_args(argv)) == Path(folder)
+
+
+def test_coupling_study_cli_and_report(tmp_path, fake, capsys):
+    """run-case coupling-study: the case at CFD steps of 1e-3, 5e-4 and
+    2e-4 s with the DEM step kept at 2e-5 s (50, 25 and 10 DEM steps a CFD
+    step), each run's own case.json saying so, compared with the paper's
+    2e-4 s step (the last, the reference), figures and a report."""
+    fake()
+    out = tmp_path / "coupling"
+    assert cli.main(["coupling-study", "--preset", "smoke", "--out", str(out)]) == 0
+    with open(out / "convergence.csv") as f:
+        lines = list(csv.DictReader(f))
+    assert [line["run"] for line in lines] == ["dt-0.001", "dt-0.0005", "dt-0.0002"]
+    assert [float(line["dt_cfd_s"]) for line in lines] == [1e-3, 5e-4, 2e-4]
+    for line in lines:
+        cfg = casegen.read_config(out / line["run"])
+        assert cfg.timing.dt_cfd == float(line["dt_cfd_s"]) and cfg.timing.dt_dem == 2e-5
+        assert cfg.timing.end_time == 0.2 and cfg.table2_row is None and cfg.cv == 0.005  # the preset's case
+    assert lines[-1]["verdict"] == "reference" and lines[0]["d_I_total"]
+    for stem in ("profiles", "collisions", "I"):
+        assert (out / "figures" / f"coupling-study-{stem}.png").exists()
+    assert "run-case: dt-0.0002 (" in capsys.readouterr().out
+    assert cli.main(["report", str(out)]) == 0
+    text = (out / "report.md").read_text()
+    assert "# Coupling-interval study" in text and "| CFD step (s) |" in text
+    assert [row for row in text.splitlines() if row.startswith("| dt-0.0002 | done | 15360 | 0.0002 |")]
+    # A case the study cannot run (an end time off the 0.05 s write grid) is refused before anything runs
+    assert cli.main(["coupling-study", "--preset", "smoke", "--out", str(tmp_path / "bad"), "--end-time", "0.23"]) == 2
+    assert not (tmp_path / "bad").exists()
