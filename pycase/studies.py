@@ -493,30 +493,42 @@ def _convergence_lines(entries: list[tuple[str, str, str, dict]], reference: tup
 
 
 def _results_of(run_dir: Path) -> dict:
-
     summary, profiles = read_results(run_dir)
     return {"summary": summary, "profiles": profiles}
+
+
+def _each_against_the_last(plan: list[PlannedRun], folder: Path, jobs: int, quiet: bool, log, study: str,
+                           title: str, parameter: tuple[str, object]) -> tuple[list[dict], list[Path]]:
+    """Run a plan whose last run is the reference, compare each run with it
+    (convergence.csv) and draw them side by side against `parameter`
+    (its axis label and a function of a run's config)."""
+    results = run_plan(plan, folder, jobs, quiet, log)
+    done = {r.run.name: _results_of(r.directory) for r in results if r.ok}
+    last = done.get(plan[-1].name)
+    reference = (last["summary"], last["profiles"]) if last else None
+    entries = [(r.run.name, r.status, r.reason, done.get(r.run.name, {})) for r in results]
+    extra = [{"n_cells": ogrid(r.run.cfg.mesh).n_cells, "dt_cfd_s": r.run.cfg.timing.dt_cfd,
+              "end_time_s": r.run.cfg.timing.end_time} for r in results]
+    paths = [_write_convergence(folder, _convergence_lines(entries, reference, extra))]
+    runs = [r for r in results if r.ok]
+    if runs:
+        label, value_of = parameter
+        paths += plots.compare_runs(Path(folder) / "figures", study, title, [(r.run.label, r.directory) for r in runs],
+                                    parameter=(label, [value_of(r.run.cfg) for r in runs]))
+    return _read_convergence(folder), paths
+
+
+def _case_title(cfg: CaseConfig) -> str:
+    return f"C_v {cfg.cv * 100:g} %, U_f {cfg.uf:g} m/s, d {cfg.dp * 1e3:g} mm"
 
 
 def mesh_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = False,
                log=print, **case) -> tuple[list[dict], list[Path]]:
     """The case on three meshes; each compared with the finest (convergence.csv, figures)."""
     plan = mesh_plan(preset, n_procs=n_procs, **case)
-    results = run_plan(plan, folder, jobs, quiet, log)
-    done = {r.run.name: _results_of(r.directory) for r in results if r.ok}
-    finest = done.get(plan[-1].name)
-    reference = (finest["summary"], finest["profiles"]) if finest else None
-    entries = [(r.run.name, r.status, r.reason, done.get(r.run.name, {})) for r in results]
-    extra = [{"n_cells": ogrid(r.run.cfg.mesh).n_cells, "end_time_s": r.run.cfg.timing.end_time} for r in results]
-    paths = [_write_convergence(folder, _convergence_lines(entries, reference, extra))]
-    runs = [r for r in results if r.ok]
-    if runs:
-        cfg = plan[1].cfg
-        title = (f"Mesh study: C_v {cfg.cv * 100:g} %, U_f {cfg.uf:g} m/s, d {cfg.dp * 1e3:g} mm (preset {preset})")
-        paths += plots.compare_runs(Path(folder) / "figures", "mesh-study", title,
-                                    [(r.run.label, r.directory) for r in runs],
-                                    parameter=("cells (–)", [ogrid(r.run.cfg.mesh).n_cells for r in runs]))
-    return _read_convergence(folder), paths
+    return _each_against_the_last(plan, folder, jobs, quiet, log, "mesh-study",
+                                  f"Mesh study: {_case_title(plan[1].cfg)} (preset {preset})",
+                                  ("cells (–)", lambda cfg: ogrid(cfg.mesh).n_cells))
 
 
 def coupling_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = False,
@@ -525,23 +537,10 @@ def coupling_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None
     compared with the paper's step (convergence.csv, figures): whether a
     longer coupling interval changes the results beyond their noise."""
     plan = coupling_plan(preset, n_procs=n_procs, **case)
-    results = run_plan(plan, folder, jobs, quiet, log)
-    done = {r.run.name: _results_of(r.directory) for r in results if r.ok}
-    paper_step = done.get(plan[-1].name)
-    reference = (paper_step["summary"], paper_step["profiles"]) if paper_step else None
-    entries = [(r.run.name, r.status, r.reason, done.get(r.run.name, {})) for r in results]
-    extra = [{"n_cells": ogrid(r.run.cfg.mesh).n_cells, "dt_cfd_s": r.run.cfg.timing.dt_cfd,
-              "end_time_s": r.run.cfg.timing.end_time} for r in results]
-    paths = [_write_convergence(folder, _convergence_lines(entries, reference, extra))]
-    runs = [r for r in results if r.ok]
-    if runs:
-        cfg = plan[-1].cfg
-        title = (f"Coupling interval: C_v {cfg.cv * 100:g} %, U_f {cfg.uf:g} m/s, d {cfg.dp * 1e3:g} mm "
-                 f"(preset {preset}, DEM step {cfg.timing.dt_dem:g} s)")
-        paths += plots.compare_runs(Path(folder) / "figures", "coupling-study", title,
-                                    [(r.run.label, r.directory) for r in runs],
-                                    parameter=("CFD step (s)", [r.run.cfg.timing.dt_cfd for r in runs]))
-    return _read_convergence(folder), paths
+    cfg = plan[-1].cfg
+    return _each_against_the_last(plan, folder, jobs, quiet, log, "coupling-study",
+                                  f"Coupling interval: {_case_title(cfg)} (preset {preset}, DEM step "
+                                  f"{cfg.timing.dt_dem:g} s)", ("CFD step (s)", lambda c: c.timing.dt_cfd))
 
 
 def time_study(preset: str, folder: Path, n_procs: int | None = None, quiet: bool = False, log=print,

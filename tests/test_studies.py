@@ -338,12 +338,17 @@ def test_convergence_verdict_judges_a_profile_over_all_its_rings():
     assert studies.convergence_verdict(diff) == "differs: alpha_p 12.0% ± 3.0% (p 0.01)"
 
 
+def run_convergence_study(command: str, out, exit_code: int = 0) -> list[dict]:
+    """A study command on smoke through the CLI; its convergence.csv lines."""
+    assert cli.main([command, "--preset", "smoke", "--out", str(out)]) == exit_code
+    with open(out / "convergence.csv") as f:
+        return list(csv.DictReader(f))
+
+
 def test_mesh_study_cli_and_report(tmp_path, fake, capsys):
     fake()
     out = tmp_path / "mesh"
-    assert cli.main(["mesh-study", "--preset", "smoke", "--out", str(out)]) == 0
-    with open(out / "convergence.csv") as f:
-        lines = list(csv.DictReader(f))
+    lines = run_convergence_study("mesh-study", out)
     assert [line["run"] for line in lines] == ["mesh-coarse", "mesh-medium", "mesh-fine"]
     assert [int(line["n_cells"]) for line in lines] == [11_424, 15_360, 19_008]
     # the reference row has no differences (not 0 +- the error of two runs)
@@ -368,9 +373,7 @@ def test_mesh_study_without_its_reference_says_so(tmp_path, fake, capsys):
     # differences and a verdict that says why (not blank numbers)
     fake(fail=["mesh-fine"])
     out = tmp_path / "mesh"
-    assert cli.main(["mesh-study", "--preset", "smoke", "--out", str(out)]) == 1
-    with open(out / "convergence.csv") as f:
-        lines = list(csv.DictReader(f))
+    lines = run_convergence_study("mesh-study", out, exit_code=1)
     assert [line["status"] for line in lines] == ["done", "done", "failed"]
     assert float(lines[0]["I_total"]) > 0 and lines[0]["d_I_total"] == ""
     assert lines[0]["verdict"] == lines[1]["verdict"] == "no reference yet: mesh-fine has not finished"
@@ -380,7 +383,7 @@ def test_mesh_study_without_its_reference_says_so(tmp_path, fake, capsys):
     assert cli.main(["report", str(out)]) == 0  # blank differences, the reason in the verdict
     rows = {cells[0]: cells for row in (out / "report.md").read_text().splitlines() if row.startswith("| mesh-")
             for cells in [[c.strip() for c in row.strip("|").split("|")]]}
-    assert rows["mesh-coarse"][3] == ""  # the CFD step column: the coupling study's
+    assert rows["mesh-coarse"][3] == "0.0002"  # the CFD step column
     assert rows["mesh-coarse"][6].startswith("1.") and rows["mesh-coarse"][7:16] == [""] * 9
     assert rows["mesh-coarse"][16] == "no reference yet: mesh-fine has not finished"
     assert rows["mesh-fine"][1] == "failed"
@@ -542,9 +545,7 @@ def test_coupling_study_cli_and_report(tmp_path, fake, capsys):
     2e-4 s step (the last, the reference), figures and a report."""
     fake()
     out = tmp_path / "coupling"
-    assert cli.main(["coupling-study", "--preset", "smoke", "--out", str(out)]) == 0
-    with open(out / "convergence.csv") as f:
-        lines = list(csv.DictReader(f))
+    lines = run_convergence_study("coupling-study", out)
     assert [line["run"] for line in lines] == ["dt-0.001", "dt-0.0005", "dt-0.0002"]
     assert [float(line["dt_cfd_s"]) for line in lines] == [1e-3, 5e-4, 2e-4]
     for line in lines:
