@@ -14,8 +14,6 @@ import collections
 import contextlib
 import math
 import os
-import re
-import shutil
 import signal
 import socket
 import subprocess
@@ -28,6 +26,7 @@ from rich.console import Console
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
 from . import foamenv
+from .timedirs import is_finished, latest_time, set_aside_incomplete_times, time_dirs  # noqa: F401 (runner.is_finished, runner.latest_time for callers)
 from .logs import CONTINUITY, COURANT, KINETIC, MASS, RESIDUAL, TIME, latest_parcels, log_progress, solver_analyzer
 from .casegen import read_config
 
@@ -245,85 +244,6 @@ def run_tool(run_dir: Path, args: list[str], log_name: str | None = None) -> Non
         raise RunError(f"{' '.join(args)} failed (exit {proc.returncode}); see {log}:\n{tail}")
 
 
-def _time_dirs(case: Path) -> list[float]:
-    out = []
-    for p in case.iterdir():
-        if p.is_dir() and re.fullmatch(r"[0-9.eE+-]+", p.name):
-            try:
-                out.append(float(p.name))
-            except ValueError:
-                pass
-    return sorted(out)
-
-
-# The last line OpenFOAM writes into every field file (IOobject::writeEndDivider)
-_END_DIVIDER = b"// ************************************************************************* //"
-
-
-def _written_files(time_dir: Path) -> set[str]:
-    """The field files a complete write must hold again: the top-level fields
-    and uniform/time (the cloud's files come and go with its particles)."""
-    names = {p.name for p in time_dir.iterdir() if p.is_file()}
-    return names | ({"uniform/time"} if (time_dir / "uniform" / "time").is_file() else set())
-
-
-def _complete(time_dir: Path, expected: set[str]) -> bool:
-    """A written time is complete when it holds every field file the previous
-    complete time held and every file in it ends with OpenFOAM's closing
-    divider (a kill -9 during the write leaves a file short or missing)."""
-    if not expected <= _written_files(time_dir):
-        return False
-    for path in time_dir.rglob("*"):
-        if path.is_file():
-            size = path.stat().st_size
-            with open(path, "rb") as f:
-                f.seek(max(0, size - 200))
-                if _END_DIVIDER not in f.read():
-                    return False
-    return True
-
-
-def set_aside_incomplete_times(run_dir: Path) -> list[Path]:
-    """Rename written times that a hard kill left half-written to
-    '<t>.incomplete' (no longer a time for OpenFOAM or post-processing);
-    returns them.  Checked in the run directory and every processor directory."""
-    moved = []
-    for case in [Path(run_dir), *sorted(Path(run_dir).glob("processor[0-9]*"))]:
-        times = [t for t in _time_dirs(case) if t > 0]
-        expected = _written_files(case / "0") if (case / "0").exists() else set()
-        for t in times:
-            tdir = case / _time_name(case, t)
-            if _complete(tdir, expected):
-                expected = _written_files(tdir)
-            else:
-                target = tdir.with_name(tdir.name + ".incomplete")
-                shutil.rmtree(target, ignore_errors=True)
-                tdir.rename(target)
-                moved.append(target)
-    return moved
-
-
-def _time_name(case: Path, t: float) -> str:
-    for p in case.iterdir():
-        if p.is_dir() and re.fullmatch(r"[0-9.eE+-]+", p.name):
-            with contextlib.suppress(ValueError):
-                if float(p.name) == t:
-                    return p.name
-    raise FileNotFoundError(f"no time directory {t:g} in {case}")
-
-
-def latest_time(run_dir: Path) -> float:
-    case = run_dir / "processor0" if (run_dir / "processor0").exists() else run_dir
-    times = _time_dirs(case)
-    return times[-1] if times else 0.0
-
-
-def is_finished(run_dir: Path, cfg) -> bool:
-    """Run to its end time and post-processed."""
-    return (run_dir / "results" / "summary.json").exists() and \
-        latest_time(run_dir) >= cfg.timing.end_time - 1e-9
-
-
 # A run whose output goes to a file (nohup, a batch job) or that is one of a
 # study's gets a status line this often instead of the live bar, which a file
 # cannot show
@@ -511,6 +431,6 @@ def _run_case(run_dir: Path, quiet: bool, log) -> dict:
             set_aside_incomplete_times(run_dir)
             # reconstructPar fails when there is nothing new (a run stopped
             # before its first write)
-            if set(_time_dirs(run_dir / "processor0")) - set(_time_dirs(run_dir)):
+            if set(time_dirs(run_dir / "processor0")) - set(time_dirs(run_dir)):
                 run_tool(run_dir, ["reconstructPar", "-newTimes"])
     return timings

@@ -10,7 +10,7 @@ from pathlib import Path
 PACKAGE = Path(__file__).resolve().parents[1] / "pycase"
 
 LAYERS = [
-    {"atomic", "dem", "foamenv"},
+    {"atomic", "dem", "foamenv", "timedirs"},
     {"mesh"},
     {"config"},
     {"casegen", "models", "forces"},

@@ -19,7 +19,7 @@ from .. import foamenv, plots, render
 from ..atomic import atomic_write
 from ..casegen import case_parameters, read_config
 from ..logs import solver_log
-from ..runner import latest_time
+from ..timedirs import latest_time
 from .readers import cloud_at_times, collision_counts, momentum_balance, plane_samples, slab_samples, surface_field_value
 
 N_BATCHES = 5
