@@ -64,10 +64,22 @@ def _version() -> str:
     return number + (f" (commit {commit[:12]})" if commit and commit != "unknown" else "")
 
 
+class _VersionAction(argparse.Action):
+    """--version, worked out only when asked for (it runs git)."""
+
+    def __init__(self, option_strings, dest, **kwargs):
+        super().__init__(option_strings, dest, nargs=0, default=argparse.SUPPRESS,
+                         help="show the version and the checkout's commit, and exit")
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        print(f"run-case {_version()}")
+        parser.exit()
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="run-case", description=__doc__, epilog=EPILOG,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--version", action="version", version=f"run-case {_version()}")
+    p.add_argument("--version", action=_VersionAction)
     sub = p.add_subparsers(dest="command", required=True)
 
     run = sub.add_parser("run", help="generate, run and post-process one case")
