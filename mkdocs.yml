@@ -28,6 +28,9 @@ nav:
   - Verification: verification.md
   - Performance: performance.md
   - Parallel runs and clusters: clusters.md
+  - Results:
+      - results/index.md
+      - Lift map, quick water run: results/lift-map-quick-water/README.md
   - Limits: limits.md
   - Tests: testing.md
   - Contributing: contributing.md

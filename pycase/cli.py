@@ -11,9 +11,9 @@ import sys
 from importlib import metadata
 from pathlib import Path
 
-from . import bench, foamenv, models, report, runner, studies
+from . import bench, foamenv, liftmap, models, report, runner, studies
 from .casegen import disk_estimate, git_commit, read_config
-from .config import LIFT_MODELS, PRESETS, PRESSURE_GRADIENT_FORCES, TABLE2, VOLUME_SPREADS, WALL_FUNCTIONS, ConfigError, load_config_file, make_config, retimed
+from .config import LIFT_MODELS, LOTH_SPIN_READINGS, PRESETS, SLIP_READINGS, PRESSURE_GRADIENT_FORCES, TABLE2, VOLUME_SPREADS, WALL_FUNCTIONS, ConfigError, load_config_file, make_config, retimed
 from .models import MODELS
 from .run import Run
 
@@ -95,6 +95,12 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--preset", help=f"one of {', '.join(PRESETS)} (default quick)")
     run.add_argument("--lift", choices=LIFT_MODELS,
                      help="lift set: Loth shear+spin (default), Saffman-Mei + Magnus, or none")
+    run.add_argument("--lift-slip", choices=SLIP_READINGS,
+                     help="the slip the lift sees: instantaneous, with the random walk's u' (default, the paper's "
+                          "text), or mean")
+    run.add_argument("--loth-spin", choices=LOTH_SPIN_READINGS,
+                     help="the spin of Loth's spin lift: absolute, the bead's own (default, paper Eq. 12); relative, "
+                          "its spin less half the fluid vorticity; equilibrium, half the fluid vorticity")
     run.add_argument("--pressure-gradient", choices=PRESSURE_GRADIENT_FORCES,
                      help="pressure-gradient force on the particles: full, the paper's -V_p grad p with the "
                           "frictional gradient (default); carrier-acceleration, OpenFOAM's rho_f V DU_f/Dt "
@@ -110,6 +116,9 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--seed", type=int, help="seed of the random draws (injection positions, random walk; default 1)")
     run.add_argument("--turbulence-modulation", choices=("on", "off"),
                      help="Crowe's turbulence modulation by the particles in the water's k-epsilon (default on)")
+    run.add_argument("--modulation-slip", choices=SLIP_READINGS,
+                     help="the slip of Crowe's Re_p and |u - v|^2: instantaneous, with the random walk's u' "
+                          "(default, the paper's text), or mean (its Eq. 9)")
     run.add_argument("--wall-function", choices=list(WALL_FUNCTIONS),
                      help="k-epsilon wall treatment: standard log law (default) or Spalding's law (any y+)")
     run.add_argument("--out", type=Path, help="run directory (default runs/<preset>-<case>)")
@@ -187,6 +196,12 @@ def _parser() -> argparse.ArgumentParser:
         ev.add_argument(f"--{name}", type=float, metavar="X", help=text)
     pl = msub.add_parser("plot", help="draw the lift coefficient curves to a PNG")
     pl.add_argument("--out", type=Path, default=Path("lift_coefficients.png"))
+    lm = msub.add_parser("lift-map", help="the net radial lift of each lift model and reading across the pipe, "
+                                          "in a water run's developed profile (CSV, JSON, PNG)")
+    lm.add_argument("water_run", type=Path, help="a finished single-phase run (run-case run --cv 0)")
+    lm.add_argument("--dp", type=float, metavar="MM", help="bead diameter in mm (default: the run's)")
+    lm.add_argument("--rho-p", type=float, metavar="KG_M3", help="bead density in kg/m^3 (default: the run's)")
+    lm.add_argument("--out", type=Path, help="output folder (default WATER_RUN/lift-map)")
     return p
 
 
@@ -258,7 +273,8 @@ def _config_from_args(args):
         end_time=args.end_time, window=args.window, n_procs=args.n_procs, lift=args.lift, dt_dem=args.dt_dem, seed=args.seed,
         turbulence_modulation=None if args.turbulence_modulation is None else args.turbulence_modulation == "on",
         wall_function=args.wall_function, pressure_gradient=args.pressure_gradient,
-        volume_spread=args.volume_spread)
+        volume_spread=args.volume_spread, lift_slip=args.lift_slip, loth_spin=args.loth_spin,
+        modulation_slip=args.modulation_slip)
 
 
 def _default_out(cfg) -> Path:
@@ -421,6 +437,19 @@ def cmd_report(args) -> int:
 
 
 def cmd_models(args) -> int:
+    if args.models_command == "lift-map":
+        profile = liftmap.water_profile(args.water_run)
+        cfg = read_config(args.water_run)
+        d = cfg.dp if args.dp is None else args.dp / 1000.0
+        rho_p = cfg.material.rho_p if args.rho_p is None else args.rho_p
+        if not (d > 0 and rho_p > profile.rho_f):
+            raise ConfigError("dp/rho-p", f"{d * 1000:g} mm, {rho_p:g} kg/m^3", "not a bead that settles",
+                              f"d > 0 and rho_p > {profile.rho_f:g} kg/m^3")
+        out = args.out or args.water_run / "lift-map"
+        result = liftmap.lift_map(profile, out / "cases", d, rho_p)
+        paths = liftmap.write(result, out)
+        print("run-case: wrote " + ", ".join(str(p) for p in paths))
+        return 0
     if args.models_command == "plot":
         models.plot(args.out)
         print(f"run-case: wrote {args.out}")

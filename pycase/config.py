@@ -118,6 +118,11 @@ class CaseConfig:
     lift: str = "loth"  # lift set: see LIFT_MODELS
     pressure_gradient: str = "full"  # pressure-gradient force: see PRESSURE_GRADIENT_FORCES
     volume_spread: str = "axial-spline"  # how a particle's volume reaches the cells: see VOLUME_SPREADS
+    # Readings the paper leaves open (docs/models.md, Readings of the lift, and
+    # Turbulence modulation): see SLIP_READINGS and LOTH_SPIN_READINGS
+    lift_slip: str = "instantaneous"  # the slip the lift models see
+    loth_spin: str = "absolute"  # the spin of Loth's spin part
+    modulation_slip: str = "instantaneous"  # the slip of Crowe's Re_p and |u - v|^2
     preset: str = "quick"
     table2_row: int | None = None
     n_procs: int = 1
@@ -222,6 +227,9 @@ class CaseConfig:
              "unknown pressure-gradient force", ", ".join(PRESSURE_GRADIENT_FORCES))
         need(self.volume_spread in VOLUME_SPREADS, "volume_spread", self.volume_spread,
              "unknown volume spread", ", ".join(VOLUME_SPREADS))
+        for name, known in (("lift_slip", SLIP_READINGS), ("loth_spin", LOTH_SPIN_READINGS),
+                            ("modulation_slip", SLIP_READINGS)):
+            need(getattr(self, name) in known, name, getattr(self, name), "unknown reading", ", ".join(known))
         if self.table2_row is not None:
             need(self.table2_row in TABLE2, "table2_row", self.table2_row, "no such Table 2 row", "1-9")
         need(isinstance(self.cv, (int, float)) and math.isfinite(self.cv) and 0 <= self.cv < 0.60,
@@ -343,6 +351,16 @@ WALL_FUNCTIONS = {"standard": ("nutkWallFunction", False), "spalding": ("nutUSpa
 # Lift sets (cases/verticalPipe/constant/liftModels/<name>)
 LIFT_MODELS = ("loth", "saffman-magnus", "none")
 
+# Which slip a model sees (docs/models.md, Readings of the lift): "instantaneous",
+# the carrier velocity with the random walk's u' (the paper's text after Eq. 24:
+# the instantaneous velocity in all the models); "mean", u' removed (Eq. 9
+# writes Crowe's Re_p with the mean fluid velocity).
+SLIP_READINGS = ("instantaneous", "mean")
+# The spin of Loth's spin lift: "absolute", the particle's own spin Omega_p (the
+# paper's Eq. 12); "relative", Omega_p - omega_f/2; "equilibrium", omega_f/2
+# (a torque-free sphere in shear at low Re), whatever the DEM spin.
+LOTH_SPIN_READINGS = ("absolute", "relative", "equilibrium")
+
 # Pressure-gradient forces (cases/verticalPipe/constant/pressureGradientForces/<name>).
 # "full": the paper's F_p = -V_p grad p (Eq. 20), the water taking -alpha_f grad p;
 # "carrier-acceleration": OpenFOAM's rho_f V DU_f/Dt, the water taking all of -grad p
@@ -409,7 +427,8 @@ def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: flo
                 dt_cfd: float | None = None, window: float | None = None,
                 seed: int | None = None, turbulence_modulation: bool | None = None,
                 wall_function: str | None = None, pressure_gradient: str | None = None,
-                volume_spread: str | None = None) -> CaseConfig:
+                volume_spread: str | None = None, lift_slip: str | None = None, loth_spin: str | None = None,
+                modulation_slip: str | None = None) -> CaseConfig:
     """A validated config from a preset, optionally a Table 2 row, and overrides (SI)."""
     if preset not in PRESETS:
         raise ConfigError("preset", preset, "unknown preset", ", ".join(PRESETS))
@@ -432,7 +451,8 @@ def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: flo
         data["cv"], data["uf"], data["dp"] = TABLE2[table2_row]
         data["table2_row"] = table2_row
     for name, value in (("cv", cv), ("uf", uf), ("dp", dp), ("lift", lift), ("pressure_gradient", pressure_gradient),
-                        ("volume_spread", volume_spread)):
+                        ("volume_spread", volume_spread), ("lift_slip", lift_slip), ("loth_spin", loth_spin),
+                        ("modulation_slip", modulation_slip)):
         if value is not None:
             data[name] = value
     if end_time is not None or window is not None:

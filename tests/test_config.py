@@ -161,6 +161,9 @@ BAD_CONFIGS = [
     (lambda c: setattr(c, "seed", 1.5), "seed"),
     (lambda c: setattr(c, "pressure_gradient", "openfoam"), "pressure_gradient"),
     (lambda c: setattr(c, "volume_spread", "gaussian"), "volume_spread"),
+    (lambda c: setattr(c, "lift_slip", "average"), "lift_slip"),
+    (lambda c: setattr(c, "loth_spin", "free"), "loth_spin"),
+    (lambda c: setattr(c, "modulation_slip", "mean-square"), "modulation_slip"),
 ]
 
 
@@ -234,6 +237,34 @@ def test_volume_spread_default_and_older_runs(tmp_path):
     assert casegen.read_config(case).volume_spread == "divided"
     old = make_config("smoke", volume_spread="divided")
     assert FoamFile(casegen.generate(old, tmp_path / "old") / "system" / "caseParameters")["volumeSpread"] == "divided"
+
+
+def test_readings_default_and_reach_the_dictionaries(tmp_path):
+    """The readings the paper leaves open default to the paper's text (the
+    instantaneous slip, the bead's own spin), which every run before the
+    options used, so an older case.json reads back with them; a chosen
+    reading reaches the lift models' and the cloud's dictionaries."""
+    import json
+
+    from foamlib import FoamFile
+
+    from pycase import casegen
+    cfg = make_config("smoke")
+    assert (cfg.lift_slip, cfg.loth_spin, cfg.modulation_slip) == ("instantaneous", "absolute", "instantaneous")
+    case = casegen.generate(cfg, tmp_path / "new")
+    record = json.loads((case / "case.json").read_text())
+    for name in ("lift_slip", "loth_spin", "modulation_slip"):
+        del record["config"][name]
+    (case / "case.json").write_text(json.dumps(record))
+    assert casegen.read_config(case) == cfg
+    chosen = make_config("smoke", lift_slip="mean", loth_spin="relative", modulation_slip="mean")
+    case = casegen.generate(chosen, tmp_path / "chosen")
+    parameters = FoamFile(case / "system" / "caseParameters")
+    assert (parameters["liftSlip"], parameters["lothSpin"], parameters["modulationSlip"]) == ("mean", "relative", "mean")
+    loth = (case / "constant" / "liftModels" / "loth").read_text()
+    assert "slip            $liftSlip;" in loth and "spin            $lothSpin;" in loth
+    assert (case / "constant" / "liftModels" / "saffman-magnus").read_text().count("$liftSlip") == 2
+    assert "modulationSlip  $modulationSlip;" in (case / "constant" / "kinematicCloudProperties").read_text()
 
 
 BAD_CONFIG_FILES = [

@@ -4,14 +4,12 @@ written out here, and directions.  Coefficients come from the C++
 correlations, which test_correlations.py pins to hand values; what is tested
 here is how each class assembles its force: prefactors, vectors, signs."""
 import math
-import subprocess
 
 import numpy as np
 import pytest
-from foamlib import FoamFile
 
-from pycase import casegen, foamenv, forces
-from pycase.config import WATER_DENSITY as RHO, WATER_VISCOSITY as MU, make_config
+from pycase import forces, liftmap
+from pycase.config import WATER_DENSITY as RHO, WATER_VISCOSITY as MU
 from pycase.models import evaluate as coeff
 
 pytestmark = pytest.mark.solver
@@ -24,17 +22,10 @@ D = 2e-3
 REL = 1e-6
 
 
-def case_with_lift(tmp_path_factory, lift, pressure_gradient="full"):
-    cfg = make_config("smoke", lift=lift, pressure_gradient=pressure_gradient)
-    case = casegen.generate(cfg, tmp_path_factory.mktemp(f"{lift}-{pressure_gradient}") / "case")
-    with FoamFile(case / "system" / "caseParameters") as f:
-        f["injectionModel"] = "manual"
-        f["dispersionModel"] = "none"
-    positions = FoamFile(case / "constant" / "kinematicCloudPositions")
-    positions[None] = [[0.0, 0.0, 0.3]]
-    positions.class_ = "vectorField"
-    subprocess.run(["blockMesh"], cwd=case, env=foamenv.environment(), capture_output=True, check=True)
-    return case
+def case_with_lift(tmp_path_factory, lift, pressure_gradient="full", **readings):
+    name = "-".join([lift, pressure_gradient, *readings.values()])
+    return liftmap.force_case(tmp_path_factory.mktemp(name) / "case", lift, pressure_gradient=pressure_gradient,
+                              **readings)
 
 
 @pytest.fixture(scope="module")
@@ -51,6 +42,22 @@ def carrier_acceleration(tmp_path_factory, built):
 @pytest.fixture(scope="module")
 def saffman_magnus(tmp_path_factory, built):
     return case_with_lift(tmp_path_factory, "saffman-magnus")
+
+
+@pytest.fixture(scope="module")
+def loth_relative_spin(tmp_path_factory, built):
+    return case_with_lift(tmp_path_factory, "loth", loth_spin="relative")
+
+
+@pytest.fixture(scope="module")
+def loth_equilibrium_spin(tmp_path_factory, built):
+    return case_with_lift(tmp_path_factory, "loth", loth_spin="equilibrium")
+
+
+@pytest.fixture(scope="module")
+def mean_slip(tmp_path_factory, built):
+    """Loth lift and Crowe's sources fed with the mean slip (u' removed)."""
+    return case_with_lift(tmp_path_factory, "loth", lift_slip="mean", modulation_slip="mean")
 
 
 def slip(out, up):
@@ -215,6 +222,105 @@ def test_spin_lift_direction(loth, saffman_magnus):
     assert magnus[1] > 0
     # Without shear there is no Saffman-Mei force.
     assert np.allclose(out["forces"]["SaffmanMeiLift"]["Su"], 0)
+
+
+def loth_parts(out, ur, spin):
+    """Loth's shear and spin parts (N) for slip ur, the cell's vorticity and
+    the spin `spin`, from the C++ coefficients (test_correlations pins them)."""
+    omega = np.array(out["omega_cell"])
+    magur, magw, mags = np.linalg.norm(ur), np.linalg.norm(omega), np.linalg.norm(spin)
+    scale = math.pi / 8 * RHO * D**2 * magur
+    cl_shear = coeff("loth", re=out["Re_lift"], omega_star=magw * D / magur)["C_L_shear"]
+    shear = scale * cl_shear * np.cross(ur, omega) / magw
+    if mags == 0:
+        return shear, np.zeros(3)
+    cl_spin = coeff("loth", re=out["Re_lift"], spin_star=mags * D / magur)["C_L_spin"]
+    return shear, scale * cl_spin * np.cross(ur, spin) / mags
+
+
+def test_loth_spin_readings(loth, loth_relative_spin, loth_equilibrium_spin):
+    """The spin of Loth's spin part, by the reading (docs/models.md, Readings
+    of the lift).  Carrier (4.5 - 100 x) e_z, vorticity +100 e_y, the bead
+    lagging by 0.3 m/s (Re_p about 600).  A bead spinning at half the
+    vorticity: absolute gives shear + spin part, relative the shear part only.
+    A bead spun by a collision about z: equilibrium ignores it and takes
+    half the vorticity.  The spin part of omega_f/2 pushes the lagging bead
+    towards the faster water (-x); relative with a bead at rest reverses it."""
+    position = (0.002, 0.001, 0.305)
+    probe = forces.evaluate(loth, position=position, uc0=4.5, shear=-100)
+    up = (0.0, 0.0, probe["Uc"][2] - 0.3)
+    half_vorticity = np.array([0.0, 50.0, 0.0])
+
+    def run(case, spin):
+        out = forces.evaluate(case, position=position, up=up, spin=tuple(spin), uc0=4.5, shear=-100)
+        out["Re_lift"] = out["Re"]
+        assert out["omega_cell"][1] == pytest.approx(100, rel=1e-3)
+        return out, slip(out, up), np.array(out["forces"]["LothLift"]["Su"])
+
+    out, ur, absolute = run(loth, half_vorticity)
+    shear, spin_part = loth_parts(out, ur, half_vorticity)
+    assert absolute == pytest.approx(shear + spin_part, rel=1e-4, abs=1e-12)
+    assert spin_part[0] < 0 and abs(spin_part[0]) > 100 * abs(spin_part[1])  # towards the faster water
+
+    # The readings take half the vorticity the class sees, the cell's (which
+    # is 100 to 1e-3 on this mesh): a bead spun at exactly 50 rad/s keeps a
+    # relative spin of that difference.
+    out, ur, relative = run(loth_relative_spin, half_vorticity)
+    shear, residual = loth_parts(out, ur, half_vorticity - np.array(out["omega_cell"]) / 2)
+    assert relative == pytest.approx(shear + residual, rel=1e-4, abs=1e-12)
+    assert np.linalg.norm(relative - shear) < 0.01 * np.linalg.norm(spin_part)  # the spin part is gone
+    out, ur, relative_at_rest = run(loth_relative_spin, np.zeros(3))
+    shear, reversed_spin = loth_parts(out, ur, -np.array(out["omega_cell"]) / 2)
+    assert relative_at_rest == pytest.approx(shear + reversed_spin, rel=1e-4, abs=1e-12)
+    assert reversed_spin[0] > 0  # towards the slower water
+
+    out, ur, equilibrium = run(loth_equilibrium_spin, (0.0, 0.0, 300.0))
+    assert equilibrium == pytest.approx(sum(loth_parts(out, ur, np.array(out["omega_cell"]) / 2)), rel=1e-4,
+                                        abs=1e-12)
+    assert np.linalg.norm(equilibrium - absolute) < 1e-3 * np.linalg.norm(absolute)
+
+
+def test_lift_slip_readings(loth, mean_slip):
+    """The slip the lift sees, by the reading: instantaneous takes the carrier
+    velocity with the eddy's u' (as the drag does), mean without it, and
+    Re_p from that slip.  Same bead, same eddy, different lifts."""
+    position = (0.002, 0.001, 0.305)
+    probe = forces.evaluate(loth, position=position, uc0=4.5, shear=-100)
+    up = (0.0, 0.0, probe["Uc"][2] - 0.05)
+    u_turb = np.array([0.04, 0.0, 0.15])
+    lifts = {}
+    for name, case in (("instantaneous", loth), ("mean", mean_slip)):
+        out = forces.evaluate(case, position=position, up=up, u_turb=tuple(u_turb), uc0=4.5, shear=-100)
+        assert out["Uc"] == pytest.approx(np.array(probe["Uc"]) + u_turb, rel=1e-12)  # the forces' carrier velocity
+        ur = slip(out, up) - (u_turb if name == "mean" else 0)
+        out["Re_lift"] = RHO * np.linalg.norm(ur) * D / MU
+        if name == "instantaneous":
+            assert out["Re_lift"] == pytest.approx(out["Re"], rel=1e-9)  # the drag's Re_p
+        lifts[name] = np.array(out["forces"]["LothLift"]["Su"])
+        assert lifts[name] == pytest.approx(loth_parts(out, ur, np.zeros(3))[0], rel=1e-4, abs=1e-12)
+    # With u' = 0.15 m/s on a 0.05 m/s lag, the two differ in size and in Re_p branch
+    assert np.linalg.norm(lifts["instantaneous"] - lifts["mean"]) > 0.5 * np.linalg.norm(lifts["mean"])
+
+
+def test_crowe_source_slip_readings(loth, mean_slip):
+    """Crowe's sources of one bead (paper Eqs. 5-9), written out here:
+    S_k V = 3 pi mu d f_p |u - v|^2, S_eps V = rho C'eps3 nu^2 f_p |u - v|^2/d,
+    f_p = 1 + 0.15 Re_p^0.687, C'eps3 = 1.92 x 0.085 Re_p^1.416, with the
+    slip of the reading.  Their ratio is C'eps3 nu/(3 pi d^2), about
+    4.3e-3 Re_p^1.416 1/s for 2 mm beads in water."""
+    up = (0.0, 0.0, 0.1)
+    u_turb = np.array([0.1, 0.0, 0.3])
+    nu = MU / RHO
+    for case, seen in ((loth, u_turb), (mean_slip, np.zeros(3))):
+        out = forces.evaluate(case, up=up, uc0=1.0, u_turb=tuple(u_turb))
+        ur2 = float(np.sum((np.array(out["Uc"]) - u_turb + seen - np.array(up)) ** 2))
+        re = math.sqrt(ur2) * D / nu
+        fp = 1 + 0.15 * re**0.687
+        assert out["crowe"]["k_power_W"] == pytest.approx(3 * math.pi * MU * D * fp * ur2, rel=1e-9)
+        assert out["crowe"]["epsilon_rate"] == pytest.approx(
+            RHO * 1.92 * 0.085 * re**1.416 * nu**2 * fp * ur2 / D, rel=1e-9)
+        ratio = out["crowe"]["epsilon_rate"] / out["crowe"]["k_power_W"]
+        assert ratio / re**1.416 == pytest.approx(4.34e-3, rel=2e-3)
 
 
 def test_saffman_mei_pushes_lagging_particle_to_faster_fluid(saffman_magnus):

@@ -8,9 +8,11 @@ import shutil
 import numpy as np
 import pytest
 
-from pycase import cli, runner
+from pycase import cli, liftmap, runner
 from pycase.casegen import disk_estimate, read_config
 from pycase.config import WATER_DENSITY, WATER_VISCOSITY
+from pycase.post.readers import plane_samples
+from pycase.post.results import equal_area_edges, section_ring_means
 from pycase.validation import colebrook_friction_factor
 from reference_runs import (FLOORS, N_SIGMA, RUNS, differences, exact_differences, machine_kind, make_run,
                             read_reference, read_run)
@@ -276,6 +278,39 @@ def test_profiles_directions(particles, water):
     assert np.isfinite(prof["Uz_particle_m_s"]).sum() >= 3
     assert np.nanmin(prof["Uz_particle_m_s"]) > 0
     assert math.isfinite(summary["mean_slip_velocity_m_s"])
+
+
+def test_lift_map_reads_the_water_profile(water):
+    """The lift map's profile (pycase.liftmap.water_profile: the profile
+    plane's faces pooled over the window, binned and fitted by a smoothing
+    spline even in r) against ring means made the way profiles.csv makes
+    them (the faces clipped per ring, post.results.section_ring_means) and
+    averaged over the window's times: the fit, area-averaged over each ring,
+    gives the same U_z within 1 % (3 % in the wall ring, whose steep gradient
+    the bins round).  k within 20 %: this water is still developing (its k
+    rises five-fold across the 0.45-0.63 ring between faces 0.1 R apart,
+    where the faces' piecewise-constant values and a smooth fit differ by
+    15 %); on the developed quick water run the two agree within 3 %.  U
+    falls and k rises towards the wall; the frictional gradient is the run's."""
+    out, summary, prof = water
+    cfg = read_config(out)
+    edges = equal_area_edges(len(prof["r_over_R"]))
+    samples = [s for t, s in plane_samples(out).items()
+               if cfg.timing.average_start - 1e-9 <= t <= cfg.timing.average_end + 1e-9]
+    rings = [section_ring_means(s, cfg.mesh.diameter / 2, edges) for s in samples]
+    ring_u = np.mean([r["U.water"][:, 2] for r in rings], axis=0)
+    ring_k = np.mean([r["k.water"] for r in rings], axis=0)
+    assert ring_u == pytest.approx(prof["Uz_fluid_m_s"], rel=1e-6)  # the same rings as profiles.csv
+    fine = np.linspace(0, 1, 801)
+    profile = liftmap.water_profile(out, radii=fine)
+    for i, (lo, hi) in enumerate(zip(edges[:-1], edges[1:])):
+        ring = (fine >= lo) & (fine <= hi)
+        weights = fine[ring] + 1e-12  # area: r dr
+        assert np.average(profile.uz[ring], weights=weights) == pytest.approx(
+            ring_u[i], rel=0.03 if i == len(edges) - 2 else 0.01)
+        assert np.average(profile.k[ring], weights=weights) == pytest.approx(ring_k[i], rel=0.2)
+    assert np.all(profile.duz_dr[1:] < 0) and profile.k[-1] > profile.k[0]
+    assert profile.frictional_gradient == pytest.approx(summary["momentum_balance"]["frictional_gradient_Pa_m"])
 
 
 def test_rerun_resumes_without_recomputing(water, capsys):

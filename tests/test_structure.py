@@ -17,7 +17,7 @@ LAYERS = [
     {"logs"},
     {"runner"},
     {"post.readers"},
-    {"validation", "contacts", "render"},
+    {"validation", "contacts", "render", "liftmap"},
     {"plots"},
     {"post.results", "post"},
     {"run", "bench"},

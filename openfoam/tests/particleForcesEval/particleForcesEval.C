@@ -13,22 +13,27 @@ Description
     pressure less the water's hydrostatic head (-pressureGradient, Pa/m;
     the solver's kinematic p = G.x/rho_c), and
     prints one JSON object: the carrier velocity and vorticity seen at the
-    particle, Re_p, and for each force its explicit part Su and implicit
+    particle, Re_p, Crowe's turbulence sources of the particle per second
+    (with the cloud's modulationSlip reading), and for each force its explicit part Su and implicit
     coefficient Sp (F = Su + Sp (U_c - U_p)), and its non-coupled part
     (gravity is one: it does not act on the carrier).  With -steps N it then
     applies the cloud functions' per-step action N times (fluidTorque: the
     spin under the fluid torque) and prints the spin history.  tests/test_forces.py compares
-    them with hand formulas, in magnitude and direction.
+    them with hand formulas, in magnitude and direction.  With -states FILE
+    it prints, instead, one line of forces for each carrier and particle
+    state of the file (the lift map, pycase.liftmap).
 
 Usage
     particleForcesEval -case DIR [-position "(x y z)"] [-Up "(u v w)"]
-        [-spin "(wx wy wz)"] [-Uc0 U] [-shear S] [-strain A] [-d D] [-rhoP RHO]
+        [-spin "(wx wy wz)"] [-UTurb "(ux uy uz)"] [-Uc0 U] [-shear S] [-strain A] [-d D] [-rhoP RHO]
         [-alpha ALPHA] [-pressureGradient "(gx gy gz)"]
         [-steps N -dt DT]
+    particleForcesEval -case DIR -states FILE [-position "(x y z)"] [-d D] [-rhoP RHO]
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
 #include "pipeCloud.H"
+#include "IFstream.H"
 
 int main(int argc, char *argv[])
 {
@@ -38,6 +43,12 @@ int main(int argc, char *argv[])
     argList::addOption("position", "point", "particle centre");
     argList::addOption("Up", "vector", "particle velocity");
     argList::addOption("spin", "vector", "particle angular velocity");
+    argList::addOption
+    (
+        "UTurb",
+        "vector",
+        "the random walk's u' held by the particle, added to the carrier velocity it sees"
+    );
     argList::addOption("Uc0", "scalar", "carrier axial velocity at x = 0");
     argList::addOption("shear", "scalar", "carrier dU_z/dx");
     argList::addOption("strain", "scalar", "carrier dU_z/dz (convective acceleration)");
@@ -50,6 +61,14 @@ int main(int argc, char *argv[])
         "vector",
         "gradient of the pressure less the hydrostatic head, Pa/m (uniform; default 0)"
     );
+    argList::addOption
+    (
+        "states",
+        "file",
+        "instead, one line of forces for each state of the file (their number,"
+        " then per state: Uc0 shear Up(3) spin(3) UTurb(3)), the particle at the"
+        " centre of the cell holding -position, the carrier (Uc0 + shear (x - x_p)) e_z"
+    );
     argList::addOption("steps", "label", "then apply the cloud functions' postMove this many times");
     argList::addOption("dt", "scalar", "step of those postMove calls");
 
@@ -61,12 +80,14 @@ int main(int argc, char *argv[])
     const point position(args.getOrDefault<point>("position", point(0, 0, 0.3)));
     const vector Up(args.getOrDefault<vector>("Up", Zero));
     const vector spin(args.getOrDefault<vector>("spin", Zero));
-    const scalar Uc0(args.getOrDefault<scalar>("Uc0", 0));
-    const scalar shear(args.getOrDefault<scalar>("shear", 0));
+    const vector UTurb(args.getOrDefault<vector>("UTurb", Zero));
+    scalar Uc0(args.getOrDefault<scalar>("Uc0", 0));
+    scalar shear(args.getOrDefault<scalar>("shear", 0));
     const scalar strain(args.getOrDefault<scalar>("strain", 0));
+    scalar xOrigin = 0;  // -states: the particle's x, so that it sees Uc0
     auto carrierU = [&](const point& x)
     {
-        return vector(0, 0, Uc0 + shear*x.x() + strain*x.z());
+        return vector(0, 0, Uc0 + shear*(x.x() - xOrigin) + strain*x.z());
     };
     const scalar d(args.getOrDefault<scalar>("d", 2e-3));
     const scalar rhoP(args.getOrDefault<scalar>("rhoP", 2450));
@@ -103,19 +124,23 @@ int main(int argc, char *argv[])
         dimensionedVector(dimVelocity, Zero)
     );
     const volVectorField& C = mesh.C();
-    forAll(Uc, celli)
+    auto setCarrier = [&]()
     {
-        Uc[celli] = carrierU(C[celli]);
-    }
-    forAll(Uc.boundaryField(), patchi)
-    {
-        fvPatchVectorField& Up = Uc.boundaryFieldRef()[patchi];
-        const fvPatchVectorField& Cp = C.boundaryField()[patchi];
-        forAll(Up, facei)
+        forAll(Uc, celli)
         {
-            Up[facei] = carrierU(Cp[facei]);
+            Uc[celli] = carrierU(C[celli]);
         }
-    }
+        forAll(Uc.boundaryField(), patchi)
+        {
+            fvPatchVectorField& Up = Uc.boundaryFieldRef()[patchi];
+            const fvPatchVectorField& Cp = C.boundaryField()[patchi];
+            forAll(Up, facei)
+            {
+                Up[facei] = carrierU(Cp[facei]);
+            }
+        }
+    };
+    setCarrier();
 
     pipeCloud cloud("kinematicCloud", rhoc, Uc, muc, g);
 
@@ -125,6 +150,65 @@ int main(int argc, char *argv[])
         FatalErrorInFunction
             << "position " << position << " is outside the mesh" << exit(FatalError);
     }
+    if (args.found("states"))
+    {
+        // One JSON line per state of the file: the carrier
+        // (Uc0 + shear (x - x_p)) e_z, the particle's velocity, spin and u'.
+        // The particle sits at the centre of the cell holding -position,
+        // where the cellPoint interpolation gives the cell's own value, so
+        // that it sees Uc0 exactly; the interpolations and the cached
+        // fields (vorticity) are rebuilt for each carrier.
+        const point centre = mesh.C()[celli];
+        xOrigin = centre.x();
+        IFstream is(args.get<fileName>("states"));
+        Sout.precision(12);
+        label nStates = 0;
+        is >> nStates;
+        scalarList state(11);
+        for (label statei = 0; statei < nStates; ++statei)
+        {
+            for (scalar& value : state)
+            {
+                is >> value;
+            }
+            Uc0 = state[0];
+            shear = state[1];
+            setCarrier();
+            pipeCloud::parcelType q(mesh, centre, celli);
+            q.d() = d;
+            q.rho() = rhoP;
+            q.nParticle() = 1;
+            q.U() = vector(state[2], state[3], state[4]);
+            q.angularMomentum() =
+                q.momentOfInertia()*vector(state[5], state[6], state[7]);
+            cloud.forces().cacheFields(true);
+            pipeCloud::parcelType::trackingData td(cloud);
+            q.setCellValues(cloud, td);
+            q.UTurb() = vector(state[8], state[9], state[10]);
+            td.Uc() += q.UTurb();
+            const scalar mass = q.mass();
+            const scalar Re = q.Re(td);
+            Sout<< "{\"Uc\": [" << td.Uc().x() << ", " << td.Uc().y() << ", "
+                << td.Uc().z() << "], \"Re\": " << Re << ", \"forces\": {";
+            const char* sep = "";
+            forAll(cloud.forces(), i)
+            {
+                const auto& force = cloud.forces()[i];
+                const forceSuSp f = force.calcCoupled
+                (
+                    q, td, runTime.deltaTValue(), mass, Re, td.muc()
+                );
+                Sout<< sep << "\"" << force.type() << "\": {\"Su\": [" << f.Su().x()
+                    << ", " << f.Su().y() << ", " << f.Su().z() << "], \"Sp\": "
+                    << f.Sp() << "}";
+                sep = ", ";
+            }
+            Sout<< "}}" << endl;
+            cloud.forces().cacheFields(false);
+        }
+        return 0;
+    }
+
     pipeCloud::parcelType p(mesh, position, celli);
     p.d() = d;
     p.rho() = rhoP;
@@ -135,6 +219,10 @@ int main(int argc, char *argv[])
     pipeCloud::parcelType::trackingData td(cloud);
     cloud.forces().cacheFields(true);
     p.setCellValues(cloud, td);
+    // As KinematicParcel::calcDispersion leaves it: the eddy's u' held by the
+    // particle and added to the carrier velocity every force sees
+    p.UTurb() = UTurb;
+    td.Uc() += UTurb;
 
     const scalar mass = p.mass();
     const scalar Re = p.Re(td);
@@ -151,7 +239,12 @@ int main(int argc, char *argv[])
     Sout<< "{\"Uc\": [" << td.Uc().x() << ", " << td.Uc().y() << ", " << td.Uc().z()
         << "], \"omega_cell\": [" << omega.x() << ", " << omega.y() << ", " << omega.z()
         << "], \"gradp_cell\": [" << gradpCell.x() << ", " << gradpCell.y() << ", " << gradpCell.z()
-        << "], \"Re\": " << Re << ", \"mass\": " << mass << ", \"forces\": {";
+        << "], \"Re\": " << Re << ", \"mass\": " << mass;
+    // Crowe's sources of this one particle per second, with the cloud's
+    // modulationSlip reading (PipeParcel::croweEnergies)
+    const Pair<scalar> crowe = p.croweEnergies(cloud, td, 1, 1);
+    Sout<< ", \"crowe\": {\"k_power_W\": " << crowe.first()
+        << ", \"epsilon_rate\": " << crowe.second() << "}, \"forces\": {";
     const char* sep = "";
     forAll(cloud.forces(), i)
     {

@@ -28,6 +28,7 @@ Description
 #include "dividedCoupling.H"
 #include "pipeCorrelations.H"
 #include "forceSuSp.H"
+#include "Pair.H"
 #include "meshTools.H"
 #include "Time.H"
 
@@ -183,6 +184,53 @@ public:
         return mode == "perCfdStep";
     }
 
+    //- The cloud's solution entry modulationSlip: instantaneous (the
+    //  carrier velocity with the random walk's u', as the forces see it) or
+    //  mean (u' removed): the slip of Crowe's Re_p and |u - v|^2, a reading
+    //  the paper leaves open (docs/models.md, Turbulence modulation)
+    static bool modulationMeanSlip(const dictionary& solutionDict)
+    {
+        const word slip =
+            solutionDict.getOrDefault<word>("modulationSlip", "instantaneous");
+        if (slip != "instantaneous" && slip != "mean")
+        {
+            FatalIOErrorInFunction(solutionDict)
+                << "modulationSlip " << slip << ": expected instantaneous or mean"
+                << exit(FatalIOError);
+        }
+        return slip == "mean";
+    }
+
+    //- Crowe's sources of nParticle particles over dt (docs/models.md,
+    //  Turbulence modulation, paper Eqs. 5-9): the k energy
+    //  nParticle 3 pi mu d f_p |u - v|^2 dt [J] and the epsilon integrand
+    //  nParticle rho_c C'eps3 nu^2 f_p |u - v|^2/d dt, with the slip of the
+    //  cloud's modulationSlip reading at the particle's current velocities
+    template<class TrackCloudType>
+    Pair<scalar> croweEnergies
+    (
+        const TrackCloudType& cloud,
+        const trackingData& td,
+        const scalar nParticle,
+        const scalar dt
+    ) const
+    {
+        const vector Uc =
+            modulationMeanSlip(cloud.solution().dict())
+          ? td.Uc() - this->UTurb() : td.Uc();
+        const scalar d = this->d();
+        const scalar ur2 = magSqr(Uc - this->U());
+        const scalar nuc = td.muc()/td.rhoc();
+        const scalar Rep = Foam::sqrt(ur2)*d/nuc;
+        const scalar fp = pipeCfdDem::correlations::croweFp(Rep);
+        return Pair<scalar>
+        (
+            nParticle*3*constant::mathematical::pi*td.muc()*d*fp*ur2*dt,
+            nParticle*td.rhoc()*pipeCfdDem::correlations::croweCeps3(Rep)
+           *sqr(nuc)*fp*ur2/d*dt
+        );
+    }
+
     //- The parcel's tracking (CollidingParcel::move), starting at its
     //  injection time.  v1912's InjectionModel::inject moves a new parcel
     //  over the rest of the CFD step it is injected in, from its injection
@@ -261,15 +309,9 @@ public:
         scalar kEnergy = 0, epsEnergy = 0;
         if (coupled)
         {
-            const scalar d = this->d();
-            const scalar ur2 = magSqr(td.Uc() - this->U());
-            const scalar nuc = td.muc()/td.rhoc();
-            const scalar Rep = Foam::sqrt(ur2)*d/nuc;
-            const scalar fp = pipeCfdDem::correlations::croweFp(Rep);
-            kEnergy = np0*3*constant::mathematical::pi*td.muc()*d*fp*ur2*dt;
-            epsEnergy =
-                np0*td.rhoc()*pipeCfdDem::correlations::croweCeps3(Rep)
-               *sqr(nuc)*fp*ur2/d*dt;
+            const Pair<scalar> energies = croweEnergies(cloud, td, np0, dt);
+            kEnergy = energies.first();
+            epsEnergy = energies.second();
         }
 
         const label step = cfdStepIndex(cloud.db().time());

@@ -13,10 +13,19 @@ Description
     them.  A new lift model is one class with lift(), one registration line
     in makePipeParticleForces.C and one test.
 
+    Which slip the lift sees is a reading the paper leaves open
+    (docs/models.md, Readings of the lift).  `slip instantaneous` (the
+    default) takes the carrier velocity the particle sees, the random walk's
+    u' included, as every other force does: the paper's text after Eq. 24
+    says the instantaneous velocity is used in all the models.  `slip mean`
+    takes the mean carrier velocity at the particle (u' removed), and Re_p
+    from that slip.
+
     Dictionary of every derived model:
         <model>
         {
-            U           U.water;    // carrier velocity (its curl is omega_f)
+            U           U.water;        // carrier velocity (its curl is omega_f)
+            slip        instantaneous;  // or mean
         }
 \*---------------------------------------------------------------------------*/
 
@@ -33,6 +42,21 @@ class VorticityLiftForce
 :
     public LiftForce<CloudType>
 {
+    //- slip mean: the mean carrier velocity, without the random walk's u'
+    bool meanSlip_;
+
+    static bool readMeanSlip(const dictionary& coeffs)
+    {
+        const word slip = coeffs.getOrDefault<word>("slip", "instantaneous");
+        if (slip != "instantaneous" && slip != "mean")
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "slip " << slip << ": expected instantaneous or mean"
+                << exit(FatalIOError);
+        }
+        return slip == "mean";
+    }
+
 public:
 
     //- What a lift model sees of one particle
@@ -62,12 +86,14 @@ public:
         const word& forceType
     )
     :
-        LiftForce<CloudType>(owner, mesh, dict, forceType)
+        LiftForce<CloudType>(owner, mesh, dict, forceType),
+        meanSlip_(readMeanSlip(this->coeffs()))
     {}
 
     VorticityLiftForce(const VorticityLiftForce<CloudType>& lf)
     :
-        LiftForce<CloudType>(lf)
+        LiftForce<CloudType>(lf),
+        meanSlip_(lf.meanSlip_)
     {}
 
     virtual ~VorticityLiftForce() = default;
@@ -82,9 +108,13 @@ public:
         const scalar muc
     ) const
     {
+        // td.Uc() holds the random walk's u' (KinematicParcel::calcDispersion);
+        // Re is the drag's, from that instantaneous slip
+        const vector Ur =
+            meanSlip_ ? td.Uc() - p.UTurb() - p.U() : td.Uc() - p.U();
         const particleState s
         {
-            td.Uc() - p.U(),
+            Ur,
             this->curlUcInterp().interpolate
             (
                 p.coordinates(),
@@ -94,7 +124,7 @@ public:
             p.d(),
             td.rhoc(),
             muc,
-            Re
+            meanSlip_ ? p.Re(td.rhoc(), p.U(), td.Uc() - p.UTurb(), p.d(), muc) : Re
         };
         forceSuSp value(Zero);
         value.Su() = lift(s);
