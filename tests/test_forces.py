@@ -366,6 +366,44 @@ def test_spin_decays_under_dennis_torque(loth):
     assert w == pytest.approx(ode.y[0], rel=2e-3)
 
 
+def test_spin_relaxes_to_half_the_vorticity_in_shear(loth):
+    """The fluid torque acts on Omega_rel = omega_f/2 - Omega_p (docs/models.md,
+    Particle motion): a bead at rest in a shear of vorticity +400 e_y spins up
+    about +y towards omega_f/2 = 200 rad/s, and one spinning at 400 rad/s
+    spins down to it; never past it.  The test integrates
+    I dOmega/dt = (rho/2)(d/2)^5 C_R |Omega_rel| Omega_rel itself (Dennis et
+    al.'s C_R as in test_spin_decays_under_dennis_torque)."""
+    from scipy.integrate import solve_ivp
+
+    rho_p, dt, steps = 2450.0, 2e-4, 1000
+    inertia = 0.1 * rho_p * math.pi * D**3 / 6 * D**2
+    position = (0.002, 0.001, 0.305)
+    for start in (0.0, 400.0):
+        out = forces.evaluate(loth, position=position, spin=(0, start, 0), uc0=4.5, shear=-400, steps=steps, dt=dt)
+        half = out["omega_cell"][1] / 2
+        assert half == pytest.approx(200, rel=1e-3)
+        history = np.array(out["spin_history"])
+        t, w = history[:, 0], history[:, 2]
+        # The axis stays y (the cell's vorticity has an x part of 1e-4 of its y part)
+        assert np.allclose(history[:, [1, 3]], 0, atol=1e-4 * half)
+
+        def rate(_, y):
+            rel = half - y[0]
+            re_r = RHO * abs(rel) * D**2 / MU
+            c_r = 64 * math.pi / re_r if re_r <= 32 else 12.9 / math.sqrt(re_r) + 128.4 / re_r
+            return [RHO / 2 * (D / 2) ** 5 * c_r * abs(rel) * rel / inertia]
+
+        ode = solve_ivp(rate, (0, t[-1]), [start], t_eval=t, rtol=1e-10, atol=1e-10)
+        assert w == pytest.approx(ode.y[0], rel=2e-3, abs=1e-3 * half)  # as the still-water test
+        # Monotone towards omega_f/2, and at least as fast as in Stokes flow, whose
+        # torque pi mu d^3 Omega_rel gives the time constant I/(pi mu d^3) =
+        # rho_p d^2/(60 mu) = 0.163 s (Dennis's C_R is above Stokes' at Re_r > 32)
+        assert np.all(np.diff(np.sign(start - half) * w) <= 1e-9)
+        tau = rho_p * D**2 / (60 * MU)
+        assert np.all(np.abs(w - half) <= np.abs(start - half) * np.exp(-t / tau) * 1.001 + 1e-9)
+        assert abs(w[-1] - half) < 0.35 * abs(start - half)
+
+
 def test_pressure_gradient_and_added_mass_in_accelerating_water(carrier_acceleration):
     # U_c = (1 + 10 z) e_z: DU_c/Dt = U_z dU_z/dz = 10 U_z at the particle.
     # carrierPressureGradient is rho_c V DU_c/Dt (with gravity's buoyancy
