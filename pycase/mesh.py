@@ -10,9 +10,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-
-from scipy.optimize import brentq
-
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:  # annotations only: the config validates with this module's geometry
@@ -81,6 +78,9 @@ def geometric_ratio(total: float, first: float, n: int) -> float:
         return first * (q**n - 1.0) / (q - 1.0) - total
 
     lo, hi = (1.0 + 1e-12, 10.0) if first * n < total else (1e-6, 1.0 - 1e-12)
+    # scipy.optimize takes over a second to import: only when a mesh is graded
+    from scipy.optimize import brentq
+
     return brentq(excess, lo, hi, xtol=1e-14)
 
 

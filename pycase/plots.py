@@ -7,19 +7,27 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from scipy.ndimage import uniform_filter1d  # noqa: E402
+from .atomic import atomic_path
+from .post.readers import read_columns
+from .validation import colebrook_friction_factor, log_law
 
-from .atomic import atomic_path  # noqa: E402
-from .post.readers import read_columns  # noqa: E402
-from .validation import colebrook_friction_factor, log_law  # noqa: E402
+
+def _pyplot():
+    """matplotlib's pyplot on the Agg backend, imported when a figure is
+    first drawn: it takes about a second, which `import pycase` (and every
+    run-case command that draws nothing) should not pay."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
 
 
 def _save(fig, path: Path) -> None:
+    plt = _pyplot()
     with atomic_path(path) as tmp:
         fig.savefig(tmp, dpi=110)
     plt.close(fig)
@@ -31,6 +39,7 @@ def _label(cfg) -> str:
 
 
 def profiles_figure(run_dir: Path, cfg) -> Path:
+    plt = _pyplot()
     col = read_columns(run_dir / "results" / "profiles.csv")
     r = col["r_over_R"]
     fig, axes = plt.subplots(1, 3, figsize=(13, 4))
@@ -56,10 +65,13 @@ def profiles_figure(run_dir: Path, cfg) -> Path:
 
 
 def pressure_figure(run_dir: Path, cfg, pressure_series: dict) -> Path:
+    plt = _pyplot()
     t, dp = pressure_series["t"], pressure_series["dp_series_Pa"]
     fig, ax = plt.subplots(figsize=(8, 3.6))
     ax.plot(t, dp / 1e3, lw=0.5, color="0.75", label="every CFD step")
     steps = max(1, int(round(0.01 / cfg.timing.dt_cfd)))
+    from scipy.ndimage import uniform_filter1d  # a second to import: only when a figure needs it
+
     ax.plot(t, uniform_filter1d(dp, steps) / 1e3, lw=1, color="k", label=f"running mean over {steps} steps")
     window = (t >= cfg.timing.average_start) & (t <= cfg.timing.average_end)
     if window.any():
@@ -80,6 +92,7 @@ def pressure_figure(run_dir: Path, cfg, pressure_series: dict) -> Path:
 
 def particles_figure(run_dir: Path, cfg, cloud: dict, t: float) -> Path:
     """Side view (x-z) of every particle and the cross-section slab at the profile plane."""
+    plt = _pyplot()
     pts = cloud["points"]
     radius = cfg.mesh.diameter / 2
     fig, (side, cross) = plt.subplots(1, 2, figsize=(11, 5), gridspec_kw={"width_ratios": [1, 1.3]})
@@ -106,6 +119,7 @@ def particles_figure(run_dir: Path, cfg, cloud: dict, t: float) -> Path:
 def collisions_figure(run_dir: Path, cfg, collisions: dict) -> Path:
     """Collisions per sampling interval in the counting window against time
     (paper Figs. 4, 8, 12 type)."""
+    plt = _pyplot()
     t = 0.5 * (collisions["t_start"] + collisions["t_end"])
     width = cfg.timing.write_interval
     low, high = cfg.sampling.collision_window
@@ -130,6 +144,7 @@ def compare_runs(folder: Path, stem: str, title: str, runs: list[tuple[str, Path
     """Cross-run figures: radial profiles of every run (paper Figs. 2, 5, 9,
     13 type), collisions against time (Figs. 4, 8, 12) and, when a parameter
     varies, I against it (Figs. 6, 10, 14).  Each figure names its runs."""
+    plt = _pyplot()
     import json
 
     paths = []
@@ -193,6 +208,7 @@ def compare_runs(folder: Path, stem: str, title: str, runs: list[tuple[str, Path
 def single_phase_figure(folder: Path, title: str, runs: list[tuple[str, dict, dict]]) -> Path:
     """Water alone: u+ against y+ of every run with the log law (left) and the
     friction factor against Re with Colebrook's smooth-pipe curve (right)."""
+    plt = _pyplot()
 
     fig, (wall, moody) = plt.subplots(1, 2, figsize=(12, 4.5))
     y = np.logspace(0, 4, 200)

@@ -16,7 +16,6 @@ import math
 from pathlib import Path
 
 import numpy as np
-from scipy.optimize import brentq
 
 from .mesh import ogrid
 from .post.readers import plane_samples
@@ -28,6 +27,8 @@ def colebrook_friction_factor(re: float) -> float:
     """Darcy friction factor of a smooth pipe (Colebrook), Re > 4000."""
     if not re > 4000:
         raise ValueError(f"Colebrook needs turbulent flow, Re = {re:g} <= 4000")
+    from scipy.optimize import brentq  # over a second to import: only when Colebrook is asked for
+
     return brentq(lambda f: 1 / math.sqrt(f) + 2 * math.log10(2.51 / (re * math.sqrt(f))), 1e-4, 0.2, xtol=1e-14)
 
 
