@@ -73,6 +73,9 @@ def water_profile(run_dir: Path, radii=RADII) -> WaterProfile:
     3 % and of U_z within 1 % (2.9 % in the wall ring); a developing flow's
     sharp knee in k is rounded (15 % in one ring of a 0.1 s smoke run)."""
     run_dir = Path(run_dir)
+    if not (run_dir / "case.json").exists():
+        raise ConfigError("water run", str(run_dir), "not a run directory (no case.json)",
+                          "a directory made by run-case run --cv 0")
     cfg = casegen.read_config(run_dir)
     if cfg.cv > 0:
         raise ConfigError("water run", str(run_dir), f"has particles (C_v {cfg.cv * 100:g} %)",

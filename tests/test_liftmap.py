@@ -97,3 +97,12 @@ def test_directions_of_the_readings(lift_map):
     assert np.all(saffman > 0.01) and saffman[1] > saffman[0]
     # Loth with the relative spin is Loth with the spin part removed: more wall-ward
     assert np.all(lift_map[liftmap.column("loth", "relative", "mean")] < lift_map[liftmap.column("loth", "absolute", "mean")])
+
+
+def test_bad_water_runs_are_refused_before_anything_runs(tmp_path):
+    from pycase import cli
+    from pycase.config import ConfigError
+
+    with pytest.raises(ConfigError, match="no case.json"):
+        liftmap.water_profile(tmp_path / "nothing")
+    assert cli.main(["models", "lift-map", str(tmp_path / "nothing")]) == 2
