@@ -31,6 +31,8 @@ nav:
   - Results:
       - results/index.md
       - Lift map, quick water run: results/lift-map-quick-water/README.md
+      - Coupling interval, quick row 2: results/coupling-study-quick-2/README.md
+      - Coupling interval, the report: results/coupling-study-quick-2/report.md
   - Limits: limits.md
   - Tests: testing.md
   - Contributing: contributing.md
