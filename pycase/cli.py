@@ -125,8 +125,10 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--quiet", action="store_true", help="no progress bar or status lines")
 
     for name, text in (("table2", "the paper's Table 2 matrix: nine rows as seven runs, then summary.csv and figures"),
-                       ("lift-study", "ceramic spheres d = 2.32 mm with lift off, Saffman-Mei + Magnus and Loth"),
-                       ("modulation-study", "one case with Crowe's turbulence modulation on and off")):
+                       ("lift-study", "one case (ceramic spheres d = 2.32 mm unless given) with lift off, "
+                                      "Saffman-Mei + Magnus, and Loth with each slip reading"),
+                       ("modulation-study", "one case, or Table 2 rows, with Crowe's turbulence modulation off, "
+                                            "on with each slip reading, and water alone")):
         study = sub.add_parser(name, help=text)
         study.add_argument("--preset", default="quick", help=f"one of {', '.join(PRESETS)} (default quick)")
         study.add_argument("--jobs", type=int, default=1, metavar="J", help="runs at a time (default 1)")
@@ -136,11 +138,12 @@ def _parser() -> argparse.ArgumentParser:
         study.add_argument("--resume", action="store_true",
                            help="continue the study folder (it must exist); the same command without it "
                                 "resumes too, but would also start a new folder")
-        if name == "lift-study":
-            study.add_argument("--cv", type=float, metavar="PERCENT", help="inlet solids fraction in %% (default: the preset's)")
-            study.add_argument("--uf", type=float, metavar="M_S", help="inlet water velocity in m/s (default: the preset's)")
-        if name == "modulation-study":
+        if name in ("lift-study", "modulation-study"):
             _case_options(study)
+        if name == "modulation-study":
+            study.add_argument("--rows", metavar="N,N,...",
+                               help="each of these Table 2 rows (e.g. 1,2,3: u_RMS against C_v for each reading), "
+                                    "instead of one case")
         if name == "table2":
             study.add_argument("--rows", metavar="N,N,...",
                                help="only these Table 2 rows (e.g. 4,5,6: the U_f group); the summary and figures "
@@ -328,7 +331,9 @@ def _study_folder(args) -> Path:
     """The default folder of a study: its name and preset, then its case and
     timing when they are not the preset's (runs/mesh-study-paper-row1-2s-w1s)."""
     case = ""
-    if getattr(args, "case", None) is not None:
+    if getattr(args, "rows", None) and args.command == "modulation-study":
+        case = "-rows" + args.rows.replace(",", "_")
+    elif getattr(args, "case", None) is not None:
         case = f"-row{args.case}"
     elif any(getattr(args, name, None) is not None for name in ("cv", "uf", "dp")):
         case = "-" + "_".join(f"{name}{getattr(args, name):g}" for name in ("cv", "uf", "dp")
@@ -347,12 +352,16 @@ def cmd_study(args) -> int:
         results, paths = studies.table2(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs,
                                         end_time=args.end_time, window=args.window, rows=_rows(args.rows))
     elif args.command == "modulation-study":
+        rows = _rows(args.rows)
+        if rows and any(v is not None for v in (args.case, args.cv, args.uf, args.dp)):
+            raise ConfigError("rows", args.rows, "Table 2 rows set C_v, U_f and d themselves",
+                              "either --rows or --case/--cv/--uf/--dp")
         results, paths = studies.modulation_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs,
-                                                  end_time=args.end_time, window=args.window, **_study_case(args))
+                                                  end_time=args.end_time, window=args.window, rows=rows,
+                                                  **_study_case(args))
     else:
-        results, paths = studies.lift_study(
-            args.preset, folder, jobs=args.jobs, n_procs=args.n_procs,
-            cv=None if args.cv is None else args.cv / 100.0, uf=args.uf, end_time=args.end_time, window=args.window)
+        results, paths = studies.lift_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs,
+                                            end_time=args.end_time, window=args.window, **_study_case(args))
     unfinished = [r for r in results if not r.ok]
     print(f"run-case: {len(results) - len(unfinished)} of {len(results)} runs finished; wrote "
           + ", ".join(str(p) for p in paths))

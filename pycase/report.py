@@ -18,7 +18,7 @@ import numpy as np
 
 from .atomic import atomic_write
 from .post.readers import read_columns
-from .post.results import area_mean
+from .post.results import MID_RADIUS, area_mean, ring_nearest
 from .studies import P_SIGMAS, SIGMAS, TABLE2_GROUPS
 
 
@@ -173,74 +173,188 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
     return checks
 
 
-def lift_checks(folder: Path) -> list[tuple[str, str, str]]:
-    """docs/models.md, What the paper concludes, item 1."""
+def _finished_runs(folder: Path) -> dict[str, dict]:
+    """summary.csv's lines of the runs with results, by run name (failed,
+    interrupted or not started ones have none)."""
     with open(folder / "summary.csv") as f:
-        # only runs with results (failed, interrupted or not started ones have none)
-        lines = {line["lift"]: line for line in csv.DictReader(f) if line["status"] in ("done", "skipped")}
-    if set(lines) != {"none", "saffman-magnus", "loth"}:
+        return {line["run"]: line for line in csv.DictReader(f) if line["status"] in ("done", "skipped")}
+
+
+def _ev(*pairs, unit="") -> str:
+    return ", ".join(f"{label} {q.value:.4g} ± {q.error:.2g}{unit}" for label, q in pairs)
+
+
+# The lift study's run names (studies.LIFT_STUDY_SETS); Loth's mean-slip run
+# is judged where it ran (folders from before it was planned have none)
+LOTH_RUNS = {"lift-loth": "Loth (instantaneous slip)", "lift-loth-mean-slip": "Loth (mean slip)"}
+
+
+def lift_checks(folder: Path) -> list[tuple[str, str, str]]:
+    """docs/models.md, What the paper concludes, item 1, for each Loth reading."""
+    lines = _finished_runs(folder)
+    if not {"lift-none", "lift-saffman-magnus", "lift-loth"} <= set(lines):
         return [("lift comparison", "runs missing or failed", "inconclusive")]
-    prof = {lift: _profiles(folder / line["run"]) for lift, line in lines.items()}
-    absent = not_at_the_plane({f"lift {lift}": _summary(folder / line["run"]) for lift, line in lines.items()})
+    prof = {name: _profiles(folder / name) for name in lines}
+    absent = not_at_the_plane({f"run {name}": _summary(folder / name) for name in lines})
     if absent:
         return [("lift comparison", absent, "inconclusive")]
 
-    def centre(lift):
-        return _profile_q(prof[lift], "alpha_p", 0)
+    def centre(name):
+        return _profile_q(prof[name], "alpha_p", 0)
 
-    def wall(lift):
-        return _profile_q(prof[lift], "alpha_p", -1)
+    def wall(name):
+        return _profile_q(prof[name], "alpha_p", -1)
 
-    def ev(*pairs):
-        return ", ".join(f"{label} {q.value:.4g} ± {q.error:.2g}" for label, q in pairs)
+    checks = []
+    for name, loth in LOTH_RUNS.items():
+        if name not in lines:
+            continue
+        checks += [
+            (f"{loth}: solids fraction peaks at the centre (centre > wall ring)",
+             _ev(("centre", centre(name)), ("wall", wall(name))), greater(centre(name), wall(name))),
+            (f"{loth} gives a more central peak than Saffman + Magnus (centre ring)",
+             _ev(("Loth", centre(name)), ("Saffman-Magnus", centre("lift-saffman-magnus"))),
+             greater(centre(name), centre("lift-saffman-magnus"))),
+            (f"Without lift the centre peak is missing (centre lower than with {loth})",
+             _ev(("none", centre("lift-none")), ("Loth", centre(name))), greater(centre(name), centre("lift-none"))),
+            (f"Without lift the wall value is too high (higher than with {loth})",
+             _ev(("none", wall("lift-none")), ("Loth", wall(name))), greater(wall("lift-none"), wall(name))),
+        ]
+    return checks
 
-    return [
-        ("Loth lift: solids fraction peaks at the centre (centre > wall ring)",
-         ev(("centre", centre("loth")), ("wall", wall("loth"))), greater(centre("loth"), wall("loth"))),
-        ("Loth gives a more central peak than Saffman + Magnus",
-         ev(("Loth", centre("loth")), ("Saffman-Magnus", centre("saffman-magnus"))),
-         greater(centre("loth"), centre("saffman-magnus"))),
-        ("Without lift the centre peak is missing (centre lower than with Loth)",
-         ev(("none", centre("none")), ("Loth", centre("loth"))), greater(centre("loth"), centre("none"))),
-        ("Without lift the wall value is too high (higher than with Loth)",
-         ev(("none", wall("none")), ("Loth", wall("loth"))), greater(wall("none"), wall("loth"))),
-    ]
+
+def _change(a: Quantity, b: Quantity) -> str:
+    """(a - b)/b in %, with its error."""
+    if not (math.isfinite(a.value) and math.isfinite(b.value)) or b.value == 0:
+        return "n/a"
+    d = a.minus(b)
+    return f"{d.value / b.value * 100:+.1f} % ± {d.error / abs(b.value) * 100:.1f} %"
+
+
+# u_RMS rings of the modulation study's comparisons: (what, how to get it)
+U_RMS_RINGS = (
+    ("area mean", lambda p: _area_mean_q(p, "u_rms_m_s")),
+    ("centre ring", lambda p: _profile_q(p, "u_rms_m_s", 0)),
+    ("mid-radius ring", lambda p: _profile_q(p, "u_rms_m_s", ring_nearest(p["r_over_R"], MID_RADIUS))),
+    ("wall ring", lambda p: _profile_q(p, "u_rms_m_s", -1)),
+)
+MODULATION_SETS = ("modulation-on", "modulation-on-mean-slip")
+
+
+def _modulation_cases(folder: Path) -> list[tuple[str, str]]:
+    """(prefix of the case's run names, its title): "" for a one-case study,
+    rowN- for each row of a study over Table 2 rows (study.json)."""
+    record = _study_record(folder)
+    rows = record.get("rows") or []
+    return [(f"row{row}-", f"row {row}: ") for row in rows] or [("", "")]
+
+
+def _water_of(lines: dict, uf: float) -> str | None:
+    """The water run at the case's U_f, if it ran."""
+    for name in lines:
+        if name.startswith("water") and float(lines[name]["uf_m_s"]) == uf:
+            return name
+    return None
 
 
 def modulation_checks(folder: Path) -> list[tuple[str, str, str]]:
-    """What Crowe's modulation (docs/models.md, Turbulence modulation) changes in one case: each
-    quantity with the modulation on against off, and whether the difference
-    exceeds SIGMAS combined standard errors.  The paper's u_RMS falling with
-    C_v (docs/models.md, What the paper concludes, item 2) needs the modulation to lower u_RMS."""
-    with open(folder / "summary.csv") as f:
-        lines = {line["turbulence_modulation"]: line for line in csv.DictReader(f)
-                 if line["status"] in ("done", "skipped")}
-    if set(lines) != {"on", "off"}:
-        return [("modulation on against off", "runs missing or failed", "inconclusive")]
-    data = {word: (_summary(folder / line["run"]), _profiles(folder / line["run"])) for word, line in lines.items()}
-    absent = not_at_the_plane({f"modulation {word}": s for word, (s, _) in data.items()})
+    """What Crowe's modulation (docs/models.md, Turbulence modulation) changes,
+    for each case and each Re_p reading: each quantity on against off, and
+    u_RMS against water alone, with whether the difference exceeds SIGMAS
+    combined standard errors.  Over Table 2 rows 1-3, whether u_RMS falls
+    with C_v for each reading: the paper's conclusion 2 (docs/models.md, What
+    the paper concludes) needs it to."""
+    lines = _finished_runs(folder)
+    checks = []
+    data = {name: (_summary(folder / name), _profiles(folder / name)) for name in lines}
+    absent = not_at_the_plane({f"run {name}": s for name, (s, _) in data.items() if not name.startswith("water")})
     if absent:
-        return [("modulation on against off", absent, "inconclusive")]
+        return [("modulation comparison", absent, "inconclusive")]
 
-    def compare(what, get, unit=""):
-        on, off = get(*data["on"]), get(*data["off"])
-        change = on.minus(off)
-        verdict = {"shown": "higher with modulation", "contradicted": "lower with modulation"}.get(
-            greater(on, off), "same within the noise")
-        return (what, f"on {on.value:.4g} ± {on.error:.2g}{unit}, off {off.value:.4g} ± {off.error:.2g}{unit} "
-                      f"({change.value / off.value * 100 if off.value else math.nan:+.1f} %)", verdict)
+    def compare(what, a_name, b_name, get, unit="", words=("higher", "lower")):
+        a, b = get(*data[a_name]), get(*data[b_name])
+        verdict = {"shown": words[0], "contradicted": words[1]}.get(greater(a, b), "same within the noise")
+        return (what, f"{a.value:.4g} ± {a.error:.2g} against {b.value:.4g} ± {b.error:.2g}{unit} "
+                      f"({_change(a, b)})", verdict)
 
-    return [
-        compare("u_RMS (area mean)", lambda s, p: _area_mean_q(p, "u_rms_m_s"), " m/s"),
-        compare("u_RMS at the centre ring", lambda s, p: _profile_q(p, "u_rms_m_s", 0), " m/s"),
-        compare("u_RMS at the wall ring", lambda s, p: _profile_q(p, "u_rms_m_s", -1), " m/s"),
-        compare("solids fraction at the centre ring", lambda s, p: _profile_q(p, "alpha_p", 0)),
-        compare("water axial velocity at the centre ring", lambda s, p: _profile_q(p, "Uz_fluid_m_s", 0), " m/s"),
-        compare("particle axial velocity (area mean)", lambda s, p: _area_mean_q(p, "Uz_particle_m_s"), " m/s"),
-        compare("I_total", lambda s, p: _pressure_q(s, "I_total")),
-        compare("particle-particle collisions", lambda s, p: _collision_q(s, "pp_window"), " /s"),
-        compare("particle-wall collisions", lambda s, p: _collision_q(s, "pw_window"), " /s"),
-    ]
+    for prefix, title in _modulation_cases(folder):
+        off = prefix + "modulation-off"
+        ons = [prefix + name for name in MODULATION_SETS if prefix + name in lines]
+        if off not in lines or not ons:
+            checks.append((f"{title}modulation on against off", "runs missing or failed", "inconclusive"))
+            continue
+        water = _water_of(lines, float(lines[off]["uf_m_s"]))
+        for name in [off] + ons:
+            label = name[len(prefix):]
+            for ring, get in U_RMS_RINGS:
+                if water:
+                    checks.append(compare(f"{title}u_RMS ({ring}), {label} against water alone", name, water,
+                                          lambda s, p, get=get: get(p), " m/s"))
+        for on in ons:
+            label = on[len(prefix):]
+            for what, get, unit in (
+                    ("u_RMS (area mean)", lambda s, p: _area_mean_q(p, "u_rms_m_s"), " m/s"),
+                    ("solids fraction at the centre ring", lambda s, p: _profile_q(p, "alpha_p", 0), ""),
+                    ("water axial velocity at the centre ring", lambda s, p: _profile_q(p, "Uz_fluid_m_s", 0), " m/s"),
+                    ("particle axial velocity (area mean)", lambda s, p: _area_mean_q(p, "Uz_particle_m_s"), " m/s"),
+                    ("I_total", lambda s, p: _pressure_q(s, "I_total"), ""),
+                    ("particle-particle collisions", lambda s, p: _collision_q(s, "pp_window"), " /s"),
+                    ("particle-wall collisions", lambda s, p: _collision_q(s, "pw_window"), " /s")):
+                checks.append(compare(f"{title}{what}, {label} against off", on, off, get, unit,
+                                      ("higher with modulation", "lower with modulation")))
+    cases = _modulation_cases(folder)
+    if len(cases) > 1:
+        for name in ("modulation-off",) + MODULATION_SETS:
+            runs = [prefix + name for prefix, _ in cases]
+            what = f"u_RMS (area mean) falls with C_v, {name} (" + " → ".join(
+                f"C_v {float(lines[r]['cv']) * 100:g} %" if r in lines else r for r in runs) + ")"
+            if not all(r in lines for r in runs):
+                checks.append((what, "runs missing or failed", "inconclusive"))
+                continue
+            values = [_area_mean_q(data[r][1], "u_rms_m_s") for r in runs]
+            checks.append((what, " → ".join(f"{q.value:.4g} ± {q.error:.2g}" for q in values) + " m/s",
+                           trend(values, rising=False)))
+    return checks
+
+
+def _study_record(folder: Path) -> dict:
+    path = Path(folder) / "study.json"
+    return json.loads(path.read_text()) if path.exists() else {}
+
+
+def _shape_row(line: dict, water: dict[str, np.ndarray] | None, profiles: dict[str, np.ndarray]) -> list[str]:
+    """One run's line of the shape table: alpha_p centre/wall and its peak
+    radius, pw/pp (summary.csv), and u_RMS against water alone."""
+    def pm(key, fmt=".3g"):
+        v = line.get(key)
+        if v in (None, ""):
+            return ""
+        e = line.get(f"{key}_stderr")
+        return f"{float(v):{fmt}} ± {float(e):.2g}" if e not in (None, "") else f"{float(v):{fmt}}"
+
+    row = [line["run"], pm("alpha_p_centre_to_wall"), pm("alpha_p_peak_r_over_R", ".2f"), pm("pw_over_pp")]
+    for _, get in U_RMS_RINGS:
+        q = get(profiles)
+        text = f"{q.value:.4g} ± {q.error:.2g}"
+        if water is not None and line["run"] != "water" and not line["run"].startswith("water-"):
+            text += f" ({_change(q, get(water))})"
+        row.append(text)
+    return row
+
+
+def shape_table(folder: Path) -> list[str]:
+    """The per-run table of a lift or modulation study (issue: the studies'
+    reports): where the solids sit, the collision ratio and u_RMS, each with
+    its error; u_RMS also against water alone where the study has it."""
+    lines = _finished_runs(folder)
+    water_names = [n for n in lines if n.startswith("water")]
+    header = ["run", "α_p centre / wall ring", "α_p peak ring r/R", "pw / pp"] + \
+        [f"u_RMS {ring} (m/s)" + (" (against water)" if water_names else "") for ring, _ in U_RMS_RINGS]
+    rows = []
+    for name, line in lines.items():
+        water = _water_of(lines, float(line["uf_m_s"])) if water_names else None
+        rows.append(_shape_row(line, _profiles(folder / water) if water else None, _profiles(folder / name)))
+    return _table(header, rows)
 
 
 def _figures(folder: Path, base: Path) -> list[str]:
@@ -307,22 +421,34 @@ def report(path: Path) -> Path:
     elif (path / "summary.csv").exists():
         with open(path / "summary.csv") as f:
             table = list(csv.DictReader(f))
-        if any(line["row"] for line in table):
-            title, checks, heading = "Table 2 matrix", table2_checks(path), "The paper's conclusions (docs/models.md, What the paper concludes)"
+        # study.json names the study; folders written before it existed are told by their runs' names
+        study = _study_record(path).get("study") or (
+            "table2" if any(line["row"] for line in table) else
+            "modulation" if all(line["run"].startswith("modulation-") for line in table) else "lift")
+        conclusions = "The paper's conclusions (docs/models.md, What the paper concludes)"
+        if study == "table2":
+            title, checks, heading = "Table 2 matrix", table2_checks(path), conclusions
             columns = ["conclusion", "these results", "verdict"]
-        elif all(line["run"].startswith("modulation-") for line in table):
+        elif study == "modulation":
             title, checks, heading = ("Turbulence modulation study", modulation_checks(path),
-                                      "What the modulation changes (on against off)")
+                                      "What the modulation changes (each reading against off, and against water)")
             columns = ["quantity", "these results", "difference"]
         else:
-            title, checks, heading = "Lift study", lift_checks(path), "The paper's conclusions (docs/models.md, What the paper concludes)"
+            title, checks, heading = "Lift study", lift_checks(path), conclusions
             columns = ["conclusion", "these results", "verdict"]
         lines += [f"# {title}: {path.name}", "",
                   f"SIGMAS = {SIGMAS:g}: a step of a trend counts when it exceeds {SIGMAS:g} combined standard "
                   "errors (batch means).", ""]
-        keys = ["row", "run", "status", "cv", "uf_m_s", "dp_mm", "lift", "turbulence_modulation", "I_total",
-                "I_total_stderr", "I_excess", "pp_window_per_s", "pw_window_per_s"]
+        keys = ["row", "run", "status", "cv", "uf_m_s", "dp_mm", "lift", "lift_slip", "turbulence_modulation",
+                "modulation_slip", "I_total", "I_total_stderr", "I_excess", "pp_window_per_s", "pw_window_per_s"]
         lines += _table(keys, [[line.get(k, "") for k in keys] for line in table]) + [""]
+        if study in ("lift", "modulation"):
+            lines += ["## Where the solids sit, how they collide, how turbulent the water is", "",
+                      "α_p centre / wall: the centre ring's solids fraction over the wall ring's (> 1: a centre "
+                      "peak). The peak ring's r/R has the spread of the peak over profiles drawn within the rings' "
+                      "errors. u_RMS = √(2k/3) on the rings; in brackets its change against water alone at the same "
+                      f"U_f. The mid-radius ring is the one nearest r/R = {MID_RADIUS:g}.", ""]
+            lines += shape_table(path) + [""]
         lines += [f"## {heading}", ""]
         lines += _table(columns, [list(c) for c in checks]) + [""]
         lines += _figures(path / "figures", path)

@@ -25,13 +25,30 @@ from .atomic import atomic_write
 from .config import TABLE2, CaseConfig, ConfigError, make_config, retimed
 from .mesh import ogrid
 from .post import results as post_results  # the module: tests replace its window_results
-from .post.readers import read_results
+from .post.readers import read_columns, read_results
 from .post.results import area_mean
 from .run import Run
 
 # Ceramic spheres of the lift validation (paper Fig. 2; docs/models.md, The case)
 LIFT_STUDY_DP = 2.32e-3
-LIFT_STUDY_MODELS = ("none", "saffman-magnus", "loth")
+# The lift study's sets (docs/models.md, Readings of the lift): run name,
+# lift model, the slip it is fed, label.  Loth runs with both slip readings:
+# the lift map puts the sign of its net lift on that reading.
+LIFT_STUDY_SETS = (
+    ("lift-none", "none", "instantaneous", "lift off"),
+    ("lift-saffman-magnus", "saffman-magnus", "instantaneous", "Saffman-Mei + Magnus"),
+    ("lift-loth", "loth", "instantaneous", "Loth, instantaneous slip"),
+    ("lift-loth-mean-slip", "loth", "mean", "Loth, mean slip"),
+)
+# The modulation study's sets (docs/models.md, Turbulence modulation): name,
+# Crowe's sources on, the slip of their Re_p and |u - v|^2, label; water
+# alone at the same U_f is planned beside them
+MODULATION_STUDY_SETS = (
+    ("modulation-off", False, "instantaneous", "modulation off"),
+    ("modulation-on", True, "instantaneous", "modulation on, instantaneous slip"),
+    ("modulation-on-mean-slip", True, "mean", "modulation on, mean slip"),
+)
+WATER_RUN = "water"
 
 # Single-phase check (issue 7): the paper's three conveying velocities, water alone
 SINGLE_PHASE_SPEEDS = (1.5, 3.0, 4.5)
@@ -91,26 +108,38 @@ def table2_plan(preset: str, n_procs: int | None = None, end_time: float | None 
     return list(plan.values())
 
 
-def lift_plan(preset: str, n_procs: int | None = None, cv: float | None = None,
-              uf: float | None = None, end_time: float | None = None,
-              window: float | None = None) -> list[PlannedRun]:
-    """Ceramic spheres, d = 2.32 mm, with each lift set (the preset's C_v and
-    U_f unless given)."""
-    return [PlannedRun(f"lift-{lift}", make_config(preset, cv=cv, uf=uf, dp=LIFT_STUDY_DP, lift=lift,
-                                                   n_procs=n_procs, end_time=end_time, window=window),
-                        (), f"lift {lift}")
-            for lift in LIFT_STUDY_MODELS]
+def lift_plan(preset: str, n_procs: int | None = None, end_time: float | None = None,
+              window: float | None = None, **case) -> list[PlannedRun]:
+    """One case with each lift set of LIFT_STUDY_SETS: ceramic spheres of
+    d = 2.32 mm at the preset's C_v and U_f unless the case (a Table 2 row or
+    C_v/U_f/d) says otherwise."""
+    if case.get("table2_row") is None and case.get("dp") is None:
+        case = dict(case, dp=LIFT_STUDY_DP)
+    return [PlannedRun(name, make_config(preset, n_procs=n_procs, end_time=end_time, window=window,
+                                         lift=lift, lift_slip=slip, **case), (), label)
+            for name, lift, slip, label in LIFT_STUDY_SETS]
 
 
 def modulation_plan(preset: str, n_procs: int | None = None, end_time: float | None = None,
-                    window: float | None = None, **case) -> list[PlannedRun]:
-    """One case (a Table 2 row or C_v/U_f/d; the preset's unless given) with
-    Crowe's turbulence modulation on and off (the paper's with / without
-    modulation comparison; docs/models.md, Turbulence modulation)."""
-    return [PlannedRun(f"modulation-{word}", make_config(preset, n_procs=n_procs, end_time=end_time, window=window,
-                                                         turbulence_modulation=on, **case),
-                       (), f"turbulence modulation {word}")
-            for word, on in (("on", True), ("off", False))]
+                    window: float | None = None, rows: list[int] | None = None,
+                    **case) -> list[PlannedRun]:
+    """Crowe's turbulence modulation off, on with each Re_p reading
+    (MODULATION_STUDY_SETS), and water alone at the same U_f: for one case (a
+    Table 2 row or C_v/U_f/d; the preset's unless given), or for each of
+    `rows` (their runs named rowN-..., and one water run per U_f)."""
+    cases = [(f"row{row}-", f"row {row}, ", dict(table2_row=row)) for row in rows] if rows else [("", "", case)]
+    plan, speeds = [], {}
+    for prefix, label_prefix, one in cases:
+        for name, on, slip, label in MODULATION_STUDY_SETS:
+            cfg = make_config(preset, n_procs=n_procs, end_time=end_time, window=window,
+                              turbulence_modulation=on, modulation_slip=slip, **one)
+            plan.append(PlannedRun(prefix + name, cfg, (one["table2_row"],) if rows else (), label_prefix + label))
+        speeds.setdefault(cfg.uf, cfg.dp)
+    for uf, dp in speeds.items():
+        name = WATER_RUN if len(speeds) == 1 else f"{WATER_RUN}-uf{uf:g}"
+        plan.append(PlannedRun(name, make_config(preset, n_procs=n_procs, end_time=end_time, window=window,
+                                                 cv=0.0, uf=uf, dp=dp), (), f"water alone, U_f {uf:g} m/s"))
+    return plan
 
 
 def run_plan(plan: list[PlannedRun], folder: Path, jobs: int = 1, quiet: bool = False,
@@ -151,12 +180,31 @@ def run_plan(plan: list[PlannedRun], folder: Path, jobs: int = 1, quiet: bool = 
 
 
 SUMMARY_COLUMNS = [
-    "row", "run", "status", "reason", "cv", "uf_m_s", "dp_mm", "lift", "turbulence_modulation",
-    "dp_Pa", "dp_Pa_stderr", "I_total", "I_total_stderr", "I_excess", "I_excess_stderr",
+    "row", "run", "status", "reason", "cv", "uf_m_s", "dp_mm", "lift", "lift_slip", "loth_spin",
+    "turbulence_modulation", "modulation_slip", "dp_Pa", "dp_Pa_stderr", "I_total", "I_total_stderr", "I_excess", "I_excess_stderr",
     "in_situ_solids_fraction", "mean_slip_velocity_m_s",
     "pp_window_per_s", "pp_window_per_s_stderr", "pw_window_per_s", "pw_window_per_s_stderr",
     "particles_in_pipe", "simulated_time_s",
+    "alpha_p_centre_to_wall", "alpha_p_centre_to_wall_stderr", "alpha_p_peak_r_over_R",
+    "alpha_p_peak_r_over_R_stderr", "pw_over_pp", "pw_over_pp_stderr",
 ]
+
+
+def shape_of(directory: Path, summary: dict) -> dict:
+    """A finished run's alpha_p shape (post.results.alpha_p_shape) and its
+    wall-to-pair collision ratio, from its profiles.csv and summary; empty
+    for a run without results."""
+    path = Path(directory) / "results" / "profiles.csv"
+    if not summary or not path.exists():
+        return {}
+    prof = read_columns(path)
+    shape = {f"alpha_p_{k}": v for k, v in
+             post_results.alpha_p_shape(prof["r_over_R"], prof["alpha_p"], prof["alpha_p_stderr"]).items()}
+    c = summary.get("collisions") or {}
+    pw_pp = post_results.ratio(*(math.nan if c.get(k) is None else float(c[k]) for k in
+                                 ("pw_window_per_s", "pw_window_per_s_stderr", "pp_window_per_s",
+                                  "pp_window_per_s_stderr")))
+    return dict(shape, pw_over_pp=pw_pp[0], pw_over_pp_stderr=pw_pp[1])
 
 
 def summary_rows(results: list[RunResult], by_row: bool) -> list[dict]:
@@ -167,8 +215,9 @@ def summary_rows(results: list[RunResult], by_row: bool) -> list[dict]:
         p, c = s.get("pressure", {}), s.get("collisions") or {}
         base = {
             "run": res.run.name, "status": res.status, "reason": res.reason,
-            "cv": cfg.cv, "uf_m_s": cfg.uf, "dp_mm": cfg.dp * 1e3, "lift": cfg.lift,
-            "turbulence_modulation": "on" if cfg.turbulence_modulation else "off",
+            "cv": cfg.cv, "uf_m_s": cfg.uf, "dp_mm": cfg.dp * 1e3, "lift": cfg.lift, "lift_slip": cfg.lift_slip,
+            "loth_spin": cfg.loth_spin, "turbulence_modulation": "on" if cfg.turbulence_modulation else "off",
+            "modulation_slip": cfg.modulation_slip,
             "dp_Pa": p.get("dp_Pa"), "dp_Pa_stderr": p.get("dp_Pa_stderr"),
             "I_total": p.get("I_total"), "I_total_stderr": p.get("I_total_stderr"),
             "I_excess": p.get("I_excess"), "I_excess_stderr": p.get("I_excess_stderr"),
@@ -178,6 +227,7 @@ def summary_rows(results: list[RunResult], by_row: bool) -> list[dict]:
             "pw_window_per_s": c.get("pw_window_per_s"), "pw_window_per_s_stderr": c.get("pw_window_per_s_stderr"),
             "particles_in_pipe": (s.get("particles") or {}).get("in_pipe"),
             "simulated_time_s": s.get("simulated_time_s"),
+            **shape_of(res.directory, s),
         }
         for row in (res.run.rows if by_row else ("",)):
             lines.append(dict(base, row=row))
@@ -223,7 +273,7 @@ def table2(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None,
     results = run_plan(chosen, folder, jobs, quiet, log)
     asked = {res.run.name for res in results}
     everything = results + [_as_found(run, folder) for run in plan if run.name not in asked]
-    paths = [write_summary(folder, everything, by_row=True)]
+    paths = [write_summary(folder, everything, by_row=True), write_study_record(folder, "table2", preset, plan)]
     by_row = {row: res for res in everything for row in res.run.rows}
     for group, (rows, xlabel, value) in TABLE2_GROUPS.items():
         runs = [by_row[row] for row in rows if by_row[row].ok]
@@ -235,15 +285,28 @@ def table2(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None,
     return results, paths
 
 
-def lift_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, cv: float | None = None,
-               uf: float | None = None, quiet: bool = False, log=print, end_time: float | None = None,
-               window: float | None = None) -> tuple[list[RunResult], list[Path]]:
-    results = run_plan(lift_plan(preset, n_procs, cv, uf, end_time, window), folder, jobs, quiet, log)
-    paths = [write_summary(folder, results, by_row=False)]
+def write_study_record(folder: Path, study: str, preset: str, plan: list[PlannedRun], **extra) -> Path:
+    """study.json: which study the folder holds (the report reads it), its
+    preset and its runs with their labels."""
+    record = {"study": study, "preset": preset, **extra,
+              "runs": [{"name": r.name, "label": r.label, "rows": list(r.rows)} for r in plan]}
+    path = Path(folder) / "study.json"
+    atomic_write(path, json.dumps(record, indent=2) + "\n")
+    return path
+
+
+def lift_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = False,
+               log=print, end_time: float | None = None, window: float | None = None,
+               **case) -> tuple[list[RunResult], list[Path]]:
+    """One case (2.32 mm ceramic spheres unless given) with each lift set of
+    LIFT_STUDY_SETS: summary.csv, study.json and figures."""
+    plan = lift_plan(preset, n_procs, end_time, window, **case)
+    results = run_plan(plan, folder, jobs, quiet, log)
+    paths = [write_summary(folder, results, by_row=False), write_study_record(folder, "lift", preset, plan)]
     runs = [r for r in results if r.ok]
     if runs:
-        cfg = runs[0].run.cfg
-        title = (f"Lift models, ceramic spheres d {cfg.dp * 1e3:g} mm, C_v {cfg.cv * 100:g} %, "
+        cfg = plan[0].cfg
+        title = (f"Lift models, d {cfg.dp * 1e3:g} mm, C_v {cfg.cv * 100:g} %, "
                  f"U_f {cfg.uf:g} m/s (preset {preset})")
         paths += plots.compare_runs(folder / "figures", "lift-study", title,
                                     [(r.run.label, r.directory) for r in runs])
@@ -252,18 +315,29 @@ def lift_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = N
 
 def modulation_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = False,
                      log=print, end_time: float | None = None, window: float | None = None,
-                     **case) -> tuple[list[RunResult], list[Path]]:
-    """The case with the modulation on and off: summary.csv and figures."""
-    plan = modulation_plan(preset, n_procs, end_time, window, **case)
+                     rows: list[int] | None = None, **case) -> tuple[list[RunResult], list[Path]]:
+    """Crowe's modulation off, on with each Re_p reading, and water alone, for
+    one case or each Table 2 row of `rows`: summary.csv, study.json and one
+    figure set per case (its three runs with the water)."""
+    for row in rows or ():
+        if row not in TABLE2:
+            raise ConfigError("rows", row, "no such Table 2 row", f"{min(TABLE2)}-{max(TABLE2)}")
+    plan = modulation_plan(preset, n_procs, end_time, window, rows, **case)
     results = run_plan(plan, folder, jobs, quiet, log)
-    paths = [write_summary(folder, results, by_row=False)]
-    runs = [r for r in results if r.ok]
-    if runs:
-        cfg = plan[0].cfg
-        title = (f"Turbulence modulation on and off: C_v {cfg.cv * 100:g} %, U_f {cfg.uf:g} m/s, "
+    paths = [write_summary(folder, results, by_row=False),
+             write_study_record(folder, "modulation", preset, plan, rows=list(rows or []))]
+    water = [r for r in results if r.run.name.startswith(WATER_RUN) and r.ok]
+    for row in rows or [None]:
+        runs = [r for r in results if r.ok and not r.run.name.startswith(WATER_RUN)
+                and (row is None or r.run.rows == (row,))]
+        if not runs:
+            continue
+        cfg = runs[0].run.cfg
+        same_speed = [w for w in water if w.run.cfg.uf == cfg.uf]
+        title = (f"Turbulence modulation: C_v {cfg.cv * 100:g} %, U_f {cfg.uf:g} m/s, "
                  f"d {cfg.dp * 1e3:g} mm (preset {preset})")
-        paths += plots.compare_runs(folder / "figures", "modulation-study", title,
-                                    [(r.run.label, r.directory) for r in runs])
+        paths += plots.compare_runs(folder / "figures", "modulation-study" + (f"-row{row}" if row else ""), title,
+                                    [(r.run.label, r.directory) for r in runs + same_speed])
     return results, paths
 
 

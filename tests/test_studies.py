@@ -36,9 +36,32 @@ def test_study_timing_overrides_every_run():
 
 
 def test_lift_plan():
+    """Lift off, Saffman-Mei + Magnus, and Loth with each slip reading (the
+    issue: "Loth runs with both slip readings"); the validation bead unless
+    the case is given."""
     plan = studies.lift_plan("smoke")
-    assert [run.cfg.lift for run in plan] == ["none", "saffman-magnus", "loth"]
+    assert [(run.name, run.cfg.lift, run.cfg.lift_slip) for run in plan] == [
+        ("lift-none", "none", "instantaneous"), ("lift-saffman-magnus", "saffman-magnus", "instantaneous"),
+        ("lift-loth", "loth", "instantaneous"), ("lift-loth-mean-slip", "loth", "mean")]
     assert all(run.cfg.dp == pytest.approx(2.32e-3) for run in plan)
+    assert {run.cfg.loth_spin for run in plan} == {"absolute"}
+    row2 = studies.lift_plan("smoke", table2_row=2)
+    assert {(run.cfg.cv, run.cfg.uf, run.cfg.dp) for run in row2} == {TABLE2[2]}
+
+
+def test_modulation_plan_over_rows_shares_one_water_run():
+    plan = studies.modulation_plan("smoke", rows=[1, 2, 3])
+    names = [run.name for run in plan]
+    assert names == [f"row{row}-{name}" for row in (1, 2, 3)
+                     for name in ("modulation-off", "modulation-on", "modulation-on-mean-slip")] + ["water"]
+    by_name = {run.name: run.cfg for run in plan}
+    assert [(by_name[f"row3-{n}"].turbulence_modulation, by_name[f"row3-{n}"].modulation_slip)
+            for n in ("modulation-off", "modulation-on", "modulation-on-mean-slip")] == \
+        [(False, "instantaneous"), (True, "instantaneous"), (True, "mean")]
+    assert (by_name["water"].cv, by_name["water"].uf) == (0.0, 4.5)  # rows 1-3 share U_f 4.5 m/s
+    assert by_name["water"].timing == by_name["row1-modulation-on"].timing
+    speeds = studies.modulation_plan("smoke", rows=[4, 5])
+    assert [run.name for run in speeds if run.name.startswith("water")] == ["water-uf1.5", "water-uf3"]
 
 
 class FakeSolver:
@@ -189,9 +212,31 @@ def test_lift_study_cli(tmp_path, fake, capsys):
     out = tmp_path / "lift"
     assert cli.main(["lift-study", "--preset", "smoke", "--out", str(out)]) == 0
     lines = read_summary(out)
-    assert [line["lift"] for line in lines] == ["loth", "none", "saffman-magnus"]  # sorted by run name
+    assert [(line["lift"], line["lift_slip"]) for line in lines] == [  # sorted by run name
+        ("loth", "instantaneous"), ("loth", "mean"), ("none", "instantaneous"), ("saffman-magnus", "instantaneous")]
     assert (out / "figures" / "lift-study-profiles.png").exists()
-    assert "3 of 3 runs finished" in capsys.readouterr().out
+    assert "4 of 4 runs finished" in capsys.readouterr().out
+    assert json.loads((out / "study.json").read_text())["study"] == "lift"
+    # The fake's alpha_p = C_v (1 - r^2) on rings 0.3, 0.6, 0.9, +- 0.001, smoke's
+    # C_v 0.5 %: centre/wall 0.00455/0.00095 = 4.79, error 4.79 hypot(1/4.55, 1/0.95)
+    # = 5.2.  The centre ring is the peak, but only 0.00135 above the next ring
+    # (0.0032), within its combined error 0.0014: the peak's radius spreads
+    # over the draws, by less than the ring spacing 0.3
+    line = lines[0]
+    assert float(line["alpha_p_centre_to_wall"]) == pytest.approx(0.91 / 0.19, rel=1e-4)
+    assert float(line["alpha_p_centre_to_wall_stderr"]) == pytest.approx(
+        0.91 / 0.19 * math.hypot(1 / 4.55, 1 / 0.95), rel=1e-3)
+    assert float(line["alpha_p_peak_r_over_R"]) == 0.3
+    assert 0.05 < float(line["alpha_p_peak_r_over_R_stderr"]) < 0.3
+    assert float(line["pw_over_pp"]) == pytest.approx(0.5)  # 50/100
+    assert float(line["pw_over_pp_stderr"]) == pytest.approx(0.5 * math.hypot(3 / 50, 5 / 100), rel=1e-4)
+    assert cli.main(["report", str(out)]) == 0
+    text = (out / "report.md").read_text()
+    # 0.00455 - 0.00095 = 0.0036 > 2 x 0.0014: shown
+    assert "| Loth (instantaneous slip): solids fraction peaks at the centre (centre > wall ring) | centre 0.00455 " \
+           "± 0.001, wall 0.00095 ± 0.001 | shown |" in text
+    assert "| Loth (mean slip): solids fraction peaks at the centre" in text
+    assert "| lift-loth-mean-slip | 4.79 ± 5.2 | 0.30 ± " in text
     # a run without results (interrupted) makes the comparison inconclusive
     # instead of failing the report on its missing files
     text = out.joinpath("summary.csv").read_text().replace("lift-none,skipped", "lift-none,interrupted")
@@ -493,37 +538,83 @@ def test_resume_warns_when_the_case_files_or_the_build_changed(tmp_path):
     assert "0123456789abcdef" in build
 
 
-def test_modulation_study_runs_the_case_on_and_off_and_reports_the_differences(tmp_path, fake, monkeypatch):
+def _set_u_rms(run_dir, value):
+    """Rewrite a fake run's u_RMS profile: value(old) on every ring."""
+    path = run_dir / "results" / "profiles.csv"
+    rows = list(csv.DictReader(open(path)))
+    for row in rows:
+        row["u_rms_m_s"] = str(value(float(row["u_rms_m_s"])))
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+
+
+def test_modulation_study_runs_each_reading_and_water_and_reports_the_differences(tmp_path, fake, monkeypatch):
     fake()
     monkeypatch.chdir(tmp_path)
     assert cli.main(["modulation-study", "--preset", "smoke", "--case", "3"]) == 0
     folder = tmp_path / "runs" / "modulation-study-smoke-row3"
     lines = read_summary(folder)
-    assert [(line["run"], line["turbulence_modulation"], float(line["cv"])) for line in lines] == \
-        [("modulation-off", "off", 0.05), ("modulation-on", "on", 0.05)]
+    assert [(line["run"], line["turbulence_modulation"], line["modulation_slip"], float(line["cv"]))
+            for line in lines] == [("modulation-off", "off", "instantaneous", 0.05),
+                                   ("modulation-on", "on", "instantaneous", 0.05),
+                                   ("modulation-on-mean-slip", "on", "mean", 0.05),
+                                   ("water", "on", "instantaneous", 0.0)]
     assert casegen.read_config(folder / "modulation-off").turbulence_modulation is False
+    assert casegen.read_config(folder / "modulation-on-mean-slip").modulation_slip == "mean"
     assert (folder / "figures" / "modulation-study-profiles.png").exists()
-    # The fake gives both runs the same results: the same within the noise
-    # (u_RMS 0.05 (1 - r^2) on rings 0.3, 0.6, 0.9: mean 0.029, error
-    # sqrt(3) 0.001 / 3); then u_RMS made 0.01 m/s higher with the modulation
+    # The fake gives the three particle runs the same results: u_RMS 0.05 (1 - r^2)
+    # on rings 0.3, 0.6, 0.9, +- 0.001: area mean 0.029, error sqrt(3) 0.001 / 3
+    # = 0.00058; the difference's error is 0.00082, 2.8 % of 0.029.  Water alone
+    # is made 0.05 m/s on every ring: the particle runs are 42 % lower.  Then
+    # u_RMS is made 0.01 m/s higher with the modulation (instantaneous slip).
+    _set_u_rms(folder / "water", lambda old: 0.05)
     assert cli.main(["report", str(folder)]) == 0
     text = (folder / "report.md").read_text()
     assert "# Turbulence modulation study" in text
-    assert "| u_RMS (area mean) | on 0.029 ± 0.00058 m/s, off 0.029 ± 0.00058 m/s (+0.0 %) | " \
-           "same within the noise |" in text
-    on = folder / "modulation-on" / "results" / "profiles.csv"
-    rows = list(csv.DictReader(open(on)))
-    for row in rows:
-        row["u_rms_m_s"] = str(float(row["u_rms_m_s"]) + 0.01)
-    with open(on, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    assert "| u_RMS (area mean), modulation-on against off | 0.029 ± 0.00058 against 0.029 ± 0.00058 m/s " \
+           "(+0.0 % ± 2.8 %) | same within the noise |" in text
+    assert "| u_RMS (area mean), modulation-off against water alone | 0.029 ± 0.00058 against 0.05 ± 0.00058 m/s " \
+           "(-42.0 % ± 1.6 %) | lower |" in text
+    assert "| u_RMS (wall ring), modulation-on-mean-slip against water alone | 0.0095 ± 0.001 against " \
+           "0.05 ± 0.001 m/s (-81.0 % ± 2.8 %) | lower |" in text
+    _set_u_rms(folder / "modulation-on", lambda old: old + 0.01)
     assert cli.main(["report", str(folder)]) == 0
     text = (folder / "report.md").read_text()
-    assert "| u_RMS (area mean) | on 0.039 ± 0.00058 m/s, off 0.029 ± 0.00058 m/s (+34.5 %) | " \
-           "higher with modulation |" in text
-    assert "| I_total | " in text and "| particle-wall collisions | " in text
+    assert "| u_RMS (area mean), modulation-on against off | 0.039 ± 0.00058 against 0.029 ± 0.00058 m/s " \
+           "(+34.5 % ± 2.8 %) | higher with modulation |" in text
+    assert "| u_RMS (area mean), modulation-on-mean-slip against off | " in text
+    assert "| I_total, modulation-on against off | " in text and "| particle-wall collisions, modulation-on " in text
+    # the shape table: the water run has no solids, the particle runs their
+    # u_RMS against water in brackets
+    assert "| modulation-on | 4.79 ± 0.52 | 0.30 ± 0 | 0.5 ± 0.039 |" in text and "| 0.039 ± 0.00058 (-22.0 % ± 1.6 %) |" in text
+    assert "| water | " in text
+
+
+def test_modulation_study_over_rows_judges_u_rms_against_c_v_for_each_reading(tmp_path, fake, monkeypatch):
+    """The paper's conclusion 2 (u_RMS falls with C_v) per reading; the fake's
+    u_RMS = C_v (1 - r^2) rises with C_v: contradicted, except where one
+    reading's runs are made to fall."""
+    solver = fake()
+    monkeypatch.chdir(tmp_path)
+    assert cli.main(["modulation-study", "--preset", "smoke", "--rows", "1,2,3"]) == 0
+    assert len(solver.calls) == 10
+    folder = tmp_path / "runs" / "modulation-study-smoke-rows1_2_3"
+    record = json.loads((folder / "study.json").read_text())
+    assert record["study"] == "modulation" and record["rows"] == [1, 2, 3]
+    for row, cv in ((1, 0.01), (2, 0.025), (3, 0.05)):  # 0.1 - C_v: 0.09, 0.075, 0.05 on every ring
+        _set_u_rms(folder / f"row{row}-modulation-on-mean-slip", lambda old, cv=cv: 0.1 - cv)
+    assert cli.main(["report", str(folder)]) == 0
+    text = (folder / "report.md").read_text()
+    assert "| u_RMS (area mean) falls with C_v, modulation-off (C_v 1 % → C_v 2.5 % → C_v 5 %) | " \
+           "0.0058 ± 0.00058 → 0.0145 ± 0.00058 → 0.029 ± 0.00058 m/s | contradicted |" in text
+    assert "| u_RMS (area mean) falls with C_v, modulation-on-mean-slip (C_v 1 % → C_v 2.5 % → C_v 5 %) | " \
+           "0.09 ± 0.00058 → 0.075 ± 0.00058 → 0.05 ± 0.00058 m/s | shown |" in text
+    assert "| row 2: u_RMS (area mean), modulation-on against off | " in text
+    assert (folder / "figures" / "modulation-study-row3-profiles.png").exists()
+    assert cli.main(["modulation-study", "--preset", "smoke", "--rows", "1,2", "--case", "3"]) == 2
+    assert cli.main(["modulation-study", "--preset", "smoke", "--rows", "1,12"]) == 2
 
 
 @pytest.mark.parametrize("argv,folder", [

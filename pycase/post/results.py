@@ -358,6 +358,53 @@ def area_mean(values, stderr=None) -> tuple[float, float]:
     return float(values[ok].mean()), float(np.sqrt(np.sum(se[ok] ** 2)) / ok.sum())
 
 
+def ratio(a: float, a_err: float, b: float, b_err: float) -> tuple[float, float]:
+    """a/b with its standard error, the two errors taken as independent
+    (first-order propagation); NaN when b is zero or either is missing."""
+    if not (math.isfinite(a) and math.isfinite(b)) or b == 0:
+        return math.nan, math.nan
+    if a == 0:
+        return 0.0, abs(a_err / b)
+    q = a / b
+    return q, abs(q) * math.hypot(a_err / a, b_err / b)
+
+
+# The profile's shape (issue: the lift and modulation studies): draws of the
+# rings' values within their errors that give the peak ring's radius its spread
+PEAK_DRAWS = 4000
+MID_RADIUS = 0.5  # r/R of the "mid-radius ring": the ring whose centre is nearest
+
+
+def ring_nearest(r_over_r, target: float) -> int:
+    """Index of the ring whose centre is nearest r/R = target."""
+    return int(np.argmin(np.abs(np.asarray(r_over_r, dtype=float) - target)))
+
+
+def alpha_p_shape(r_over_r, alpha, alpha_stderr) -> dict:
+    """Where the solids sit across the pipe, from an alpha_p profile over
+    equal-area rings:
+      - centre_to_wall: the centre ring's alpha_p over the wall ring's (> 1: a
+        centre peak), with its propagated error;
+      - peak_r_over_R: the centre radius of the ring holding the most solids;
+        its error is the spread of that radius over PEAK_DRAWS profiles drawn
+        within the rings' standard errors (normal, fixed seed, so a report is
+        reproducible): 0 when the peak ring stands clear of the others, about
+        a ring's spacing when two rings are level within the noise.
+    NaN (and NaN error) where the profile has no solids."""
+    r = np.asarray(r_over_r, dtype=float)
+    a = np.asarray(alpha, dtype=float)
+    e = np.nan_to_num(np.asarray(alpha_stderr, dtype=float))
+    out = dict(zip(("centre_to_wall", "centre_to_wall_stderr"), ratio(float(a[0]), float(e[0]), float(a[-1]), float(e[-1]))))
+    ok = np.isfinite(a)
+    if not ok.any() or np.nanmax(a) <= 0:
+        return dict(out, peak_r_over_R=math.nan, peak_r_over_R_stderr=math.nan)
+    draws = np.random.default_rng(0).normal(np.where(ok, a, -np.inf), np.where(ok, e, 0.0),
+                                            size=(PEAK_DRAWS, a.size))
+    peaks = r[np.argmax(draws, axis=1)]
+    spread = 0.0 if np.all(peaks == peaks[0]) else float(peaks.std())
+    return dict(out, peak_r_over_R=float(r[int(np.nanargmax(a))]), peak_r_over_R_stderr=spread)
+
+
 def _clean(obj):
     """JSON has no NaN: write null for a quantity that could not be computed."""
     if isinstance(obj, dict):
