@@ -31,6 +31,25 @@ class Quantity:
         return Quantity(self.value - other.value, math.hypot(self.error, other.error))
 
 
+def pm(value: float, error: float, unit: str = "") -> str:
+    """value ± error as a reader takes it: the error to two significant
+    digits and the value to the same decimal place (33490 ± 910, not
+    33490.0 ± 909.0379530030635); without an error, four significant digits."""
+    if value is None or not math.isfinite(value):
+        return "n/a"
+    if error is None or not math.isfinite(error) or error <= 0:
+        return f"{value:.4g}{unit}"
+    decimals = 1 - math.floor(math.log10(error))
+    if decimals <= 0:
+        step = 10.0 ** -decimals
+        return f"{round(value / step) * step:.0f} ± {round(error / step) * step:.0f}{unit}"
+    return f"{value:.{decimals}f} ± {error:.{decimals}f}{unit}"
+
+
+def _pm(q: "Quantity", unit: str = "") -> str:
+    return pm(q.value, q.error, unit)
+
+
 def _q(value, error) -> Quantity:
     v = float(value) if value not in (None, "") else math.nan
     e = float(error) if error not in (None, "") else math.nan
@@ -113,7 +132,7 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
         return [(_summary(runs[row]), _profiles(runs[row])) for row in rows]
 
     def evidence(values: list[Quantity], unit="") -> str:
-        return " → ".join(f"{q.value:.4g} ± {q.error:.2g}{unit}" for q in values)
+        return " → ".join(_pm(q, unit) for q in values)
 
     judged = {}  # the groups whose runs all have results with particles at the plane
     for name, what in (("cv", "C_v 1 → 2.5 → 5 %"), ("uf", "U_f 1.5 → 3 → 4.5 m/s"), ("dp", "d 1 → 1.5 → 2 mm")):
@@ -154,7 +173,7 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
                 (f"{what}: higher centre peak of the solids fraction", evidence(centre), trend(centre)),
             ]
         checks.append((f"{what}: wall collisions ≪ particle-particle (largest case)",
-                       f"pw {pw[-1].value:.4g} ± {pw[-1].error:.2g} /s, pp {pp[-1].value:.4g} ± {pp[-1].error:.2g} /s",
+                       f"pw {_pm(pw[-1], ' /s')}, pp {_pm(pp[-1], ' /s')}",
                        greater(pp[-1], pw[-1])))
     ranges = {}
     for name, data in judged.items():
@@ -165,7 +184,7 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
     what = "I changes most with U_f, least with d (range of I over each group)"
     if len(ranges) == 3:
         order = [ranges["dp"], ranges["cv"], ranges["uf"]]
-        checks.append((what, ", ".join(f"{k}: {q.value:.4g} ± {q.error:.2g}" for k, q in ranges.items()),
+        checks.append((what, ", ".join(f"{k}: {_pm(q)}" for k, q in ranges.items()),
                        trend(order)))
     else:
         checks.append((what, "a group has runs missing, failed or without particles at the profile plane",
@@ -181,7 +200,7 @@ def _finished_runs(folder: Path) -> dict[str, dict]:
 
 
 def _ev(*pairs, unit="") -> str:
-    return ", ".join(f"{label} {q.value:.4g} ± {q.error:.2g}{unit}" for label, q in pairs)
+    return ", ".join(f"{label} {_pm(q, unit)}" for label, q in pairs)
 
 
 # The lift study's run names (studies.LIFT_STUDY_SETS); Loth's mean-slip run
@@ -228,7 +247,8 @@ def _change(a: Quantity, b: Quantity) -> str:
     if not (math.isfinite(a.value) and math.isfinite(b.value)) or b.value == 0:
         return "n/a"
     d = a.minus(b)
-    return f"{d.value / b.value * 100:+.1f} % ± {d.error / abs(b.value) * 100:.1f} %"
+    text = pm(d.value / b.value * 100, d.error / abs(b.value) * 100, " %")
+    return text if text.startswith("-") else "+" + text
 
 
 # u_RMS rings of the modulation study's comparisons: (what, how to get it)
@@ -274,7 +294,7 @@ def modulation_checks(folder: Path) -> list[tuple[str, str, str]]:
     def compare(what, a_name, b_name, get, unit="", words=("higher", "lower")):
         a, b = get(*data[a_name]), get(*data[b_name])
         verdict = {"shown": words[0], "contradicted": words[1]}.get(greater(a, b), "same within the noise")
-        return (what, f"{a.value:.4g} ± {a.error:.2g} against {b.value:.4g} ± {b.error:.2g}{unit} "
+        return (what, f"{_pm(a, unit)} against {_pm(b, unit)} "
                       f"({_change(a, b)})", verdict)
 
     for prefix, title in _modulation_cases(folder):
@@ -312,9 +332,34 @@ def modulation_checks(folder: Path) -> list[tuple[str, str, str]]:
                 checks.append((what, "runs missing or failed", "inconclusive"))
                 continue
             values = [_area_mean_q(data[r][1], "u_rms_m_s") for r in runs]
-            checks.append((what, " → ".join(f"{q.value:.4g} ± {q.error:.2g}" for q in values) + " m/s",
+            checks.append((what, " → ".join(_pm(q) for q in values) + " m/s",
                            trend(values, rising=False)))
     return checks
+
+
+# A study's summary.csv as the report shows it: column head (with its unit),
+# the column, and how the value is written (the error's column beside it)
+SUMMARY_TABLE = (
+    ("row", "row", None), ("run", "run", None), ("status", "status", None),
+    ("C_v (%)", "cv", lambda v: f"{float(v) * 100:g}"), ("U_f (m/s)", "uf_m_s", lambda v: f"{float(v):g}"),
+    ("d (mm)", "dp_mm", lambda v: f"{float(v):g}"), ("lift", "lift", None), ("lift slip", "lift_slip", None),
+    ("modulation", "turbulence_modulation", None), ("modulation slip", "modulation_slip", None),
+    ("I_total (–)", "I_total", "stderr"), ("I_excess (–)", "I_excess", "stderr"),
+    ("pp (1/s)", "pp_window_per_s", "stderr"), ("pw (1/s)", "pw_window_per_s", "stderr"),
+)
+
+
+def _summary_table(table: list[dict]) -> tuple[list[str], list[list[str]]]:
+    def cell(line, key, how):
+        v = line.get(key, "")
+        if v in (None, "") or how is None:
+            return v or ""
+        if how == "stderr":
+            return _pm(_q(v, line.get(f"{key}_stderr")))
+        return how(v)
+
+    return ([head for head, _, _ in SUMMARY_TABLE],
+            [[cell(line, key, how) for _, key, how in SUMMARY_TABLE] for line in table])
 
 
 def _study_record(folder: Path) -> dict:
@@ -325,17 +370,14 @@ def _study_record(folder: Path) -> dict:
 def _shape_row(line: dict, water: dict[str, np.ndarray] | None, profiles: dict[str, np.ndarray]) -> list[str]:
     """One run's line of the shape table: alpha_p centre/wall and its peak
     radius, pw/pp (summary.csv), and u_RMS against water alone."""
-    def pm(key, fmt=".3g"):
+    def column(key):
         v = line.get(key)
-        if v in (None, ""):
-            return ""
-        e = line.get(f"{key}_stderr")
-        return f"{float(v):{fmt}} ± {float(e):.2g}" if e not in (None, "") else f"{float(v):{fmt}}"
+        return "" if v in (None, "") else _pm(_q(v, line.get(f"{key}_stderr")))
 
-    row = [line["run"], pm("alpha_p_centre_to_wall"), pm("alpha_p_peak_r_over_R", ".2f"), pm("pw_over_pp")]
+    row = [line["run"], column("alpha_p_centre_to_wall"), column("alpha_p_peak_r_over_R"), column("pw_over_pp")]
     for _, get in U_RMS_RINGS:
         q = get(profiles)
-        text = f"{q.value:.4g} ± {q.error:.2g}"
+        text = _pm(q)
         if water is not None and line["run"] != "water" and not line["run"].startswith("water-"):
             text += f" ({_change(q, get(water))})"
         row.append(text)
@@ -406,17 +448,30 @@ def report(path: Path) -> Path:
                   f"preset {inputs['preset']}; simulated {s['simulated_time_s']:g} s, averaged over "
                   f"{s['averaging_window_s'][0]:g}–{s['averaging_window_s'][1]:g} s; commit {s.get('git_commit')}", ""]
         c = s.get("collisions") or {}
-        rows = [["static pressure drop Δp (Pa)", f"{p['dp_Pa']:.1f} ± {p['dp_Pa_stderr']:.1f}"],
-                ["I_total = Δp/(ρ g ΔL)", f"{p['I_total']:.4f} ± {p['I_total_stderr']:.4f}"],
-                ["I_excess (water column removed)", f"{p['I_excess']:.4f} ± {p['I_excess_stderr']:.4f}"],
+        m = s.get("momentum_balance") or {}
+
+        def value(group, key, unit=""):
+            return pm(group.get(key), group.get(f"{key}_stderr"), unit)
+
+        rows = [["static pressure drop Δp", value(p, "dp_Pa", " Pa")],
+                ["I_total = Δp/(ρ g ΔL) (–)", value(p, "I_total")],
+                ["I_excess, the water column removed (–)", value(p, "I_excess")],
                 ["particles injected / in the pipe", f"{s['particles']['injected']} / {s['particles']['in_pipe']}"]]
+        if m:
+            rows += [["frictional pressure gradient", value(m, "frictional_gradient_Pa_m", " Pa/m")],
+                     ["wall shear stress τ_w", value(s, "tau_w_Pa", " Pa")],
+                     ["momentum balance residual / pressure force (–)",
+                      f"{s.get('momentum_residual_fraction', math.nan):.2g}"]]
+        if s.get("in_situ_solids_fraction_profile_plane") is not None:
+            rows += [["in-situ solids fraction at the profile plane (–)",
+                      f"{s['in_situ_solids_fraction_profile_plane']:.4g}"],
+                     ["mean slip velocity", f"{s.get('mean_slip_velocity_m_s', math.nan):.3g} m/s"]]
         if c:
-            rows += [["particle-particle collisions in the window (1/s)",
-                      f"{c['pp_window_per_s']} ± {c['pp_window_per_s_stderr']}"],
-                     ["particle-wall collisions in the window (1/s)",
-                      f"{c['pw_window_per_s']} ± {c['pw_window_per_s_stderr']}"]]
+            rows += [["particle-particle collisions in the window", value(c, "pp_window_per_s", " 1/s")],
+                     ["particle-wall collisions in the window", value(c, "pw_window_per_s", " 1/s")]]
         lines += _table(["quantity", "value ± standard error"], rows) + [""]
-        lines += _figures(path / "results" / "figures", path)
+        # report.md lies in results/, beside figures/: the links start there
+        lines += _figures(path / "results" / "figures", path / "results")
         out = path / "results" / "report.md"
     elif (path / "summary.csv").exists():
         with open(path / "summary.csv") as f:
@@ -439,9 +494,7 @@ def report(path: Path) -> Path:
         lines += [f"# {title}: {path.name}", "",
                   f"SIGMAS = {SIGMAS:g}: a step of a trend counts when it exceeds {SIGMAS:g} combined standard "
                   "errors (batch means).", ""]
-        keys = ["row", "run", "status", "cv", "uf_m_s", "dp_mm", "lift", "lift_slip", "turbulence_modulation",
-                "modulation_slip", "I_total", "I_total_stderr", "I_excess", "pp_window_per_s", "pw_window_per_s"]
-        lines += _table(keys, [[line.get(k, "") for k in keys] for line in table]) + [""]
+        lines += _table(*_summary_table(table)) + [""]
         if study in ("lift", "modulation"):
             lines += ["## Where the solids sit, how they collide, how turbulent the water is", "",
                       "α_p centre / wall: the centre ring's solids fraction over the wall ring's (> 1: a centre "

@@ -6,7 +6,9 @@ a cell corner puts 1/8 of its volume in each of the 8 cells), the momentum
 the particles lose, Crowe's formulas (docs/models.md, Turbulence modulation) written out here, and the
 random walk's variance 2k/3 and eddy time (docs/models.md, Random walk).
 """
+import json
 import math
+import subprocess
 
 import numpy as np
 import pytest
@@ -14,9 +16,9 @@ import pyvista as pv
 from foamlib import FoamFile
 from scipy.spatial import cKDTree
 
-from pycase import contacts
-from pycase.config import WATER_VISCOSITY
-from pycase.contacts import UTURB, VEL
+from pycase import casegen, contacts, foamenv
+from pycase.config import WATER_VISCOSITY, make_config
+from pycase.contacts import POS, UTURB, VEL
 from pycase.post.results import equal_area_edges, ring_means
 
 from test_contacts import D, FINE, PAPER_CFD, PAPER_DEM, Z0, dem_case, facet_normal, inscribed, particle
@@ -305,3 +307,157 @@ def test_random_walk_renews_on_the_eddy_time(tmp_path, built):
             assert (end - start) * FINE == pytest.approx(tau, abs=1.01 * FINE)
             checked += 1
     assert checked >= 20
+
+
+MODULATION_APP = foamenv.PLATFORMS / "bin" / "modulationEval"
+C_EPS2 = 1.92  # standard k-epsilon (Launder & Sharma), OpenFOAM's default C2
+K0, EPS0, STEP = 0.01, 1.0, 2e-4  # m^2/s^2, m^2/s^3, s: nu_t = 0.09 k^2/eps = 9e-6 m^2/s
+AT, REFERENCE = (0.8e-3, 0.8e-3, 0.3048), (0.8e-3, 0.8e-3, 0.2048)  # core cells, 0.1 m apart
+
+
+@pytest.fixture(scope="module")
+def modulation_case(tmp_path_factory, built):
+    """The smoke case's mesh with uniform k and epsilon, and the k and epsilon
+    solvers converged to round-off (the case's own relTol 0.1 would leave
+    1e-5 of a step's change)."""
+    case = casegen.generate(make_config("smoke"), tmp_path_factory.mktemp("modulation") / "case")
+    subprocess.run(["blockMesh"], cwd=case, env=foamenv.environment(), capture_output=True, check=True)
+    for name, value in (("k.water", K0), ("epsilon.water", EPS0)):
+        with FoamFile(case / "0" / name) as f:
+            f["internalField"] = value
+    with FoamFile(case / "system" / "fvSolution") as f:
+        f["solvers"]['"(U.water|k.water|epsilon.water)"'] = {
+            "solver": "smoothSolver", "smoother": "symGaussSeidel", "tolerance": 1e-15, "relTol": 0,
+            "maxIter": 200}
+    return case
+
+
+def run_modulation(case, *, modulation: bool, **options) -> dict[int, dict]:
+    """One step of the case's carrier k-epsilon with the given sources
+    (modulationEval); the cells it printed, by cell."""
+    with FoamFile(case / "constant" / "turbulenceProperties.water") as f:
+        f["RAS"]["kEpsilonCroweCoeffs"]["modulation"] = modulation
+    args = [str(MODULATION_APP), "-case", str(case), "-position", "(%r %r %r)" % AT,
+            "-reference", "(%r %r %r)" % REFERENCE, "-dt", repr(STEP)]
+    for key, value in options.items():
+        args += [f"-{key}"] if value is True else [f"-{key}", repr(value)]
+    out = subprocess.run(args, capture_output=True, text=True, env=foamenv.environment())
+    assert out.returncode == 0, out.stdout[-2000:] + out.stderr[-2000:]
+    line = next(line for line in reversed(out.stdout.splitlines()) if line.startswith("{"))
+    return {c["cell"]: c for c in json.loads(line)["cells"]}
+
+
+def implicit_step(k0, eps0, s_k, s_eps, alpha):
+    """OpenFOAM's k-epsilon over one implicit Euler step in a still, uniform
+    carrier (no production, convection or diffusion), written out: epsilon
+    first, its sink C2 eps/k linearised on the old values, then k with the
+    new epsilon, the sources per unit mixture volume on the right of the
+    alpha-weighted equations (docs/models.md, Turbulence modulation):
+        alpha (eps1 - eps0)/dt = -C2 alpha eps0/k0 eps1 + S_eps,
+        alpha (k1 - k0)/dt     = -alpha eps1/k0 k1 + S_k."""
+    eps1 = (eps0 + STEP * s_eps / alpha) / (1 + STEP * C_EPS2 * eps0 / k0)
+    k1 = (k0 + STEP * s_k / alpha) / (1 + STEP * eps1 / k0)
+    return k1, eps1
+
+
+@pytest.mark.parametrize("alpha", [1.0, 0.8])
+def test_uniform_crowe_sources_raise_k_and_epsilon_by_the_implicit_step(modulation_case, alpha):
+    """The same Crowe sources in every cell, S_k = 5 m^2/s^3 and S_eps = 500
+    m^2/s^4 (kinematic, per unit mixture volume: 4991 W/m^3 and 4.991e5 per
+    m^3 and second with rho 998.2), deposited over 10 DEM sub-steps: in a
+    core cell k and epsilon take the hand step to 1e-9 (round-off and the
+    walls' influence, a few cells away, are far below it).  The sources
+    raise both, by 10 % of k0 and eps0 over one step at alpha = 1 (their
+    sizes, S dt/alpha, against k0 = 0.01 and eps0 = 1); with the
+    modulation off they are given to the model and ignored."""
+    rho = 998.2
+    s_k, s_eps = 5.0, 500.0
+    sources = dict(kPower=s_k * rho, epsilonRate=s_eps * rho, uniform=True, alpha=alpha)
+    on = run_modulation(modulation_case, modulation=True, **sources)
+    off = run_modulation(modulation_case, modulation=False, **sources)
+    k_on, eps_on = implicit_step(K0, EPS0, s_k, s_eps, alpha)
+    k_off, eps_off = implicit_step(K0, EPS0, 0.0, 0.0, alpha)
+    for cell in on.values():
+        assert cell["S_k"] == pytest.approx(s_k, rel=1e-12)
+        assert cell["S_epsilon"] == pytest.approx(s_eps, rel=1e-12)
+        assert cell["k"] == pytest.approx(k_on, rel=1e-9)
+        assert cell["epsilon"] == pytest.approx(eps_on, rel=1e-9)
+        assert off[cell["cell"]]["k"] == pytest.approx(k_off, rel=1e-9)
+        assert off[cell["cell"]]["epsilon"] == pytest.approx(eps_off, rel=1e-9)
+        # direction and size of the effect: dk = (S_k dt/alpha)/(1 + dt eps1/k0) less
+        # the extra dissipation of the raised epsilon
+        assert cell["k"] > off[cell["cell"]]["k"] and cell["epsilon"] > off[cell["cell"]]["epsilon"]
+    assert k_on - k_off == pytest.approx(STEP * s_k / alpha / (1 + STEP * eps_on / K0)
+                                         - k_off * STEP * (eps_on - eps_off) / K0 / (1 + STEP * eps_on / K0),
+                                         rel=1e-9)
+    assert (eps_on - eps_off) / EPS0 == pytest.approx(0.1 / alpha / (1 + STEP * C_EPS2 * EPS0 / K0), rel=1e-12)
+
+
+def test_one_particles_crowe_sources_act_in_its_cell_only(modulation_case):
+    """One bead of 2 mm inside one core cell with the k power and epsilon
+    rate of a bead lagging by about 0.3 m/s (Re 600, f_p 12.4: 3 pi mu d f_p
+    u^2 = 2.1e-5 W; C'eps3 = 1.92 0.085 600^1.416, rho C'eps3 nu^2 f_p u^2/d =
+    8.9e-3 1/s, docs/models.md, Turbulence modulation), the modulation on:
+    the cell's k and epsilon take the hand step with S = power/(rho V_cell)
+    to 1 % of the change they make (the step's diffusion to the 6
+    neighbours, dt (nu + nu_t)/dx^2 ~ 3e-4 each, takes a few 1e-3 of it);
+    a core cell 0.1 m away decays as if there were no particle (1e-9)."""
+    rho = 998.2
+    power, rate = 2.1e-5, 8.9e-3
+    cells = run_modulation(modulation_case, modulation=True, kPower=power, epsilonRate=rate)
+    held = [c for c in cells.values() if c["weight"] > 0]
+    assert len(held) == 1 and held[0]["weight"] == pytest.approx(1.0, rel=1e-12)
+    cell = held[0]
+    s_k, s_eps = power / (rho * cell["volume"]), rate / (rho * cell["volume"])
+    assert cell["S_k"] == pytest.approx(s_k, rel=1e-12) and cell["S_epsilon"] == pytest.approx(s_eps, rel=1e-12)
+    k_on, eps_on = implicit_step(K0, EPS0, s_k, s_eps, 1.0)
+    k_off, eps_off = implicit_step(K0, EPS0, 0.0, 0.0, 1.0)
+    assert cell["k"] - k_off == pytest.approx(k_on - k_off, rel=0.01)
+    assert cell["epsilon"] - eps_off == pytest.approx(eps_on - eps_off, rel=0.01)
+    assert cell["k"] > k_off and cell["epsilon"] > eps_off
+    reference = next(c for c in cells.values() if c["weight"] == 0)
+    assert reference["k"] == pytest.approx(k_off, rel=1e-9)
+    assert reference["epsilon"] == pytest.approx(eps_off, rel=1e-9)
+
+
+def test_random_walk_disperses_tracers_as_the_eddy_lifetime_model(tmp_path, built):
+    """1000 neutrally buoyant 50 um beads (tau_p = rho d^2/(18 mu) = 0.14
+    ms) released at rest in still water of frozen, uniform k = 0.01 m^2/s^2
+    and epsilon = 1 m^2/s^3, with drag only (no gravity).  A tracer ends each
+    eddy with no slip, so every eddy lasts T = k/epsilon = 10 ms (the
+    crossing-time branch never binds) and holds an independent Gaussian u'
+    of variance sigma^2 = 2k/3 per component.  Over n whole eddies a tracer
+    moves T sum u'_i less the lag tau_p u'_n (the velocity it has not yet
+    taken up; the earlier lags telescope), so each component's mean square
+    displacement is
+        <x^2> = sigma^2 (n T^2 - 2 T tau_p + tau_p^2),
+    linear in t = n T: diffusion with D = sigma^2 T/2, not the ballistic
+    sigma^2 t^2 of a fluctuation never renewed (6x larger at 6 eddies) nor
+    the 2k/9 variance of OpenFOAM's stochasticDispersionRAS (3x smaller).
+    Tolerance 8 %: 3000 squared Gaussian displacements have a relative
+    standard error of sqrt(2/3000) = 2.6 %.  No contacts (collisionModel
+    none): the beads pass through one another, as tracers do."""
+    case, cfg = dem_case(tmp_path, dt_cfd=PAPER_CFD, dt_dem=PAPER_DEM, gravity=(0.0, 0.0, 0.0))
+    with_forces(case, {"DiFeliceDrag": {"alphac": "alpha.water"}})
+    with_dispersion(case, "paperRandomWalk")
+    rho = RHO_DEMEVAL
+    with FoamFile(case / "constant" / "kinematicCloudProperties") as f:
+        f["constantProperties"]["rho0"] = rho
+        f["subModels"]["collisionModel"] = "none"
+    d, k, epsilon = 50e-6, 0.01, 1.0
+    tau_p, big_t = rho * d**2 / (18 * WATER_VISCOSITY), k / epsilon
+    rng = np.random.default_rng(5)
+    start = []
+    for _ in range(1000):  # r < 7 mm: 3 rms displacements (2 mm at 0.06 s) from the wall
+        r, phi = 0.007 * math.sqrt(rng.random()), 2 * math.pi * rng.random()
+        start.append((r * math.cos(phi), r * math.sin(phi), rng.uniform(0.25, 0.35)))
+    steps_per_eddy = round(big_t / PAPER_CFD)  # 50
+    states = contacts.evolve(case, [particle(x, d=d) for x in start], steps=6 * steps_per_eddy,
+                             every=3 * steps_per_eddy, k=k, epsilon=epsilon)
+    sigma2 = 2 * k / 3
+    x0 = states[0].rows[:, POS]
+    assert len(states) == 3 and all(len(s.rows) == len(start) for s in states)
+    for state, n in zip(states[1:], (3, 6)):
+        msd = ((state.rows[:, POS] - x0) ** 2).mean()  # over particles and components
+        expected = sigma2 * (n * big_t**2 - 2 * big_t * tau_p + tau_p**2)
+        assert msd == pytest.approx(expected, rel=0.08), (n, msd, expected)

@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 import pytest
+from foamlib import FoamFile
 
 from pycase import forces, liftmap
 from pycase.config import WATER_DENSITY as RHO, WATER_VISCOSITY as MU
@@ -423,3 +424,19 @@ def test_pressure_gradient_and_added_mass_in_accelerating_water(carrier_accelera
     vm = np.array(out["forces"]["virtualMass"]["Su"])
     assert pg == pytest.approx(RHO * volume * dudt, rel=1e-3, abs=1e-12)
     assert vm == pytest.approx(0.5 * RHO * volume * dudt, rel=1e-3, abs=1e-12)
+
+
+@pytest.mark.parametrize("entry,word,allowed", [
+    ("lothSpin", "sideways", "spin sideways: expected absolute, relative or equilibrium"),
+    ("liftSlip", "average", "slip average: expected instantaneous or mean"),
+    ("modulationSlip", "average", "modulationSlip average: expected instantaneous or mean"),
+])
+def test_a_reading_that_is_not_one_stops_with_the_words_allowed(tmp_path, built, entry, word, allowed):
+    """A dictionary reading outside its set (written by hand: the config
+    layer never writes one) stops the compiled classes before anything is
+    computed, naming the entry, the word and the words allowed."""
+    case = liftmap.force_case(tmp_path / "case", "loth")
+    with FoamFile(case / "system" / "caseParameters") as f:
+        f[entry] = word
+    with pytest.raises(RuntimeError, match=allowed):
+        forces.evaluate(case, uc0=1.0)

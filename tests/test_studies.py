@@ -233,10 +233,12 @@ def test_lift_study_cli(tmp_path, fake, capsys):
     assert cli.main(["report", str(out)]) == 0
     text = (out / "report.md").read_text()
     # 0.00455 - 0.00095 = 0.0036 > 2 x 0.0014: shown
-    assert "| Loth (instantaneous slip): solids fraction peaks at the centre (centre > wall ring) | centre 0.00455 " \
-           "± 0.001, wall 0.00095 ± 0.001 | shown |" in text
+    # (values to the error's second digit: 0.00455 and 0.00095 in binary are a hair below)
+    assert "| Loth (instantaneous slip): solids fraction peaks at the centre (centre > wall ring) | centre 0.0046 " \
+           "± 0.0010, wall 0.0009 ± 0.0010 | shown |" in text
     assert "| Loth (mean slip): solids fraction peaks at the centre" in text
-    assert "| lift-loth-mean-slip | 4.79 ± 5.2 | 0.30 ± " in text
+    assert "| lift-loth-mean-slip | 4.8 ± 5.2 | 0.30 ± " in text
+    assert "| C_v (%) | U_f (m/s) | d (mm) |" in text and "| 0.5 | 4.5 | 2.32 |" in text
     # a run without results (interrupted) makes the comparison inconclusive
     # instead of failing the report on its missing files
     text = out.joinpath("summary.csv").read_text().replace("lift-none,skipped", "lift-none,interrupted")
@@ -253,6 +255,18 @@ def test_study_bad_inputs_fail_before_anything_is_written(tmp_path, fake):
     assert cli.main(["table2", "--preset", "smoke", "--jobs", "0", "--out", str(tmp_path / "b")]) == 2
     assert cli.main(["table2", "--preset", "smoke", "--resume", "--out", str(tmp_path / "c")]) == 2
     assert not list(tmp_path.iterdir())
+
+
+def test_reports_round_each_value_to_its_error():
+    """Two significant digits of the error, the value to the same place."""
+    from pycase.report import pm
+    assert pm(33490.0, 909.0379530030635) == "33490 ± 910"
+    assert pm(24150.0, 332.04) == "24150 ± 330"
+    assert pm(1.5761, 0.0007) == "1.57610 ± 0.00070"
+    assert pm(7836.695, 3.1418, " Pa") == "7836.7 ± 3.1 Pa"
+    assert pm(0.5, 0.039) == "0.500 ± 0.039"
+    assert pm(-42.04, 1.63, " %") == "-42.0 ± 1.6 %"
+    assert pm(0.3, 0.0) == "0.3" and pm(float("nan"), 1.0) == "n/a"
 
 
 def test_trend_verdicts_use_the_standard_errors():
@@ -274,12 +288,23 @@ def test_report_of_matrix_and_run(tmp_path, fake):
     # The fake's I = 1 + 10 C_v + 0.01 U_f^2 (+- 0.01): 1.3025, 1.4525, 1.7025 over C_v
     # (shown); its range over C_v (0.4) exceeds that over U_f (0.18): the paper's
     # "I changes most with U_f" is contradicted by these numbers
-    assert "| C_v 1 → 2.5 → 5 %: I rises | 1.303 ± 0.01 → 1.453 ± 0.01 → 1.703 ± 0.01 | shown |" in text
-    assert "| I changes most with U_f, least with d (range of I over each group) | cv: 0.4 ± 0.014, " \
-           "uf: 0.18 ± 0.014, dp: 0 ± 0.014 | contradicted |" in text
+    assert "| C_v 1 → 2.5 → 5 %: I rises | 1.303 ± 0.010 → 1.453 ± 0.010 → 1.703 ± 0.010 | shown |" in text
+    assert "| I changes most with U_f, least with d (range of I over each group) | cv: 0.400 ± 0.014, " \
+           "uf: 0.180 ± 0.014, dp: 0.000 ± 0.014 | contradicted |" in text
     assert text.count("![") == 9
+    figures = folder / "row1" / "results" / "figures"
+    figures.mkdir(parents=True, exist_ok=True)
+    (figures / "profiles.png").write_bytes(b"\x89PNG\r\n\x1a\n")
     assert cli.main(["report", str(folder / "row1")]) == 0
-    assert "I_total" in (folder / "row1" / "results" / "report.md").read_text()
+    run_report = (folder / "row1" / "results" / "report.md").read_text()
+    # the fake's dp = 1.3025 x 4896 = 6377.0 +- 10 Pa, I = 1.3025 +- 0.01; its
+    # figures beside the report, linked from where it lies
+    assert "| static pressure drop Δp | 6377 ± 10 Pa |" in run_report
+    assert "| I_total = Δp/(ρ g ΔL) (–) | 1.303 ± 0.010 |" in run_report
+    assert "| particle-particle collisions in the window | 100.0 ± 5.0 1/s |" in run_report
+    links = [line[line.index("(") + 1:-1] for line in run_report.splitlines() if line.startswith("![")]
+    assert links and all(link.startswith("figures/") and (folder / "row1" / "results" / link).exists()
+                         for link in links)
     assert cli.main(["report", str(tmp_path)]) == 2
 
 
@@ -573,22 +598,23 @@ def test_modulation_study_runs_each_reading_and_water_and_reports_the_difference
     assert cli.main(["report", str(folder)]) == 0
     text = (folder / "report.md").read_text()
     assert "# Turbulence modulation study" in text
-    assert "| u_RMS (area mean), modulation-on against off | 0.029 ± 0.00058 against 0.029 ± 0.00058 m/s " \
-           "(+0.0 % ± 2.8 %) | same within the noise |" in text
-    assert "| u_RMS (area mean), modulation-off against water alone | 0.029 ± 0.00058 against 0.05 ± 0.00058 m/s " \
-           "(-42.0 % ± 1.6 %) | lower |" in text
-    assert "| u_RMS (wall ring), modulation-on-mean-slip against water alone | 0.0095 ± 0.001 against " \
-           "0.05 ± 0.001 m/s (-81.0 % ± 2.8 %) | lower |" in text
+    assert "| u_RMS (area mean), modulation-on against off | 0.02900 ± 0.00058 m/s against 0.02900 ± 0.00058 m/s " \
+           "(+0.0 ± 2.8 %) | same within the noise |" in text
+    assert "| u_RMS (area mean), modulation-off against water alone | 0.02900 ± 0.00058 m/s against " \
+           "0.05000 ± 0.00058 m/s (-42.0 ± 1.6 %) | lower |" in text
+    assert "| u_RMS (wall ring), modulation-on-mean-slip against water alone | 0.0095 ± 0.0010 m/s against " \
+           "0.0500 ± 0.0010 m/s (-81.0 ± 2.8 %) | lower |" in text
     _set_u_rms(folder / "modulation-on", lambda old: old + 0.01)
     assert cli.main(["report", str(folder)]) == 0
     text = (folder / "report.md").read_text()
-    assert "| u_RMS (area mean), modulation-on against off | 0.039 ± 0.00058 against 0.029 ± 0.00058 m/s " \
-           "(+34.5 % ± 2.8 %) | higher with modulation |" in text
+    assert "| u_RMS (area mean), modulation-on against off | 0.03900 ± 0.00058 m/s against 0.02900 ± 0.00058 m/s " \
+           "(+34.5 ± 2.8 %) | higher with modulation |" in text
     assert "| u_RMS (area mean), modulation-on-mean-slip against off | " in text
     assert "| I_total, modulation-on against off | " in text and "| particle-wall collisions, modulation-on " in text
     # the shape table: the water run has no solids, the particle runs their
     # u_RMS against water in brackets
-    assert "| modulation-on | 4.79 ± 0.52 | 0.30 ± 0 | 0.5 ± 0.039 |" in text and "| 0.039 ± 0.00058 (-22.0 % ± 1.6 %) |" in text
+    assert "| modulation-on | 4.79 ± 0.52 | 0.3 | 0.500 ± 0.039 |" in text
+    assert "| 0.03900 ± 0.00058 (-22.0 ± 1.6 %) |" in text
     assert "| water | " in text
 
 
@@ -608,9 +634,9 @@ def test_modulation_study_over_rows_judges_u_rms_against_c_v_for_each_reading(tm
     assert cli.main(["report", str(folder)]) == 0
     text = (folder / "report.md").read_text()
     assert "| u_RMS (area mean) falls with C_v, modulation-off (C_v 1 % → C_v 2.5 % → C_v 5 %) | " \
-           "0.0058 ± 0.00058 → 0.0145 ± 0.00058 → 0.029 ± 0.00058 m/s | contradicted |" in text
+           "0.00580 ± 0.00058 → 0.01450 ± 0.00058 → 0.02900 ± 0.00058 m/s | contradicted |" in text
     assert "| u_RMS (area mean) falls with C_v, modulation-on-mean-slip (C_v 1 % → C_v 2.5 % → C_v 5 %) | " \
-           "0.09 ± 0.00058 → 0.075 ± 0.00058 → 0.05 ± 0.00058 m/s | shown |" in text
+           "0.09000 ± 0.00058 → 0.07500 ± 0.00058 → 0.05000 ± 0.00058 m/s | shown |" in text
     assert "| row 2: u_RMS (area mean), modulation-on against off | " in text
     assert (folder / "figures" / "modulation-study-row3-profiles.png").exists()
     assert cli.main(["modulation-study", "--preset", "smoke", "--rows", "1,2", "--case", "3"]) == 2

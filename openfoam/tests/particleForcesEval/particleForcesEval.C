@@ -242,7 +242,14 @@ int main(int argc, char *argv[])
         << "], \"Re\": " << Re << ", \"mass\": " << mass;
     // Crowe's sources of this one particle per second, with the cloud's
     // modulationSlip reading (PipeParcel::croweEnergies)
-    const Pair<scalar> crowe = p.croweEnergies(cloud, td, 1, 1);
+    const Pair<scalar> crowe = p.croweEnergies
+    (
+        td, 1, 1,
+        pipeCfdDem::dividedCoupling::readModulationMeanSlip
+        (
+            cloud.solution().dict()
+        )
+    );
     Sout<< ", \"crowe\": {\"k_power_W\": " << crowe.first()
         << ", \"epsilon_rate\": " << crowe.second() << "}, \"forces\": {";
     const char* sep = "";

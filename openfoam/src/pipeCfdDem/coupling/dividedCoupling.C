@@ -7,6 +7,7 @@
 #include "mathematicalConstants.H"
 #include "PstreamBuffers.H"
 #include "syncTools.H"
+#include "readChoice.H"
 
 namespace Foam
 {
@@ -85,6 +86,14 @@ Foam::pipeCfdDem::dividedCoupling::dividedCoupling
     ),
     mesh_(mesh),
     axialSpline_(false),
+    modulationMeanSlip_
+    (
+        readModulationMeanSlip(cloudProperties.subOrEmptyDict("solution"))
+    ),
+    fluidForcesPerCfdStep_
+    (
+        readFluidForcesPerCfdStep(cloudProperties.subOrEmptyDict("solution"))
+    ),
     axis_(0, 0, 1),
     solidVolume_(mesh.nCells(), 0),
     kEnergy_(mesh.nCells(), 0),
@@ -244,6 +253,30 @@ void Foam::pipeCfdDem::dividedCoupling::setSpread
             far[i] = (beyond >= 0 ? beyond : celli);
         }
     }
+}
+
+
+bool Foam::pipeCfdDem::dividedCoupling::readModulationMeanSlip
+(
+    const dictionary& solution
+)
+{
+    return readChoice
+    (
+        solution, "modulationSlip", {"instantaneous", "mean"}, "instantaneous"
+    ) == "mean";
+}
+
+
+bool Foam::pipeCfdDem::dividedCoupling::readFluidForcesPerCfdStep
+(
+    const dictionary& solution
+)
+{
+    return readChoice
+    (
+        solution, "fluidForces", {"perCfdStep", "perDemStep"}, "perDemStep"
+    ) == "perCfdStep";
 }
 
 

@@ -74,6 +74,10 @@ private:
     //  (volumeSpread method axialSpline)
     bool axialSpline_;
 
+    //- The cloud's solution entries, read once (the parcels ask every step)
+    bool modulationMeanSlip_;
+    bool fluidForcesPerCfdStep_;
+
     //- Unit vector of the pipe axis
     vector axis_;
 
@@ -187,6 +191,27 @@ public:
     bool axialSpline() const
     {
         return axialSpline_;
+    }
+
+    //- The cloud's solution entry modulationSlip: instantaneous (default:
+    //  the carrier velocity with the random walk's u', as the forces see
+    //  it) or mean (u' removed): the slip of Crowe's Re_p and |u - v|^2, a
+    //  reading the paper leaves open (docs/models.md, Turbulence modulation)
+    static bool readModulationMeanSlip(const dictionary& solution);
+
+    //- The cloud's solution entry fluidForces: perCfdStep (the forces of a
+    //  CFD step evaluated at its first tracking step) or perDemStep
+    //  (default, OpenFOAM's: at every tracking step)
+    static bool readFluidForcesPerCfdStep(const dictionary& solution);
+
+    bool modulationMeanSlip() const
+    {
+        return modulationMeanSlip_;
+    }
+
+    bool fluidForcesPerCfdStep() const
+    {
+        return fluidForcesPerCfdStep_;
     }
 
     virtual bool writeData(Ostream&) const

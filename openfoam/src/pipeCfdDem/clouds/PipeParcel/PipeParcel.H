@@ -168,56 +168,22 @@ public:
         return time.subCycling() ? time.prevTimeState().timeIndex() : time.timeIndex();
     }
 
-    //- The cloud's solution entry fluidForces: perCfdStep (the forces of a
-    //  CFD step evaluated at its first tracking step) or perDemStep
-    //  (OpenFOAM's: at every tracking step)
-    static bool fluidForcesPerCfdStep(const dictionary& solutionDict)
-    {
-        const word mode =
-            solutionDict.getOrDefault<word>("fluidForces", "perDemStep");
-        if (mode != "perCfdStep" && mode != "perDemStep")
-        {
-            FatalIOErrorInFunction(solutionDict)
-                << "fluidForces " << mode << ": expected perCfdStep or perDemStep"
-                << exit(FatalIOError);
-        }
-        return mode == "perCfdStep";
-    }
-
-    //- The cloud's solution entry modulationSlip: instantaneous (the
-    //  carrier velocity with the random walk's u', as the forces see it) or
-    //  mean (u' removed): the slip of Crowe's Re_p and |u - v|^2, a reading
-    //  the paper leaves open (docs/models.md, Turbulence modulation)
-    static bool modulationMeanSlip(const dictionary& solutionDict)
-    {
-        const word slip =
-            solutionDict.getOrDefault<word>("modulationSlip", "instantaneous");
-        if (slip != "instantaneous" && slip != "mean")
-        {
-            FatalIOErrorInFunction(solutionDict)
-                << "modulationSlip " << slip << ": expected instantaneous or mean"
-                << exit(FatalIOError);
-        }
-        return slip == "mean";
-    }
-
     //- Crowe's sources of nParticle particles over dt (docs/models.md,
     //  Turbulence modulation, paper Eqs. 5-9): the k energy
     //  nParticle 3 pi mu d f_p |u - v|^2 dt [J] and the epsilon integrand
     //  nParticle rho_c C'eps3 nu^2 f_p |u - v|^2/d dt, with the slip of the
-    //  cloud's modulationSlip reading at the particle's current velocities
-    template<class TrackCloudType>
+    //  cloud's modulationSlip reading (meanSlip: without the random walk's
+    //  u'; dividedCoupling::modulationMeanSlip) at the particle's current
+    //  velocities
     Pair<scalar> croweEnergies
     (
-        const TrackCloudType& cloud,
         const trackingData& td,
         const scalar nParticle,
-        const scalar dt
+        const scalar dt,
+        const bool meanSlip
     ) const
     {
-        const vector Uc =
-            modulationMeanSlip(cloud.solution().dict())
-          ? td.Uc() - this->UTurb() : td.Uc();
+        const vector Uc = meanSlip ? td.Uc() - this->UTurb() : td.Uc();
         const scalar d = this->d();
         const scalar ur2 = magSqr(Uc - this->U());
         const scalar nuc = td.muc()/td.rhoc();
@@ -305,11 +271,15 @@ public:
         const scalar np0 = this->nParticle();
         const scalar mass0 = this->mass();
 
+        pipeCfdDem::dividedCoupling& coupling =
+            pipeCfdDem::dividedCoupling::New(cloud.mesh());
+
         // Crowe sources (docs/models.md, Turbulence modulation) with the velocities of this step's start
         scalar kEnergy = 0, epsEnergy = 0;
         if (coupled)
         {
-            const Pair<scalar> energies = croweEnergies(cloud, td, np0, dt);
+            const Pair<scalar> energies =
+                croweEnergies(td, np0, dt, coupling.modulationMeanSlip());
             kEnergy = energies.first();
             epsEnergy = energies.second();
         }
@@ -327,7 +297,7 @@ public:
             nonCoupledForce_ =
                 forces.calcNonCoupled(p, ttd, dt, mass0, Re, td.muc());
             massEff_ = forces.massEff(p, ttd, mass0);
-            if (fluidForcesPerCfdStep(cloud.solution().dict()))
+            if (coupling.fluidForcesPerCfdStep())
             {
                 forcesStep_ = step;
             }
@@ -352,8 +322,6 @@ public:
 
         if (coupled)
         {
-            pipeCfdDem::dividedCoupling& coupling =
-                pipeCfdDem::dividedCoupling::New(cloud.mesh());
             if (!partsValid_)
             {
                 updateParts(coupling);

@@ -51,14 +51,13 @@ private:
 
     static spinReading readSpin(const dictionary& coeffs)
     {
-        const word spin = coeffs.getOrDefault<word>("spin", "absolute");
-        if (spin == "absolute") return spinReading::absolute;
-        if (spin == "relative") return spinReading::relative;
-        if (spin == "equilibrium") return spinReading::equilibrium;
-        FatalIOErrorInFunction(coeffs)
-            << "spin " << spin << ": expected absolute, relative or equilibrium"
-            << exit(FatalIOError);
-        return spinReading::absolute;
+        const word spin = pipeCfdDem::readChoice
+        (
+            coeffs, "spin", {"absolute", "relative", "equilibrium"}, "absolute"
+        );
+        return spin == "relative" ? spinReading::relative
+             : spin == "equilibrium" ? spinReading::equilibrium
+             : spinReading::absolute;
     }
 
     //- The spin the spin part takes, by the reading

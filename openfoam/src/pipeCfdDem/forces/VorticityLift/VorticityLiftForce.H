@@ -33,6 +33,7 @@ Description
 #define VorticityLiftForce_H
 
 #include "LiftForce.H"
+#include "readChoice.H"
 
 namespace Foam
 {
@@ -47,14 +48,10 @@ class VorticityLiftForce
 
     static bool readMeanSlip(const dictionary& coeffs)
     {
-        const word slip = coeffs.getOrDefault<word>("slip", "instantaneous");
-        if (slip != "instantaneous" && slip != "mean")
-        {
-            FatalIOErrorInFunction(coeffs)
-                << "slip " << slip << ": expected instantaneous or mean"
-                << exit(FatalIOError);
-        }
-        return slip == "mean";
+        return pipeCfdDem::readChoice
+        (
+            coeffs, "slip", {"instantaneous", "mean"}, "instantaneous"
+        ) == "mean";
     }
 
 public:
