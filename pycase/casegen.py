@@ -76,6 +76,7 @@ def case_parameters(cfg: CaseConfig) -> dict:
         "slabZMax": cell_centre_z(s.z_profile, m) + s.slab_half_width,
         "collisionZMin": s.collision_window[0],
         "collisionZMax": s.collision_window[1],
+        "collisionImpactSpeed": cfg.impact_speed,
     }
 
 

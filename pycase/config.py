@@ -17,6 +17,9 @@ from .mesh import insertion_radius
 
 WATER_DENSITY = 998.2  # kg/m^3 (docs/models.md, The case)
 WATER_VISCOSITY = 1.0e-3  # Pa s
+# Impact Stokes number below which a sphere does not rebound from a wall in a
+# liquid (Joseph et al. 2001; CaseConfig.impact_speed)
+REBOUND_STOKES = 10.0
 
 
 class ConfigError(ValueError):
@@ -153,6 +156,15 @@ class CaseConfig:
     @property
     def nu_f(self) -> float:
         return self.mu_f / self.rho_f
+
+    @property
+    def impact_speed(self) -> float:
+        """The normal speed above which a contact start counts as an impact
+        (docs/models.md, Contacts): that of the impact Stokes number
+        St = rho_p v d/(9 mu) = REBOUND_STOKES, below which a sphere striking
+        a wall in a liquid does not rebound (Joseph, Zenit, Hunt &
+        Rosenwinkel 2001, J. Fluid Mech. 433: rebound begins near St 10)."""
+        return 9.0 * REBOUND_STOKES * self.mu_f / (self.material.rho_p * self.dp)
 
     @property
     def insertion_area_fraction(self) -> float:

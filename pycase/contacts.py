@@ -70,6 +70,18 @@ def evolve(case: Path, particles, steps: int, every: int = 1, n_procs: int = 1, 
     return states
 
 
+def impact_totals(case: Path) -> dict:
+    """The window's contact starts of the whole demEval run by normal impact
+    speed (collisionCounter output): {'edges' (m/s), 'pp', 'pw' (counts per
+    bin), 'pp_impacts', 'pw_impacts' (above its impactSpeed)}."""
+    counts = collision_counts(Path(case))
+    return {"edges": counts["impact_speed_edges"].tolist(),
+            "pp": counts["pp_bins"].sum(axis=0).astype(int).tolist(),
+            "pw": counts["pw_bins"].sum(axis=0).astype(int).tolist(),
+            "pp_impacts": int(counts["pp_window_impacts"].sum()),
+            "pw_impacts": int(counts["pw_window_impacts"].sum())}
+
+
 def collision_totals(case: Path) -> dict[str, int]:
     """Collision counts of the whole demEval run (collisionCounter output)."""
 

@@ -346,6 +346,7 @@ SUMMARY_TABLE = (
     ("modulation", "turbulence_modulation", None), ("modulation slip", "modulation_slip", None),
     ("I_total (–)", "I_total", "stderr"), ("I_excess (–)", "I_excess", "stderr"),
     ("pp (1/s)", "pp_window_per_s", "stderr"), ("pw (1/s)", "pw_window_per_s", "stderr"),
+    ("pp impacts (1/s)", "pp_window_impacts_per_s", "stderr"), ("pw impacts (1/s)", "pw_window_impacts_per_s", "stderr"),
 )
 
 
@@ -469,6 +470,10 @@ def report(path: Path) -> Path:
         if c:
             rows += [["particle-particle collisions in the window", value(c, "pp_window_per_s", " 1/s")],
                      ["particle-wall collisions in the window", value(c, "pw_window_per_s", " 1/s")]]
+            if "pp_window_impacts_per_s" in c:  # docs/models.md, Contacts: What a collision is
+                speed = f"{c['impact_speed_m_s'] * 1e3:.3g} mm/s"
+                rows += [[f"particle-particle impacts above {speed}", value(c, "pp_window_impacts_per_s", " 1/s")],
+                         [f"particle-wall impacts above {speed}", value(c, "pw_window_impacts_per_s", " 1/s")]]
         lines += _table(["quantity", "value ± standard error"], rows) + [""]
         # report.md lies in results/, beside figures/: the links start there
         lines += _figures(path / "results" / "figures", path / "results")

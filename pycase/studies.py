@@ -184,7 +184,8 @@ SUMMARY_COLUMNS = [
     "turbulence_modulation", "modulation_slip", "dp_Pa", "dp_Pa_stderr", "I_total", "I_total_stderr", "I_excess", "I_excess_stderr",
     "in_situ_solids_fraction", "mean_slip_velocity_m_s",
     "pp_window_per_s", "pp_window_per_s_stderr", "pw_window_per_s", "pw_window_per_s_stderr",
-    "particles_in_pipe", "simulated_time_s",
+    "pp_window_impacts_per_s", "pp_window_impacts_per_s_stderr", "pw_window_impacts_per_s",
+    "pw_window_impacts_per_s_stderr", "particles_in_pipe", "simulated_time_s",
     "alpha_p_centre_to_wall", "alpha_p_centre_to_wall_stderr", "alpha_p_peak_r_over_R",
     "alpha_p_peak_r_over_R_stderr", "pw_over_pp", "pw_over_pp_stderr",
 ]
@@ -225,6 +226,8 @@ def summary_rows(results: list[RunResult], by_row: bool) -> list[dict]:
             "mean_slip_velocity_m_s": s.get("mean_slip_velocity_m_s"),
             "pp_window_per_s": c.get("pp_window_per_s"), "pp_window_per_s_stderr": c.get("pp_window_per_s_stderr"),
             "pw_window_per_s": c.get("pw_window_per_s"), "pw_window_per_s_stderr": c.get("pw_window_per_s_stderr"),
+            **{k: c.get(k) for k in ("pp_window_impacts_per_s", "pp_window_impacts_per_s_stderr",
+                                     "pw_window_impacts_per_s", "pw_window_impacts_per_s_stderr")},
             "particles_in_pipe": (s.get("particles") or {}).get("in_pipe"),
             "simulated_time_s": s.get("simulated_time_s"),
             **shape_of(res.directory, s),

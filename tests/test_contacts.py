@@ -319,3 +319,34 @@ def test_pipe_pair_collision_gives_openfoams_pair_collision_results(tmp_path, bu
     assert ours[1] == stock[1]
     assert stock[1]["pp_all"] > 50 and stock[1]["pw_all"] > 5, stock[1]
     print(f"np {n_procs}: collisions {stock[1]}")
+
+
+@pytest.mark.parametrize("v,tangential,kind", [(0.1, 0.0, "wall"), (1.0, 0.5, "wall"), (0.1, 0.0, "pair"),
+                                               (1.0, 0.0, "pair")])
+def test_each_contact_is_binned_by_its_normal_impact_speed(tmp_path, built, v, tangential, kind):
+    """A bead fired at a facet at normal speed v (with a tangential speed
+    along the pipe besides: only the normal part counts), or two beads
+    approaching head on at relative speed v, in still water with no fluid
+    forces: the one contact falls in the bin of v (edges 0, 0.05, 0.5 and 2
+    m/s) and counts as an impact only above impactSpeed 0.3 m/s."""
+    case, cfg = dem_case(tmp_path, dt_cfd=FINE, dt_dem=FINE)
+    with FoamFile(case / "constant" / "kinematicCloudProperties") as f:
+        f["cloudFunctions"]["collisionCounter"]["impactSpeed"] = 0.3
+        f["cloudFunctions"]["collisionCounter"]["impactSpeedEdges"] = [0.0, 0.05, 0.5, 2.0]
+    gap = 0.05e-3
+    if kind == "wall":
+        w = facet_normal(0)
+        start = (inscribed(cfg) - R - gap) * w + np.array([0, 0, Z0])
+        pts = [particle(start, v * w + np.array([0, 0, tangential]))]
+        steps = int((gap / v + 1.5 * hertz_time(MASS, R, v)) / FINE) + 5
+    else:
+        n, centre = np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, Z0])
+        pts = [particle(centre - (R + gap / 2) * n, 0.5 * v * n), particle(centre + (R + gap / 2) * n, -0.5 * v * n)]
+        steps = int((gap / v + 1.5 * hertz_time(MASS / 2, R / 2, v)) / FINE) + 5
+    contacts.evolve(case, pts, steps)
+    impacts = contacts.impact_totals(case)
+    assert impacts["edges"] == [0.0, 0.05, 0.5, 2.0]
+    expected = [0, 1, 0, 0] if v == 0.1 else [0, 0, 1, 0]
+    assert impacts["pw" if kind == "wall" else "pp"] == expected
+    assert impacts["pp" if kind == "wall" else "pw"] == [0, 0, 0, 0]
+    assert impacts[f"{'pw' if kind == 'wall' else 'pp'}_impacts"] == (1 if v > 0.3 else 0)

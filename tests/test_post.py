@@ -61,6 +61,23 @@ def test_collision_rates_from_the_window_steps_in_five_batches():
     assert rates["pp_window_total"] == 2500 * 7 + 1500
     series = collision_series(steps, cfg)  # the 0.05 s intervals of collisions.csv
     assert len(series["t_start"]) == 12 and series["pp_window"][-2:].tolist() == [450, 1050]
+    assert "pp_window_impacts_per_s" not in rates  # a run from before impacts were counted
+    # Impacts: every second window step has one pp impact (2,500 /s); the bins
+    # (edges 0, 0.01, 0.1 m/s) hold the window's contacts, 1 a step in the
+    # middle bin and the rest of pp in the first
+    half = np.where(inside & (np.arange(t.size) % 2 == 0), 1.0, 0.0)
+    mid = np.where(inside, 1.0, 0.0)
+    steps.update(pp_window_impacts=half, pw_window_impacts=np.zeros_like(t),
+                 pp_bins=np.stack([pp - mid, mid, np.zeros_like(t)], axis=1),
+                 pw_bins=np.stack([np.zeros_like(t), np.zeros_like(t), np.where(inside, 1.0, 0.0)], axis=1),
+                 impact_speed_edges=np.array([0.0, 0.01, 0.1]), impact_speed=0.0184)
+    rates = collision_rates(steps, cfg)
+    assert rates["pp_window_impacts_per_s"] == pytest.approx(2500) and rates["pw_window_impacts_per_s"] == 0
+    assert rates["impact_speed_m_s"] == 0.0184 and rates["impact_speed_edges_m_s"] == [0.0, 0.01, 0.1]
+    assert rates["pp_window_by_impact_speed"] == [1500 - 500, 500, 0]  # the window's 500 steps
+    assert rates["pw_window_by_impact_speed"] == [0, 0, 500]
+    series = collision_series(steps, cfg)
+    assert series["pp_bins"].shape == (12, 3) and series["pp_bins"][-1].tolist() == [1050 - 250, 250, 0]
 
 
 def test_profile_plane_particles_says_whether_the_window_had_particles(tmp_path):

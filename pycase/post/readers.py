@@ -84,20 +84,38 @@ def momentum_balance(run_dir: Path, name: str = "momentumBalance") -> dict:
 
 def collision_counts(run_dir: Path, cloud: str = "kinematicCloud") -> dict[str, np.ndarray]:
     """Per-CFD-step collision counts of the collisionCounter cloud function:
-    {'t', 'pp_window', 'pw_window', 'pp_all', 'pw_all'}.  Restart folders are
-    merged, the later start winning for a repeated time."""
+    {'t', 'pp_window', 'pw_window', 'pp_all', 'pw_all', 'pp_window_impacts',
+    'pw_window_impacts' (contacts in the window faster than its impactSpeed),
+    'pp_bins', 'pw_bins' (steps x bins: the window's contacts by normal
+    impact speed), 'impact_speed_edges' (m/s), 'impact_speed' (m/s)}.  Runs
+    written before the impact speeds were counted give NaN impacts and no
+    bins.  Restart folders are merged, the later start winning for a
+    repeated time."""
     rows: dict[float, list[float]] = {}
+    edges: list[float] = []
+    impact_speed = math.nan
     folder = run_dir / "postProcessing" / "lagrangian" / cloud / "collisionCounter"
     for path in sorted(folder.glob("*/collisions.dat"), key=lambda p: float(p.parent.name)):
+        width = 5
         for line in path.read_text().splitlines():
-            if line and not line.startswith("#"):
+            if line.startswith("# impactSpeedEdges"):
+                edges = [float(v) for v in line.split()[2:]]
+                width = 7 + 2 * len(edges)
+            elif line.startswith("# impactSpeed "):
+                impact_speed = float(line.split()[2])
+            elif line and not line.startswith("#"):
                 values = [float(v) for v in line.split()]
-                if len(values) == 5:  # a line cut by an interruption is skipped
+                if len(values) == width:  # a line cut by an interruption is skipped
                     rows[values[0]] = values[1:]
     times = np.array(sorted(rows))
-    data = np.array([rows[t] for t in times]).reshape(-1, 4)
+    n = len(edges)
+    # rows of an older format (no impacts) padded with NaN
+    data = np.array([rows[t] + [math.nan] * (6 + 2 * n - len(rows[t])) for t in times]).reshape(-1, 6 + 2 * n)
     return {"t": times, "pp_window": data[:, 0], "pw_window": data[:, 1],
-            "pp_all": data[:, 2], "pw_all": data[:, 3]}
+            "pp_all": data[:, 2], "pw_all": data[:, 3],
+            "pp_window_impacts": data[:, 4], "pw_window_impacts": data[:, 5],
+            "pp_bins": data[:, 6:6 + n], "pw_bins": data[:, 6 + n:],
+            "impact_speed_edges": np.array(edges), "impact_speed": impact_speed}
 
 
 def slab_samples(run_dir: Path, cloud: str = "kinematicCloud") -> dict[float, dict]:

@@ -198,7 +198,7 @@ def momentum_balance_summary(run_dir: Path, cfg) -> dict | None:
     return out
 
 
-COLLISION_COLUMNS = ("pp_window", "pw_window", "pp_all", "pw_all")
+COLLISION_COLUMNS = ("pp_window", "pw_window", "pp_all", "pw_all", "pp_window_impacts", "pw_window_impacts")
 
 
 def collision_series(steps: dict[str, np.ndarray], cfg) -> dict[str, np.ndarray]:
@@ -212,7 +212,12 @@ def collision_series(steps: dict[str, np.ndarray], cfg) -> dict[str, np.ndarray]
     index = np.ceil(steps["t"] / width - 1e-6).astype(int) - 1
     out = {"t_start": t_start, "t_end": t_start + width}
     for name in COLLISION_COLUMNS:
-        out[name] = np.bincount(index[index < n], weights=steps[name][index < n], minlength=n)[:n]
+        counts = steps.get(name, np.full(steps["t"].size, np.nan))  # NaN: not counted by this run
+        out[name] = np.bincount(index[index < n], weights=counts[index < n], minlength=n)[:n]
+    for kind in ("pp", "pw"):  # the window's contacts by impact speed, per interval
+        bins = steps.get(f"{kind}_bins", np.zeros((steps["t"].size, 0)))
+        out[f"{kind}_bins"] = np.array([np.bincount(index[index < n], weights=bins[index < n, j], minlength=n)[:n]
+                                        for j in range(bins.shape[1])]).T.reshape(n, bins.shape[1])
     return out
 
 
@@ -228,9 +233,18 @@ def collision_rates(steps: dict[str, np.ndarray], cfg) -> dict:
     out = {"window_z_m": list(cfg.sampling.collision_window), "n_steps": int(sel.sum()),
            "n_batches": N_BATCHES}
     for name in COLLISION_COLUMNS:
+        if name not in steps or np.isnan(steps[name][sel]).all():  # a run from before impacts were counted
+            continue
         mean, err = batch_mean(steps[name][sel] / dt)
         out[f"{name}_per_s"], out[f"{name}_per_s_stderr"] = mean, err
-        out[f"{name}_total"] = int(steps[name].sum())
+        out[f"{name}_total"] = int(np.nansum(steps[name]))
+    # What a collision is (docs/models.md, Contacts): the window's contact
+    # starts by normal impact speed, over the averaging window
+    if np.size(steps.get("impact_speed_edges", [])):
+        out["impact_speed_m_s"] = steps["impact_speed"]
+        out["impact_speed_edges_m_s"] = steps["impact_speed_edges"].tolist()
+        for kind in ("pp", "pw"):
+            out[f"{kind}_window_by_impact_speed"] = np.nansum(steps[f"{kind}_bins"][sel], axis=0).astype(int).tolist()
     return out
 
 
@@ -301,11 +315,28 @@ def post_process(run_dir: Path, timings: dict | None = None) -> dict:
         writer.writerow(["t_start_s", "t_end_s", *COLLISION_COLUMNS])
         for i in range(len(collisions["t_start"])):
             writer.writerow([f"{collisions['t_start'][i]:.6g}", f"{collisions['t_end'][i]:.6g}",
-                             *(int(collisions[name][i]) for name in COLLISION_COLUMNS)])
+                             *("" if np.isnan(collisions[name][i]) else int(collisions[name][i])
+                               for name in COLLISION_COLUMNS)])
         atomic_write(run_dir / "results" / "collisions.csv", buf.getvalue())
+        edges = steps.get("impact_speed_edges", np.zeros(0))
+        if edges.size:
+            _write_impact_speeds(run_dir / "results" / "impact_speeds.csv", collisions, edges)
     atomic_write(run_dir / "results" / "summary.json", json.dumps(_clean(summary), indent=2) + "\n")
     figures(run_dir, cfg, dict(series, **pressure), collisions)
     return summary
+
+
+def _write_impact_speeds(path: Path, collisions: dict, edges: np.ndarray) -> None:
+    """The window's contact starts by normal impact speed, per interval: a
+    column per kind and bin, named by the bin's lower edge in m/s (the last
+    bin open above)."""
+    buf = io.StringIO()
+    writer = csv.writer(buf)
+    writer.writerow(["t_start_s", "t_end_s", *(f"{kind}_from_{e:g}_m_s" for kind in ("pp", "pw") for e in edges)])
+    for i in range(len(collisions["t_start"])):
+        writer.writerow([f"{collisions['t_start'][i]:.6g}", f"{collisions['t_end'][i]:.6g}",
+                         *(int(v) for kind in ("pp", "pw") for v in collisions[f"{kind}_bins"][i])])
+    atomic_write(path, buf.getvalue())
 
 
 def _write_profiles(path: Path, header: list[str], rows: list[list[float]]) -> None:

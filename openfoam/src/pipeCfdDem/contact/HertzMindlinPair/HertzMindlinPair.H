@@ -152,7 +152,11 @@ public:
         auto* counter = counter_.get(this->owner());
         if (counter && newContact && (!referred || before(pA, pB)))
         {
-            counter->countPair(pB.position() + (RB - 0.5*delta)*n);
+            // the normal impact speed: the approach of A towards B along n (B to A)
+            counter->countPair
+            (
+                pB.position() + (RB - 0.5*delta)*n, -((pA.U() - pB.U()) & n)
+            );
         }
     }
 };

@@ -148,19 +148,24 @@ public:
         }
         touching = firstSite >= 0;
         point contact(touching ? flatSitePoints[firstSite] : point::zero);
+        vector wallVelocity(touching ? flatSiteData[firstSite].wallData() : Zero);
         forAll(sharpSitePoints, i)
         {
             if (evaluateSite(p, sharpSitePoints[i], sharpSiteData[i], R, dt) && !touching)
             {
                 touching = true;
                 contact = sharpSitePoints[i];
+                wallVelocity = sharpSiteData[i].wallData();
             }
         }
 
         auto* counter = counter_.get(this->owner());
         if (counter && touching && !wasTouching)
         {
-            counter->countWall(contact);
+            // The normal impact speed: the approach along the normal from
+            // the contact point to the centre
+            const vector n(normalised(p.position() - contact));
+            counter->countWall(contact, -((p.U() - wallVelocity) & n));
         }
     }
 };
