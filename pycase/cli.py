@@ -92,7 +92,7 @@ def _parser() -> argparse.ArgumentParser:
                      help="the case from a TOML file with case.json's fields (SI units; unset ones from its preset)")
     run.add_argument("--resume", type=Path, metavar="DIR", help="continue an interrupted run directory to its end time, or a run to a "
                      "later one with --end-time (and --window); the old end time's results are kept")
-    run.add_argument("--preset", help=f"one of {', '.join(PRESETS)} (default quick)")
+    run.add_argument("--preset", choices=list(PRESETS), help="the mesh and timing preset (default quick)")
     run.add_argument("--lift", choices=LIFT_MODELS,
                      help="lift set: Loth shear+spin (default), Saffman-Mei + Magnus, or none")
     run.add_argument("--lift-slip", choices=SLIP_READINGS,
@@ -130,7 +130,7 @@ def _parser() -> argparse.ArgumentParser:
                        ("modulation-study", "one case, or Table 2 rows, with Crowe's turbulence modulation off, "
                                             "on with each slip reading, and water alone")):
         study = sub.add_parser(name, help=text)
-        study.add_argument("--preset", default="quick", help=f"one of {', '.join(PRESETS)} (default quick)")
+        study.add_argument("--preset", default="quick", choices=list(PRESETS), help="the mesh and timing preset (default quick)")
         study.add_argument("--jobs", type=int, default=1, metavar="J", help="runs at a time (default 1)")
         study.add_argument("--np", type=int, dest="n_procs", help="MPI processes per run (default: the preset's)")
         study.add_argument("--out", type=Path, help=f"study folder (default runs/{name}-<preset>[-<case>][-<end>s][-w<window>s])")
@@ -150,7 +150,7 @@ def _parser() -> argparse.ArgumentParser:
                                     "still cover every run finished in the folder")
 
     sp = sub.add_parser("single-phase", help="water alone at 1.5, 3 and 4.5 m/s against Colebrook and the log law")
-    sp.add_argument("--preset", default="quick", help=f"one of {', '.join(PRESETS)} (default quick)")
+    sp.add_argument("--preset", default="quick", choices=list(PRESETS), help="the mesh and timing preset (default quick)")
     sp.add_argument("--wall-function", choices=list(WALL_FUNCTIONS), default="standard",
                     help="k-epsilon wall treatment (default standard)")
     sp.add_argument("--end-time", type=float, metavar="S", help=f"simulated time in s (default {studies.SINGLE_PHASE_END_TIME:g})")
@@ -164,7 +164,7 @@ def _parser() -> argparse.ArgumentParser:
                        ("coupling-study", "one case at CFD steps of 1e-3, 5e-4 and 2e-4 s (the paper's), the DEM "
                                           "step kept: each against the paper's step")):
         conv = sub.add_parser(name, help=text)
-        conv.add_argument("--preset", default="quick", help=f"one of {', '.join(PRESETS)} (default quick)")
+        conv.add_argument("--preset", default="quick", choices=list(PRESETS), help="the mesh and timing preset (default quick)")
         _case_options(conv)
         if name in ("mesh-study", "coupling-study"):
             conv.add_argument("--jobs", type=int, default=1, metavar="J", help="runs at a time (default 1)")
@@ -470,7 +470,10 @@ def cmd_models(args) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = _parser().parse_args(argv)
+    try:
+        args = _parser().parse_args(argv)
+    except SystemExit as e:  # argparse: a usage error (2, its message printed) or --help/--version (0)
+        return int(e.code or 0)
     try:
         with runner.stop_on_signals():
             return {"run": cmd_run, "post": cmd_post, "models": cmd_models, "table2": cmd_study,

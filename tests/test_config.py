@@ -107,7 +107,6 @@ BAD_INPUTS = [
     (["--cv", "nan"], "cv"),
     (["--uf", "0"], "uf"),
     (["--uf", "-4.5"], "uf"),
-    (["--preset", "huge"], "preset"),
     (["--case", "0"], "case"),
     (["--case", "10"], "case"),
     (["--case", "2", "--cv", "1"], "case"),
@@ -124,6 +123,16 @@ BAD_INPUTS = [
     (["--dt-dem", "1e-4", "--dp", "1"], "timing.dt_dem"),  # 233 % of the 1 mm Rayleigh step
     (["--seed", "-1"], "seed"),
 ]
+
+
+@pytest.mark.parametrize("command", ["run", "table2", "single-phase", "mesh-study"])
+def test_an_unknown_preset_is_refused_with_the_presets_allowed(command, tmp_path, capsys):
+    """The presets are the parser's choices: its error names the option, the
+    word and every preset, and nothing is written."""
+    assert cli.main([command, "--preset", "huge", "--out", str(tmp_path / "run")]) == 2
+    err = capsys.readouterr().err
+    assert "--preset: invalid choice: 'huge'" in err and "'smoke', 'quick', 'paper'" in err
+    assert not list(tmp_path.iterdir())
 
 
 @pytest.mark.parametrize("argv,field", BAD_INPUTS)
@@ -327,9 +336,7 @@ def test_version(capsys):
     import tomllib
     from pathlib import Path
 
-    with pytest.raises(SystemExit) as stop:
-        cli.main(["--version"])
-    assert stop.value.code == 0
+    assert cli.main(["--version"]) == 0
     commit = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
     number = tomllib.loads((Path(__file__).parents[1] / "pyproject.toml").read_text())["project"]["version"]
     assert capsys.readouterr().out.strip() == f"run-case {number} (commit {commit[:12]})"
