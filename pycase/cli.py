@@ -11,7 +11,7 @@ import sys
 from importlib import metadata
 from pathlib import Path
 
-from . import bench, foamenv, liftmap, models, report, runner, studies
+from . import bench, foamenv, liftmap, models, publish, report, runner, studies
 from .casegen import disk_estimate, git_commit, read_config
 from .config import LIFT_MODELS, LOTH_SPIN_READINGS, PRESETS, SLIP_READINGS, PRESSURE_GRADIENT_FORCES, TABLE2, VOLUME_SPREADS, WALL_FUNCTIONS, ConfigError, load_config_file, make_config, retimed
 from .models import MODELS
@@ -186,6 +186,11 @@ def _parser() -> argparse.ArgumentParser:
 
     rep = sub.add_parser("report", help="a Markdown report of a run or of a study folder")
     rep.add_argument("path", type=Path, help="a run directory or a study folder")
+
+    pub = sub.add_parser("publish", help="a run or a study folder as small files (tables, records, figures) "
+                                         "and its report written from them, e.g. into docs/results/")
+    pub.add_argument("source", type=Path, help="a run directory or a study folder")
+    pub.add_argument("dest", type=Path, help="the folder to write (e.g. docs/results/<name>)")
 
     models = sub.add_parser("models", help="the compiled force/torque/turbulence correlations")
     msub = models.add_subparsers(dest="models_command", required=True)
@@ -445,6 +450,15 @@ def cmd_report(args) -> int:
     return 0
 
 
+def cmd_publish(args) -> int:
+    try:
+        out = publish.publish(args.source, args.dest)
+    except ValueError as e:
+        raise ConfigError("source", str(args.source), str(e), "a finished run directory or a study folder") from e
+    print(f"run-case: published {args.source} into {args.dest}; wrote {out}")
+    return 0
+
+
 def cmd_models(args) -> int:
     if args.models_command == "lift-map":
         profile = liftmap.water_profile(args.water_run)
@@ -477,7 +491,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         with runner.stop_on_signals():
             return {"run": cmd_run, "post": cmd_post, "models": cmd_models, "table2": cmd_study,
-                    "lift-study": cmd_study, "modulation-study": cmd_study, "report": cmd_report,
+                    "lift-study": cmd_study, "modulation-study": cmd_study, "report": cmd_report, "publish": cmd_publish,
                     "status": cmd_status, "single-phase": cmd_single_phase, "mesh-study": cmd_convergence,
                     "time-study": cmd_convergence, "coupling-study": cmd_convergence, "bench": cmd_bench}[args.command](args)
     except runner.Interrupted as e:

@@ -23,6 +23,7 @@ LAYERS = [
     {"run", "bench"},
     {"studies"},
     {"report"},
+    {"publish"},
     {"cli"},
     {""},  # pycase/__init__.py: the public API, on top of everything
 ]

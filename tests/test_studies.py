@@ -611,6 +611,17 @@ def test_modulation_study_runs_each_reading_and_water_and_reports_the_difference
            "(+34.5 ± 2.8 %) | higher with modulation |" in text
     assert "| u_RMS (area mean), modulation-on-mean-slip against off | " in text
     assert "| I_total, modulation-on against off | " in text and "| particle-wall collisions, modulation-on " in text
+    # Published (run-case publish): small files only, and the report written
+    # from them is the study's own
+    dest = tmp_path / "published" / folder.name
+    assert cli.main(["publish", str(folder), str(dest)]) == 0
+    files = sorted(p.relative_to(dest).as_posix() for p in dest.rglob("*") if p.is_file())
+    assert "modulation-on/results/profiles.csv" in files and "study.json" in files
+    assert all(p.endswith((".csv", ".json", ".md", ".png")) for p in files), files
+    assert not any("/figures/" in p and not p.startswith("figures/") for p in files)  # no per-run figures
+    assert (dest / "report.md").read_text() == text
+    assert all((dest / line[line.index("(") + 1:-1]).exists() for line in text.splitlines() if line.startswith("!["))
+    assert cli.main(["publish", str(tmp_path / "nothing"), str(tmp_path / "x")]) == 2
     # the shape table: the water run has no solids, the particle runs their
     # u_RMS against water in brackets
     assert "| modulation-on | 4.79 ± 0.52 | 0.3 | 0.500 ± 0.039 |" in text
