@@ -42,6 +42,31 @@ def _study_case(args) -> dict:
                 dp=None if args.dp is None else args.dp / 1000.0)
 
 
+# The study commands' examples; their exit codes are the top level's
+STUDY_EXIT_CODES = """exit codes: 0 every run finished; 1 a run failed (the others still ran; see
+summary.csv); 2 bad input (nothing was written or run); 130 stopped on
+request (the same command continues where it stopped)."""
+STUDY_EPILOGS = {
+    "table2": """examples:
+  run-case table2 --preset quick --np 2                 the nine rows as seven runs
+  run-case table2 --preset quick --rows 4,5,6 --end-time 3 --window 1
+  run-case report runs/table2-quick
+
+""" + STUDY_EXIT_CODES,
+    "lift-study": """examples:
+  run-case lift-study --preset quick                    the 2.32 mm validation bead
+  run-case lift-study --preset quick --case 2           Table 2 row 2's beads
+  run-case report runs/lift-study-quick-row2
+
+""" + STUDY_EXIT_CODES,
+    "modulation-study": """examples:
+  run-case modulation-study --preset quick --case 3     one case: off, on (two slips), water
+  run-case modulation-study --preset quick --rows 1,2,3 u_RMS against C_v for each reading
+  run-case report runs/modulation-study-quick-rows1_2_3
+
+""" + STUDY_EXIT_CODES,
+}
+
 EPILOG = """examples:
   run-case run --case 3 --preset quick          Table 2 row 3 on the quick mesh (runs/quick-row3)
   run-case run --resume runs/quick-row3 --end-time 3 --window 1
@@ -129,7 +154,8 @@ def _parser() -> argparse.ArgumentParser:
                                       "Saffman-Mei + Magnus, and Loth with each slip reading"),
                        ("modulation-study", "one case, or Table 2 rows, with Crowe's turbulence modulation off, "
                                             "on with each slip reading, and water alone")):
-        study = sub.add_parser(name, help=text)
+        study = sub.add_parser(name, help=text, description=text, epilog=STUDY_EPILOGS[name],
+                               formatter_class=argparse.RawDescriptionHelpFormatter)
         study.add_argument("--preset", default="quick", choices=list(PRESETS), help="the mesh and timing preset (default quick)")
         study.add_argument("--jobs", type=int, default=1, metavar="J", help="runs at a time (default 1)")
         study.add_argument("--np", type=int, dest="n_procs", help="MPI processes per run (default: the preset's)")
@@ -218,14 +244,12 @@ def help_pages(width: int = 100) -> list[tuple[str, str]]:
     the docs' CLI page is made from it, so that it cannot drift from the
     parser.  `width` fixes argparse's line length (it follows the terminal
     otherwise)."""
-    def formatter(prog):
-        return argparse.HelpFormatter(prog, width=width)
-
     pages = []
 
     def walk(parser: argparse.ArgumentParser, name: str) -> None:
-        if parser.formatter_class is argparse.HelpFormatter:
-            parser.formatter_class = formatter
+        kind = parser.formatter_class
+        if kind in (argparse.HelpFormatter, argparse.RawDescriptionHelpFormatter):
+            parser.formatter_class = lambda prog, kind=kind: kind(prog, width=width)
         pages.append((name, parser.format_help()))
         for action in parser._actions:  # argparse keeps its subcommands there
             if isinstance(action, argparse._SubParsersAction):

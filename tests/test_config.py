@@ -340,3 +340,11 @@ def test_version(capsys):
     commit = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
     number = tomllib.loads((Path(__file__).parents[1] / "pyproject.toml").read_text())["project"]["version"]
     assert capsys.readouterr().out.strip() == f"run-case {number} (commit {commit[:12]})"
+
+
+@pytest.mark.parametrize("command", ["table2", "lift-study", "modulation-study"])
+def test_study_help_gives_examples_and_exit_codes(command, capsys):
+    assert cli.main([command, "--help"]) == 0
+    text = capsys.readouterr().out
+    assert f"examples:\n  run-case {command} --preset quick" in text
+    assert "exit codes: 0 every run finished; 1 a run failed" in text
