@@ -33,6 +33,10 @@ nav:
       - Lift map, quick water run: results/lift-map-quick-water/README.md
       - Coupling interval, quick row 2: results/coupling-study-quick-2/README.md
       - Coupling interval, the report: results/coupling-study-quick-2/report.md
+      - Pressure drop against C_v, quick: results/quick-cv-4.5ms/README.md
+      - "quick, water alone: the run": results/quick-cv-4.5ms/water/results/report.md
+      - "quick, C_v 1 %: the run": results/quick-cv-4.5ms/cv1/results/report.md
+      - "quick, C_v 2.5 %: the run": results/quick-cv-4.5ms/cv2.5/results/report.md
   - Limits: limits.md
   - Tests: testing.md
   - Contributing: contributing.md

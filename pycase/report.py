@@ -462,11 +462,11 @@ def report(path: Path) -> Path:
             rows += [["frictional pressure gradient", value(m, "frictional_gradient_Pa_m", " Pa/m")],
                      ["wall shear stress τ_w", value(s, "tau_w_Pa", " Pa")],
                      ["momentum balance residual / pressure force (–)",
-                      f"{s.get('momentum_residual_fraction', math.nan):.2g}"]]
-        if s.get("in_situ_solids_fraction_profile_plane") is not None:
+                      pm(s.get("momentum_residual_fraction"), None)]]
+        if inputs["cv"] > 0:  # water alone has no solids and no slip
             rows += [["in-situ solids fraction at the profile plane (–)",
-                      f"{s['in_situ_solids_fraction_profile_plane']:.4g}"],
-                     ["mean slip velocity", f"{s.get('mean_slip_velocity_m_s', math.nan):.3g} m/s"]]
+                      pm(s.get("in_situ_solids_fraction_profile_plane"), None)],
+                     ["mean slip velocity", pm(s.get("mean_slip_velocity_m_s"), None, " m/s")]]
         if c:
             rows += [["particle-particle collisions in the window", value(c, "pp_window_per_s", " 1/s")],
                      ["particle-wall collisions in the window", value(c, "pw_window_per_s", " 1/s")]]

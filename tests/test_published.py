@@ -11,15 +11,18 @@ import pytest
 from pycase import report
 
 RESULTS = Path(__file__).resolve().parents[1] / "docs" / "results"
-PUBLISHED = sorted(p.parent for p in RESULTS.glob("*/report.md")
-                   if any((p.parent / name).exists() for name in ("case.json", "summary.csv", "convergence.csv")))
+# Study folders (their report.md beside summary.csv or convergence.csv) and
+# runs (case.json, their report in results/), at any depth
+PUBLISHED = sorted({p.parent for p in RESULTS.rglob("report.md")
+                    if any((p.parent / name).exists() for name in ("summary.csv", "convergence.csv"))}
+                   | {p.parent for p in RESULTS.rglob("case.json") if (p.parent / "results" / "report.md").exists()})
 
 
 def test_there_are_published_reports():
     assert PUBLISHED, "no report under docs/results/ to check"
 
 
-@pytest.mark.parametrize("folder", PUBLISHED, ids=lambda p: p.name)
+@pytest.mark.parametrize("folder", PUBLISHED, ids=lambda p: p.relative_to(RESULTS).as_posix())
 def test_published_report_is_what_its_files_give(folder, tmp_path):
     copy = tmp_path / folder.name
     shutil.copytree(folder, copy)
