@@ -37,6 +37,7 @@ nav:
       - "quick, water alone: the run": results/quick-cv-4.5ms/water/results/report.md
       - "quick, C_v 1 %: the run": results/quick-cv-4.5ms/cv1/results/report.md
       - "quick, C_v 2.5 %: the run": results/quick-cv-4.5ms/cv2.5/results/report.md
+      - "quick, C_v 5 %: the run": results/quick-cv-4.5ms/cv5/results/report.md
   - Limits: limits.md
   - Tests: testing.md
   - Contributing: contributing.md
