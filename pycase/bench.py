@@ -14,11 +14,13 @@ Per solver: seconds per CFD step (median over the measured steps, the
 solver's ExecutionTime differences), parcels, cells, DEM sub-steps per CFD
 step, max RSS; for ours the split of a step (cloud, sources, fluid fraction,
 fluid: its "Step CPU split" line) and the cloud's cost per parcel and DEM
-sub-step; the ratio ours/stock,
+sub-step; ours again with the flat DEM loop (--dem-loop flat, one process);
+the ratio ours/stock,
 the np = 2 speed-up and the projected wall time of the paper preset's 4 s.
 """
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import os
@@ -225,6 +227,12 @@ def benchmark(out: Path, small: bool = False, log=print, command: str = "python 
             entry["DPMFoam"] = run_timed(stock, "DPMFoam")
         log(f"bench: {name}: denseParticleFoamLoth, {n} parcels, {steps} steps")
         entry["denseParticleFoamLoth"] = run_timed(ours, foamenv.SOLVER)
+        # the same case with the flat DEM loop (docs/models.md, The DEM loop)
+        flat = our_case(work / "flat", dataclasses.replace(cfg, dem_loop="flat"), positions, steps)
+        log(f"bench: {name}: denseParticleFoamLoth --dem-loop flat, {n} parcels, {steps} steps")
+        entry["denseParticleFoamLoth_flat"] = run_timed(flat, foamenv.SOLVER)
+        entry["flat_speedup_per_step"] = (entry["denseParticleFoamLoth"]["s_per_step_median"]
+                                          / entry["denseParticleFoamLoth_flat"]["s_per_step_median"])
         if name == "2mm":
             log(f"bench: {name}: denseParticleFoamLoth on 2 processes")
             parallel = work / "np2"
@@ -234,6 +242,8 @@ def benchmark(out: Path, small: bool = False, log=print, command: str = "python 
             entry["denseParticleFoamLoth_np2"] = run_timed(parallel, foamenv.SOLVER, n_procs=2)
             ours_s = entry["denseParticleFoamLoth"]["s_per_step_median"]
             entry["ratio_vs_dpmfoam"] = ours_s / entry["DPMFoam"]["s_per_step_median"]
+            entry["flat_ratio_vs_dpmfoam"] = (entry["denseParticleFoamLoth_flat"]["s_per_step_median"]
+                                              / entry["DPMFoam"]["s_per_step_median"])
             entry["np2_speedup"] = ours_s / entry["denseParticleFoamLoth_np2"]["s_per_step_median"]
             paper = make_config("paper")
             entry["projected_paper_baseline_h_np2"] = (entry["denseParticleFoamLoth_np2"]["s_per_step_median"]
@@ -255,7 +265,7 @@ def main(argv: list[str] | None = None) -> int:
     record = benchmark(args.out, small=args.small,
                        command=" ".join(["python -m pycase.bench", *(argv if argv is not None else sys.argv[1:])]))
     for name, entry in record["cases"].items():
-        for solver in ("DPMFoam", "denseParticleFoamLoth", "denseParticleFoamLoth_np2"):
+        for solver in ("DPMFoam", "denseParticleFoamLoth", "denseParticleFoamLoth_flat", "denseParticleFoamLoth_np2"):
             if solver in entry:
                 e = entry[solver]
                 print(f"bench: {name} {solver}: {e['s_per_step_median']:.3f} s per CFD step "
@@ -263,6 +273,7 @@ def main(argv: list[str] | None = None) -> int:
                       f"max RSS {e['max_rss_mb']:.0f} MB)")
                 if e["split_median_s"]:
                     print("bench:     split (median s): " + ", ".join(f"{k} {v:.3g}" for k, v in e["split_median_s"].items()))
+        print(f"bench: {name}: flat DEM loop {entry['flat_speedup_per_step']:.2f} x faster per CFD step")
         if "ratio_vs_dpmfoam" in entry:
             print(f"bench: {name}: ours/stock {entry['ratio_vs_dpmfoam']:.2f}, np=2 speed-up "
                   f"{entry['np2_speedup']:.2f}, paper baseline (4 s) projected "

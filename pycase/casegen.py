@@ -42,6 +42,8 @@ def case_parameters(cfg: CaseConfig) -> dict:
         "injectionModel": "inletPatch",
         "manualInjectionUz": 0.0,  # m/s, the manual injection's particle velocity
         "collisionModel": "pipePairCollision",
+        "demLoop": cfg.dem_loop,
+        "pipeRadius": m.diameter / 2,
         "dispersionModel": "paperRandomWalk",
         "turbulenceModulation": cfg.turbulence_modulation,
         "nutWallFunction": WALL_FUNCTIONS[cfg.wall_function][0],

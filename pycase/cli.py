@@ -13,7 +13,7 @@ from pathlib import Path
 
 from . import bench, foamenv, liftmap, models, publish, report, runner, studies
 from .casegen import disk_estimate, git_commit, read_config
-from .config import LIFT_MODELS, LOTH_SPIN_READINGS, PRESETS, SLIP_READINGS, PRESSURE_GRADIENT_FORCES, TABLE2, VOLUME_SPREADS, WALL_FUNCTIONS, ConfigError, load_config_file, make_config, retimed
+from .config import LIFT_MODELS, LOTH_SPIN_READINGS, PRESETS, SLIP_READINGS, DEM_LOOPS, PRESSURE_GRADIENT_FORCES, TABLE2, VOLUME_SPREADS, WALL_FUNCTIONS, ConfigError, load_config_file, make_config, retimed
 from .models import MODELS
 from .run import Run
 
@@ -144,6 +144,10 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--modulation-slip", choices=SLIP_READINGS,
                      help="the slip of Crowe's Re_p and |u - v|^2: instantaneous, with the random walk's u' "
                           "(default, the paper's text), or mean (its Eq. 9)")
+    run.add_argument("--dem-loop", choices=DEM_LOOPS,
+                     help="how the DEM sub-steps run: openfoam, OpenFOAM's leapfrog through the mesh with the "
+                          "faceted wall (default); flat, the same over flat arrays with the mesh tracked once per "
+                          "CFD step and the round pipe as the wall (one process)")
     run.add_argument("--wall-function", choices=list(WALL_FUNCTIONS),
                      help="k-epsilon wall treatment: standard log law (default) or Spalding's law (any y+)")
     run.add_argument("--out", type=Path, help="run directory (default runs/<preset>-<case>)")
@@ -264,7 +268,7 @@ def help_pages(width: int = 100) -> list[tuple[str, str]]:
 
 # Options that describe the case (not allowed with --config or --resume)
 CASE_OPTIONS = ("case", "cv", "uf", "dp", "preset", "lift", "pressure_gradient", "volume_spread", "n_procs", "end_time", "window", "dt_dem", "seed",
-                "turbulence_modulation", "wall_function")
+                "turbulence_modulation", "wall_function", "lift_slip", "loth_spin", "modulation_slip", "dem_loop")
 
 
 # Case options a resumed run takes: it continues to another end time (or window)
@@ -306,7 +310,7 @@ def _config_from_args(args):
         turbulence_modulation=None if args.turbulence_modulation is None else args.turbulence_modulation == "on",
         wall_function=args.wall_function, pressure_gradient=args.pressure_gradient,
         volume_spread=args.volume_spread, lift_slip=args.lift_slip, loth_spin=args.loth_spin,
-        modulation_slip=args.modulation_slip)
+        modulation_slip=args.modulation_slip, dem_loop=args.dem_loop)
 
 
 def _default_out(cfg) -> Path:
@@ -316,7 +320,8 @@ def _default_out(cfg) -> Path:
     wall = "" if cfg.wall_function == "standard" else f"_wall-{cfg.wall_function}"
     pressure = "" if cfg.pressure_gradient == "full" else f"_pg-{cfg.pressure_gradient}"
     spread = "" if cfg.volume_spread == "axial-spline" else f"_spread-{cfg.volume_spread}"
-    return Path("runs") / f"{cfg.preset}-{name}{lift}{pressure}{spread}{modulation}{wall}"
+    loop = "" if cfg.dem_loop == "openfoam" else f"_dem-{cfg.dem_loop}"
+    return Path("runs") / f"{cfg.preset}-{name}{lift}{pressure}{spread}{modulation}{wall}{loop}"
 
 
 def cmd_run(args) -> int:
@@ -374,8 +379,10 @@ def _study_folder(args) -> Path:
 
 def cmd_study(args) -> int:
     folder = _study_folder(args)
-    if args.resume and not (folder / "summary.csv").exists():
-        raise ConfigError("resume", str(folder), "no study to continue there (no summary.csv)",
+    started = folder.is_dir() and ((folder / "summary.csv").exists()
+                                   or any((run / "case.json").exists() for run in folder.iterdir()))
+    if args.resume and not started:
+        raise ConfigError("resume", str(folder), "no study to continue there (no summary.csv, no run folders)",
                           f"a folder written by run-case {args.command}")
     if args.command == "table2":
         results, paths = studies.table2(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs,

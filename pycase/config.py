@@ -126,6 +126,7 @@ class CaseConfig:
     lift_slip: str = "instantaneous"  # the slip the lift models see
     loth_spin: str = "absolute"  # the spin of Loth's spin part
     modulation_slip: str = "instantaneous"  # the slip of Crowe's Re_p and |u - v|^2
+    dem_loop: str = "openfoam"  # how the DEM sub-steps run: see DEM_LOOPS
     preset: str = "quick"
     table2_row: int | None = None
     n_procs: int = 1
@@ -239,6 +240,9 @@ class CaseConfig:
              "unknown pressure-gradient force", ", ".join(PRESSURE_GRADIENT_FORCES))
         need(self.volume_spread in VOLUME_SPREADS, "volume_spread", self.volume_spread,
              "unknown volume spread", ", ".join(VOLUME_SPREADS))
+        need(self.dem_loop in DEM_LOOPS, "dem_loop", self.dem_loop, "unknown DEM loop", ", ".join(DEM_LOOPS))
+        need(self.dem_loop != "flat" or self.n_procs == 1, "n_procs", self.n_procs,
+             "the flat DEM loop runs on one process for now", "1 with dem_loop flat, or dem_loop openfoam")
         for name, known in (("lift_slip", SLIP_READINGS), ("loth_spin", LOTH_SPIN_READINGS),
                             ("modulation_slip", SLIP_READINGS)):
             need(getattr(self, name) in known, name, getattr(self, name), "unknown reading", ", ".join(known))
@@ -387,6 +391,12 @@ PRESSURE_GRADIENT_FORCES = ("full", "carrier-acceleration")
 # The fluid fraction).
 VOLUME_SPREADS = {"axial-spline": "axialSpline", "divided": "divided"}
 
+# How the DEM sub-steps of a CFD step run (docs/models.md, The DEM loop):
+# "openfoam", OpenFOAM's leapfrog, three passes through the mesh per sub-step,
+# the faceted mesh wall; "flat", the same leapfrog over flat arrays with the
+# mesh tracked once per CFD step and the exact cylinder as the wall (serial).
+DEM_LOOPS = ("openfoam", "flat")
+
 # Paper Table 2: row -> (C_v, U_f m/s, d m).  Rows 2, 6 and 9 are the same case.
 TABLE2 = {
     1: (0.010, 4.5, 2.0e-3),
@@ -440,7 +450,7 @@ def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: flo
                 seed: int | None = None, turbulence_modulation: bool | None = None,
                 wall_function: str | None = None, pressure_gradient: str | None = None,
                 volume_spread: str | None = None, lift_slip: str | None = None, loth_spin: str | None = None,
-                modulation_slip: str | None = None) -> CaseConfig:
+                modulation_slip: str | None = None, dem_loop: str | None = None) -> CaseConfig:
     """A validated config from a preset, optionally a Table 2 row, and overrides (SI)."""
     if preset not in PRESETS:
         raise ConfigError("preset", preset, "unknown preset", ", ".join(PRESETS))
@@ -464,7 +474,7 @@ def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: flo
         data["table2_row"] = table2_row
     for name, value in (("cv", cv), ("uf", uf), ("dp", dp), ("lift", lift), ("pressure_gradient", pressure_gradient),
                         ("volume_spread", volume_spread), ("lift_slip", lift_slip), ("loth_spin", loth_spin),
-                        ("modulation_slip", modulation_slip)):
+                        ("modulation_slip", modulation_slip), ("dem_loop", dem_loop)):
         if value is not None:
             data[name] = value
     if end_time is not None or window is not None:

@@ -31,12 +31,15 @@ def test_small_benchmark_record(tmp_path, built, capsys):
     record = json.loads((tmp_path / "smoke.json").read_text())
     assert record["machine"]["cores"] >= 1 and record["git_commit"]
     entry = record["cases"]["2mm"]
-    for solver in ("DPMFoam", "denseParticleFoamLoth", "denseParticleFoamLoth_np2"):
+    for solver in ("DPMFoam", "denseParticleFoamLoth", "denseParticleFoamLoth_flat", "denseParticleFoamLoth_np2"):
         e = entry[solver]
         assert e["measured_steps"] == 5 and e["s_per_step_median"] > 0 and e["max_rss_mb"] > 10
         assert e["parcels_start"] <= 300 and e["parcels_start"] > 250  # a few may leave through the ends
     # Ours sub-steps at the DEM step (2e-4 / 2e-5 = 10); stock follows the fastest parcel
     assert entry["denseParticleFoamLoth"]["dem_substeps_per_step_median"] == 10
+    assert entry["denseParticleFoamLoth_flat"]["dem_substeps_per_step_median"] == 10
+    assert entry["denseParticleFoamLoth_flat"]["split_median_s"]["cloud_us_per_parcel_substep"] > 0
+    assert entry["flat_speedup_per_step"] > 0 and entry["flat_ratio_vs_dpmfoam"] > 0
     assert entry["DPMFoam"]["dem_substeps_per_step_median"] >= 1
     assert entry["denseParticleFoamLoth"]["fluid_fraction_s_per_step_median"] is not None
     split = entry["denseParticleFoamLoth"]["split_median_s"]

@@ -36,10 +36,11 @@ def hertz_time(m_star, r_star, v):
 
 
 def dem_case(tmp, *, dt_cfd=FINE, dt_dem=FINE, e=0.85, mu_pp=0.1, mu_pw=0.2, mu_roll=0.0, gravity=None, cv=0.01,
-             uf=4.5, injection=False, n_procs=1, volume_spread=None):
+             uf=4.5, injection=False, n_procs=1, volume_spread=None, dem_loop="openfoam"):
     """The smoke case's mesh and cloud with only the contact models (no fluid
-    forces, no dispersion, no fluid torque), optionally gravity and injection."""
-    cfg = make_config("smoke", cv=cv, uf=uf, n_procs=n_procs, volume_spread=volume_spread)
+    forces, no dispersion, no fluid torque), optionally gravity and injection,
+    with either DEM loop (the flat loop's wall is the round pipe)."""
+    cfg = make_config("smoke", cv=cv, uf=uf, n_procs=n_procs, volume_spread=volume_spread, dem_loop=dem_loop)
     cfg.timing.dt_cfd, cfg.timing.dt_dem = dt_cfd, dt_dem
     cfg.material.restitution_pp = cfg.material.restitution_pw = e
     cfg.material.friction_pp, cfg.material.friction_pw = mu_pp, mu_pw
@@ -166,14 +167,9 @@ def test_paper_dem_step_still_resolves_the_contact(tmp_path, built):
     assert (after[1, VEL] - after[0, VEL]) @ n == pytest.approx(0.85, abs=0.02)
 
 
-def test_oblique_sliding_wall_impact(tmp_path, built):
-    """v_n = 1 m/s into the wall, v_t = 3 m/s along it, mu = 0.2: the contact
-    slides throughout (v_t > 3.5 mu (1 + e) v_n = 1.29 m/s), so impulse theory
-    gives J_t = mu J_n, J_n = m (1 + e) v_n:
-        v_t' = v_t - mu (1 + e) v_n,  omega' = (5/2) mu (1 + e) v_n / R about -(w x e_z)."""
-    v_n, v_t, mu = 1.0, 3.0, 0.2
-    case, cfg, w, states = fire_at_wall(tmp_path, v_n, v_t=v_t, mu_pw=mu)
-    after = states[-1][1][0]
+def assert_sliding_rebound(after, w, v_n, v_t, mu):
+    """Impulse theory of an impact that slides throughout, for the bead's
+    state `after` it, fired at v_n along w with v_t along the pipe."""
     e = -(after[VEL] @ w) / v_n  # the normal rebound of this very impact
     assert e == pytest.approx(0.85, abs=0.01)
     jt = mu * (1 + e) * v_n
@@ -181,6 +177,16 @@ def test_oblique_sliding_wall_impact(tmp_path, built):
     spin_axis = -np.cross(w, [0.0, 0.0, 1.0])
     assert after[SPIN] @ spin_axis == pytest.approx(2.5 * jt / R, rel=0.02)
     assert np.linalg.norm(after[SPIN] - (after[SPIN] @ spin_axis) * spin_axis) < 1e-6 * np.linalg.norm(after[SPIN])
+
+
+def test_oblique_sliding_wall_impact(tmp_path, built):
+    """v_n = 1 m/s into the wall, v_t = 3 m/s along it, mu = 0.2: the contact
+    slides throughout (v_t > 3.5 mu (1 + e) v_n = 1.29 m/s), so impulse theory
+    gives J_t = mu J_n, J_n = m (1 + e) v_n:
+        v_t' = v_t - mu (1 + e) v_n,  omega' = (5/2) mu (1 + e) v_n / R about -(w x e_z)."""
+    v_n, v_t, mu = 1.0, 3.0, 0.2
+    case, cfg, w, states = fire_at_wall(tmp_path, v_n, v_t=v_t, mu_pw=mu)
+    assert_sliding_rebound(states[-1][1][0], w, v_n, v_t, mu)
 
 
 def test_oblique_sticking_wall_impact(tmp_path, built):
@@ -350,3 +356,117 @@ def test_each_contact_is_binned_by_its_normal_impact_speed(tmp_path, built, v, t
     assert impacts["pw" if kind == "wall" else "pp"] == expected
     assert impacts["pp" if kind == "wall" else "pw"] == [0, 0, 0, 0]
     assert impacts[f"{'pw' if kind == 'wall' else 'pp'}_impacts"] == (1 if v > 0.3 else 0)
+
+
+# ---- the flat DEM loop (demLoop flat: PipeCloud) ----
+# Its wall is the round pipe of the case's diameter, not the facets; its
+# pairs and leapfrog are OpenFOAM's loop's, so without fluid forces the two
+# loops must give the same particles to rounding.
+
+def radial(angle):
+    """A unit vector across the pipe at `angle` (0.3 rad is no facet's normal:
+    the facet normals sit at pi/32 + k pi/16)."""
+    return np.array([math.cos(angle), math.sin(angle), 0.0])
+
+
+def fire_at_cylinder(tmp, v, angle=0.3, v_t=0.0, mu_pw=0.2, dt=FINE):
+    case, cfg = dem_case(tmp, dt_cfd=dt, dt_dem=dt, mu_pw=mu_pw, dem_loop="flat")
+    w = radial(angle)
+    gap = 0.05e-3
+    wall = cfg.mesh.diameter / 2
+    start = (wall - R - gap) * w + np.array([0, 0, Z0])
+    steps = int((gap / v + 1.5 * hertz_time(MASS, R, v)) / dt) + 5
+    states = contacts.evolve(case, [particle(start, v * w + np.array([0, 0, v_t]))], steps)
+    overlaps = np.array([R - (wall - np.hypot(*rows[0, POS][:2])) for _, rows, *_ in states])
+    return case, cfg, w, states, overlaps
+
+
+@pytest.mark.parametrize("v", [0.1, 1.0])
+def test_flat_loop_head_on_impact_on_the_round_wall(tmp_path, built, v):
+    """A bead fired radially at the round wall, between two facet normals:
+    it rebounds straight back with e = 0.85 (the law: 0.8546), in Hertz's
+    contact time (+1.7 % for the damped law; 5 % tolerance), and counts once."""
+    case, cfg, w, states, overlaps = fire_at_cylinder(tmp_path, v)
+    after = states[-1][1][0]
+    assert overlaps[-1] < 0, "the particle must have left the wall"
+    assert after[VEL] @ w == pytest.approx(-0.85 * v, abs=0.01 * v)
+    assert np.linalg.norm(after[VEL] - (after[VEL] @ w) * w) < 1e-6 * v
+    duration = np.count_nonzero(overlaps > 0) * FINE
+    assert duration == pytest.approx(hertz_time(MASS, R, v), rel=0.05)
+    normal_speed = np.array([rows[0, VEL] @ w for _, rows, *_ in states])
+    assert np.all(np.diff(normal_speed) <= 1e-12), "the wall only ever pushes inwards"
+    assert contacts.collision_totals(case) == {"pp_window": 0, "pw_window": 1, "pp_all": 0, "pw_all": 1}
+    assert "DEM loop: flat arrays" in (case / "log.demEval").read_text()
+
+
+def test_flat_loop_oblique_sliding_impact_on_the_round_wall(tmp_path, built):
+    """As test_oblique_sliding_wall_impact, on the round wall: v_n = 1 m/s,
+    v_t = 3 m/s along the pipe, mu = 0.2, sliding throughout, so
+    v_t' = v_t - mu (1 + e) v_n and omega' = (5/2) mu (1 + e) v_n / R about
+    -(w x e_z)."""
+    v_n, v_t, mu = 1.0, 3.0, 0.2
+    case, cfg, w, states, _ = fire_at_cylinder(tmp_path, v_n, v_t=v_t, mu_pw=mu)
+    assert_sliding_rebound(states[-1][1][0], w, v_n, v_t, mu)
+
+
+def test_flat_loop_counts_wall_collisions_once_each(tmp_path, built):
+    """8 beads fired at the round wall at 8 angles inside the window and 2
+    below it, with the paper's steps (10 DEM sub-steps per CFD step): 8 wall
+    collisions in the window, 10 in the pipe."""
+    case, cfg = dem_case(tmp_path, dt_cfd=PAPER_CFD, dt_dem=PAPER_DEM, dem_loop="flat")
+    wall = cfg.mesh.diameter / 2
+    pts = [particle((wall - R - 0.2e-3) * radial(a) + [0, 0, z], 0.5 * radial(a))
+           for a, z in [(0.1 + k * math.pi / 4, Z0) for k in range(8)] + [(1.0, 0.1), (4.0, 0.1)]]
+    states = contacts.evolve(case, pts, steps=50)
+    assert contacts.collision_totals(case) == {"pp_window": 0, "pw_window": 8, "pp_all": 0, "pw_all": 10}
+    assert len(states[-1][1]) == 10
+    assert max(np.hypot(*rows[POS][:2]) for rows in states[-1][1]) < wall - R
+
+
+def loop_pair_states(tmp, dem_loop, gravity=None):
+    """Two beads meeting off-centre (impact parameter R/2) with spin, away
+    from the wall, 10 DEM sub-steps per CFD step."""
+    case, cfg = dem_case(tmp / dem_loop, dt_cfd=PAPER_CFD, dt_dem=PAPER_DEM, dem_loop=dem_loop, gravity=gravity)
+    centre = np.array([0.0, 0.0, Z0])
+    pts = [particle(centre + [-R - 0.1e-3, -R / 4, 0], (0.5, 0.0, 0.1), spin=(0, 0, 200.0)),
+           particle(centre + [R + 0.1e-3, R / 4, 0], (-0.5, 0.0, -0.1), spin=(50.0, 0, 0))]
+    return case, contacts.evolve(case, pts, steps=10)
+
+
+def test_flat_loop_pairs_match_openfoams_loop(tmp_path, built):
+    """An oblique, spinning pair impact with the paper's steps: the flat loop
+    gives OpenFOAM's loop's positions, velocities and spins to rounding (the
+    same leapfrog, contact law and sub-steps; OpenFOAM tracks through the
+    mesh in barycentric coordinates, hence 1e-12 m, not bit for bit)."""
+    ref_case, ref = loop_pair_states(tmp_path, "openfoam")
+    flat_case, flat = loop_pair_states(tmp_path, "flat")
+    assert len(flat) == len(ref) == 11  # t = 0 and 10 steps
+    spun = np.abs(ref[-1][1][:, SPIN] - ref[0][1][:, SPIN]).max()
+    assert spun > 10, "the contact must have changed the spins"
+    for (_, a, *_), (_, b, *_) in zip(ref, flat):
+        np.testing.assert_allclose(b[:, POS], a[:, POS], rtol=0, atol=1e-12)
+        np.testing.assert_allclose(b[:, VEL], a[:, VEL], rtol=0, atol=1e-9)
+        np.testing.assert_allclose(b[:, SPIN], a[:, SPIN], rtol=0, atol=1e-6)
+    assert contacts.collision_totals(flat_case) == contacts.collision_totals(ref_case)
+    assert contacts.collision_totals(flat_case)["pp_all"] == 1
+
+
+def test_flat_loop_injects_as_openfoams_loop(tmp_path, built):
+    """The inlet injection at C_v 5 %, no fluid forces: each parcel waits for
+    its entry time within the CFD step in both loops, so the same parcels sit
+    at the same places (to rounding) after 20 CFD steps."""
+    states = {}
+    for loop in ("openfoam", "flat"):
+        case, cfg = dem_case(tmp_path / loop, dt_cfd=PAPER_CFD, dt_dem=PAPER_DEM, cv=0.05, uf=4.5,
+                             injection=True, dem_loop=loop)
+        rows = contacts.evolve(case, [], steps=20, every=20)[-1][1]
+        states[loop] = rows[np.lexsort(rows[:, POS].T)]
+    assert len(states["flat"]) == len(states["openfoam"]) == math.floor(cfg.injection_rate * 20 * PAPER_CFD + 1e-9)
+    np.testing.assert_allclose(states["flat"][:, POS], states["openfoam"][:, POS], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(states["flat"][:, VEL], states["openfoam"][:, VEL], rtol=0, atol=1e-9)
+
+
+def test_flat_loop_refuses_several_processes():
+    from pycase.config import ConfigError
+    with pytest.raises(ConfigError, match="one process"):
+        make_config("smoke", n_procs=2, dem_loop="flat")

@@ -17,18 +17,19 @@ pytestmark = pytest.mark.solver
 G = 9.81
 
 
-def still_water_case(tmp_path, rho_p, z0=0.45, end_time=0.5, fluid_forces=None, write_interval=None):
+def still_water_case(tmp_path, rho_p, z0=0.45, end_time=0.5, fluid_forces=None, write_interval=None,
+                     dem_loop="openfoam"):
     """One particle at rest on the axis of a coarse, short pipe of still,
     laminar water; one-way coupled and without turbulent dispersion, so that
     only the particle forces act.  fluid_forces: the cloud's fluidForces
-    (default: the case's)."""
-    cfg = make_config("smoke", end_time=end_time)
+    (default: the case's); dem_loop: the DEM loop (docs/models.md, The DEM loop)."""
+    cfg = make_config("smoke", end_time=end_time, dem_loop=dem_loop)
     cfg.mesh.n_core, cfg.mesh.n_radial, cfg.mesh.n_axial = 4, 3, 30
     cfg.material.rho_p = rho_p
     if write_interval:
         cfg.timing.write_interval = write_interval
     cfg.validate()
-    case = casegen.generate(cfg, tmp_path / f"rho{rho_p:g}{fluid_forces or ''}")
+    case = casegen.generate(cfg, tmp_path / f"rho{rho_p:g}{fluid_forces or ''}-{dem_loop}")
     if fluid_forces:
         with FoamFile(case / "constant" / "kinematicCloudProperties") as f:
             f["solution"]["fluidForces"] = fluid_forces
@@ -88,7 +89,11 @@ def test_settling_from_rest_follows_the_drag_law(tmp_path, built):
     # which gave it a head start of one CFD step (+1.9 % at 0.01 s, +0.9 % at
     # 0.02 s) until PipeParcel::move took the injection time as its start.
     # The two ways differ by the change of the drag coefficient over one
-    # 2e-4 s step: measured under 0.05 %, asserted 0.1 %.
+    # 2e-4 s step: measured under 0.05 %, asserted 0.1 %.  The flat DEM loop
+    # holds the forces per CFD step too, and integrates each sub-step in one
+    # implicit Euler piece where OpenFOAM's loop splits it in four (maxCo
+    # 0.3); the two differ by about n (h/tau_p)^2 after n steps of h: measured
+    # -3.5e-5 at 0.01 s to -1.7e-5 at 0.1 s, asserted 1e-4.
     d, rho_p, cvm = 2e-3, 2450.0, 0.5
     nu = WATER_VISCOSITY / WATER_DENSITY
     volume = math.pi * d**3 / 6
@@ -100,12 +105,14 @@ def test_settling_from_rest_follows_the_drag_law(tmp_path, built):
     times = [0.01, 0.02, 0.05, 0.1]
     reference = solve_ivp(dvdt, (0, 0.1), [0.0], t_eval=times, rtol=1e-10, atol=1e-12).y[0]
     velocities = {}
-    for mode in ("perCfdStep", "perDemStep"):
-        case, _ = still_water_case(tmp_path, rho_p, end_time=0.1, fluid_forces=mode, write_interval=0.01)
+    for mode, loop in (("perCfdStep", "openfoam"), ("perDemStep", "openfoam"), ("perCfdStep", "flat")):
+        case, _ = still_water_case(tmp_path, rho_p, end_time=0.1, fluid_forces=mode, write_interval=0.01,
+                                   dem_loop=loop)
         clouds = cloud_at_times(case, times)
-        velocities[mode] = np.array([-clouds[t]["U"][0, 2] for t in times])
-        np.testing.assert_allclose(velocities[mode], reference, rtol=0.005)
+        velocities[mode if loop == "openfoam" else loop] = np.array([-clouds[t]["U"][0, 2] for t in times])
+        np.testing.assert_allclose(velocities[mode if loop == "openfoam" else loop], reference, rtol=0.005)
     np.testing.assert_allclose(velocities["perCfdStep"], velocities["perDemStep"], rtol=1e-3)
+    np.testing.assert_allclose(velocities["flat"], velocities["perCfdStep"], rtol=1e-4)
     print("v/v_ref:", {m: np.round(v / reference, 5).tolist() for m, v in velocities.items()},
           "reference (m/s):", np.round(reference, 4).tolist())
 

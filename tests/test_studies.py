@@ -257,6 +257,18 @@ def test_study_bad_inputs_fail_before_anything_is_written(tmp_path, fake):
     assert not list(tmp_path.iterdir())
 
 
+def test_study_without_a_summary_resumes_from_its_run_folders(tmp_path, fake):
+    """A study stopped hard before its summary (or a folder set up with runs
+    linked in) still has its run folders: --resume continues it."""
+    folder = tmp_path / "lift"
+    fake(fail={"lift-loth"})
+    studies.lift_study("smoke", folder, log=lambda *_: None)
+    (folder / "summary.csv").unlink()
+    second = fake()
+    assert cli.main(["lift-study", "--preset", "smoke", "--resume", "--out", str(folder)]) == 0
+    assert second.calls == ["lift-loth"]
+
+
 def test_reports_round_each_value_to_its_error():
     """Two significant digits of the error, the value to the same place."""
     from pycase.report import pm

@@ -31,7 +31,8 @@ makeParcelForces(pipeCloud);
 makeParcelDispersionModels(pipeCloud);
 makeParcelTurbulenceDispersionModels(pipeCloud);
 makeParcelInjectionModels(pipeCloud);
-makeParcelCollisionModels(pipeCloud);
+// The pair and wall model tables are keyed by the colliding layer's type
+makeParcelCollisionModels(pipeCollidingCloud);
 makeParcelPatchInteractionModels(pipeCloud);
 makeParcelStochasticCollisionModels(pipeCloud);
 makeParcelSurfaceFilmModels(pipeCloud);

@@ -107,6 +107,25 @@ public:
         muRolling_(muRolling)
     {}
 
+    //- As above, with e, mu and rollingFriction (default 0) read from a
+    //  contact model's coefficients (hertzMindlinPairCoeffs,
+    //  hertzMindlinWallCoeffs)
+    hertzMindlinLaw
+    (
+        const dictionary& coeffs,
+        const scalar Ei, const scalar nui,
+        const scalar Ej, const scalar nuj
+    )
+    :
+        hertzMindlinLaw
+        (
+            Ei, nui, Ej, nuj,
+            coeffs.getScalar("e"),
+            coeffs.getScalar("mu"),
+            coeffs.getOrDefault<scalar>("rollingFriction", 0)
+        )
+    {}
+
     scalar Estar() const { return Estar_; }
     scalar Gstar() const { return Gstar_; }
 
@@ -175,6 +194,79 @@ public:
         return c;
     }
 };
+
+
+//- What one contact does to the two bodies: the force on A (B takes -force)
+//  and the torques on A and B
+struct contactResult
+{
+    vector force;
+    vector torqueA;
+    vector torqueB;
+};
+
+
+//- A particle-particle contact of A and B: overlap delta > 0, unit normal n
+//  from B to A, their velocities, spins, radii and masses; xiAB is A's
+//  tangential displacement (B's is -xiAB)
+inline contactResult pairContact
+(
+    const hertzMindlinLaw& law,
+    const scalar delta,
+    const vector& n,
+    const vector& UA, const vector& UB,
+    const vector& omegaA, const vector& omegaB,
+    const scalar RA, const scalar RB,
+    const scalar mA, const scalar mB,
+    const scalar dt,
+    vector& xiAB
+)
+{
+    const vector vRel(UA - UB - ((RA*omegaA + RB*omegaB) ^ n));
+    const scalar Rstar = RA*RB/(RA + RB);
+    const scalar mstar = mA*mB/(mA + mB);
+
+    const contactForce c = law.evaluate
+    (
+        delta, n, vRel, omegaA - omegaB, Rstar, mstar, RA, dt, xiAB
+    );
+
+    return contactResult
+    {
+        c.normal*n + c.tangential,
+        ((-RA*n) ^ c.tangential) + c.rollingTorque,
+        ((-RB*n) ^ c.tangential) - c.rollingTorque*(RB/RA)
+    };
+}
+
+
+//- A particle-wall contact: overlap delta > 0, unit normal n from the
+//  wall's contact site to the centre, the particle's velocity, spin, radius
+//  and mass, the wall's velocity; xi is the contact's tangential
+//  displacement
+inline contactResult wallContact
+(
+    const hertzMindlinLaw& law,
+    const scalar delta,
+    const vector& n,
+    const vector& U,
+    const vector& omega,
+    const scalar R,
+    const scalar m,
+    const vector& Uwall,
+    const scalar dt,
+    vector& xi
+)
+{
+    const vector vRel(U - Uwall - ((R*omega) ^ n));
+    const contactForce c = law.evaluate(delta, n, vRel, omega, R, m, R, dt, xi);
+    return contactResult
+    {
+        c.normal*n + c.tangential,
+        ((-R*n) ^ c.tangential) + c.rollingTorque,
+        Zero
+    };
+}
 
 
 //- The DEM sub-steps in a CFD step deltaT for a DEM step demDeltaT: the

@@ -20,6 +20,6 @@ Description
 #include "PipeInletInjection.H"
 
 makeCollisionModelType(PipePairCollision, pipeCloud);
-makePairModelType(HertzMindlinPair, pipeCloud);
-makeWallModelType(HertzMindlinWall, pipeCloud);
+makePairModelType(HertzMindlinPair, pipeCollidingCloud);
+makeWallModelType(HertzMindlinWall, pipeCollidingCloud);
 makeInjectionModelType(PipeInletInjection, pipeCloud);

@@ -58,6 +58,71 @@ class PipeParcel
     bool injected_ = false;
     scalar entryTime_ = -GREAT;
 
+    //- The flat DEM loop's displacement over the CFD step, tracked through
+    //  the mesh once at its end (PipeCloud, demLoop flat)
+    vector flatDisplacement_ = Zero;
+
+    //- Whether the cloud's tracking is the flat loop's end-of-step pass
+    //  (a cloud type without the flat loop never is)
+    template<class TrackCloudType>
+    static auto flatTracking(const TrackCloudType& cloud, int)
+        -> decltype(cloud.flatTracking())
+    {
+        return cloud.flatTracking();
+    }
+
+    template<class TrackCloudType>
+    static bool flatTracking(const TrackCloudType&, long)
+    {
+        return false;
+    }
+
+    //- The flat loop's tracking: the displacement through the mesh, with
+    //  the face and patch interactions of KinematicParcel::move (inlet and
+    //  outlet removal, processor transfer, the wall's backstop rebound)
+    //  but no fluid step, which the loop has done
+    template<class TrackCloudType>
+    bool trackFlatDisplacement
+    (
+        TrackCloudType& cloud,
+        typename ParcelType::trackingData& td,
+        const scalar trackTime
+    )
+    {
+        typename TrackCloudType::parcelType& p =
+            static_cast<typename TrackCloudType::parcelType&>(*this);
+        typename TrackCloudType::parcelType::trackingData& ttd =
+            static_cast<typename TrackCloudType::parcelType::trackingData&>(td);
+
+        ttd.switchProcessor = false;
+        ttd.keepParticle = true;
+        if (magSqr(flatDisplacement_) == 0)
+        {
+            p.stepFraction() = 1;
+            return true;
+        }
+        const vector s = flatDisplacement_;
+        while (ttd.keepParticle && !ttd.switchProcessor && p.stepFraction() < 1)
+        {
+            const scalar f = 1 - p.stepFraction();
+            p.trackToFace(f*s - p.deviationFromMeshCentre(), f);
+            if (p.onFace())
+            {
+                cloud.functions().postFace(p, ttd.keepParticle);
+                if (ttd.keepParticle)
+                {
+                    p.hitFace(s, cloud, ttd);
+                }
+            }
+        }
+        if (!ttd.switchProcessor)
+        {
+            p.age() += trackTime;
+            flatDisplacement_ = Zero;
+        }
+        return ttd.keepParticle;
+    }
+
 public:
 
     typedef typename ParcelType::trackingData trackingData;
@@ -107,7 +172,8 @@ public:
         massEff_(p.massEff_),
         forcesStep_(p.forcesStep_),
         injected_(p.injected_),
-        entryTime_(p.entryTime_)
+        entryTime_(p.entryTime_),
+        flatDisplacement_(p.flatDisplacement_)
     {}
 
     PipeParcel(const PipeParcel& p, const polyMesh& mesh)
@@ -121,7 +187,8 @@ public:
         massEff_(p.massEff_),
         forcesStep_(p.forcesStep_),
         injected_(p.injected_),
-        entryTime_(p.entryTime_)
+        entryTime_(p.entryTime_),
+        flatDisplacement_(p.flatDisplacement_)
     {}
 
     virtual autoPtr<particle> clone() const
@@ -171,10 +238,35 @@ public:
     //- Crowe's sources of nParticle particles over dt (docs/models.md,
     //  Turbulence modulation, paper Eqs. 5-9): the k energy
     //  nParticle 3 pi mu d f_p |u - v|^2 dt [J] and the epsilon integrand
-    //  nParticle rho_c C'eps3 nu^2 f_p |u - v|^2/d dt, with the slip of the
+    //  nParticle rho_c C'eps3 nu^2 f_p |u - v|^2/d dt, for a carrier
+    //  velocity Uc at the particle (with or without the random walk's u',
+    //  by the cloud's modulationSlip reading) and particle velocity U
+    static Pair<scalar> croweEnergies
+    (
+        const vector& Uc,
+        const vector& U,
+        const scalar d,
+        const scalar rhoc,
+        const scalar muc,
+        const scalar nParticle,
+        const scalar dt
+    )
+    {
+        const scalar ur2 = magSqr(Uc - U);
+        const scalar nuc = muc/rhoc;
+        const scalar Rep = Foam::sqrt(ur2)*d/nuc;
+        const scalar fp = pipeCfdDem::correlations::croweFp(Rep);
+        return Pair<scalar>
+        (
+            nParticle*3*constant::mathematical::pi*muc*d*fp*ur2*dt,
+            nParticle*rhoc*pipeCfdDem::correlations::croweCeps3(Rep)
+           *sqr(nuc)*fp*ur2/d*dt
+        );
+    }
+
+    //- The same at the particle's current velocities, with the slip of the
     //  cloud's modulationSlip reading (meanSlip: without the random walk's
-    //  u'; dividedCoupling::modulationMeanSlip) at the particle's current
-    //  velocities
+    //  u'; dividedCoupling::modulationMeanSlip)
     Pair<scalar> croweEnergies
     (
         const trackingData& td,
@@ -183,17 +275,100 @@ public:
         const bool meanSlip
     ) const
     {
-        const vector Uc = meanSlip ? td.Uc() - this->UTurb() : td.Uc();
-        const scalar d = this->d();
-        const scalar ur2 = magSqr(Uc - this->U());
-        const scalar nuc = td.muc()/td.rhoc();
-        const scalar Rep = Foam::sqrt(ur2)*d/nuc;
-        const scalar fp = pipeCfdDem::correlations::croweFp(Rep);
-        return Pair<scalar>
+        return croweEnergies
         (
-            nParticle*3*constant::mathematical::pi*td.muc()*d*fp*ur2*dt,
-            nParticle*td.rhoc()*pipeCfdDem::correlations::croweCeps3(Rep)
-           *sqr(nuc)*fp*ur2/d*dt
+            meanSlip ? td.Uc() - this->UTurb() : td.Uc(), this->U(), this->d(),
+            td.rhoc(), td.muc(), nParticle, dt
+        );
+    }
+
+    //- The fluid forces on the parcel as the flat DEM loop holds them over
+    //  a CFD step: the carrier at the particle (interpolated and with the
+    //  random walk's fluctuation renewed over deltaT, as a tracking step
+    //  does), the drag coefficient Sp, the explicit coupled and non-coupled
+    //  forces and the effective mass, evaluated for a sub-step dt
+    struct heldFluid
+    {
+        vector Uc;
+        vector UcMean;      //!< Uc without the random walk's u'
+        scalar rhoc;
+        scalar muc;
+        scalar Sp;
+        vector SuCoupled;
+        vector SuNonCoupled;
+        scalar massEff;
+    };
+
+    template<class TrackCloudType>
+    heldFluid holdFluidForces
+    (
+        TrackCloudType& cloud,
+        trackingData& td,
+        const scalar deltaT,
+        const scalar dt
+    )
+    {
+        typename TrackCloudType::parcelType& p =
+            static_cast<typename TrackCloudType::parcelType&>(*this);
+        typename TrackCloudType::parcelType::trackingData& ttd =
+            static_cast<typename TrackCloudType::parcelType::trackingData&>(td);
+
+        p.setCellValues(cloud, ttd);
+        p.calcDispersion(cloud, ttd, deltaT);
+
+        const scalar mass0 = this->mass();
+        const scalar Re = this->Re(td);
+        const typename TrackCloudType::forceType& forces = cloud.forces();
+        const forceSuSp coupled = forces.calcCoupled(p, ttd, dt, mass0, Re, td.muc());
+        const forceSuSp nonCoupled =
+            forces.calcNonCoupled(p, ttd, dt, mass0, Re, td.muc());
+
+        return heldFluid
+        {
+            td.Uc(), td.Uc() - this->UTurb(), td.rhoc(), td.muc(),
+            coupled.Sp(), coupled.Su(), nonCoupled.Su(),
+            forces.massEff(p, ttd, mass0)
+        };
+    }
+
+    //- The flat loop's hand-over: the time the parcel enters the pipe
+    //  (-GREAT once it has), and its displacement to track
+    scalar& entryTime() { return entryTime_; }
+
+    //- A parcel added to the cloud by hand, not through an injection model
+    //  (whose move records its entry time first), is in the pipe from the
+    //  flat loop's first sub-step
+    void enterIfAddedByHand()
+    {
+        if (!injected_)
+        {
+            injected_ = true;
+            entryTime_ = -GREAT;
+        }
+    }
+    void setFlatDisplacement(const vector& s) { flatDisplacement_ = s; }
+
+    //- The carrier sources the flat loop summed over a CFD step, deposited
+    //  by the parts (docs/models.md, The fluid fraction)
+    template<class TrackCloudType>
+    void depositFlatSources
+    (
+        TrackCloudType& cloud,
+        pipeCfdDem::dividedCoupling& coupling,
+        const vector& dUTrans,
+        const scalar Spu,
+        const scalar kEnergy,
+        const scalar epsEnergy
+    )
+    {
+        if (!partsValid_)
+        {
+            updateParts(coupling);
+        }
+        coupling.depositSources
+        (
+            partCells_, partWeights_, dUTrans, Spu, kEnergy, epsEnergy,
+            cloud.UTrans().field(), cloud.UCoeff().field()
         );
     }
 
@@ -219,6 +394,10 @@ public:
             td.keepParticle = true;
             td.switchProcessor = false;
             return true;
+        }
+        if (flatTracking(cloud, 0))
+        {
+            return trackFlatDisplacement(cloud, td, trackTime);
         }
         if (entryTime_ > -0.5*GREAT)
         {

@@ -47,6 +47,7 @@ Description
 
 #include "CloudFunctionObject.H"
 #include "OFstream.H"
+#include "findCloudFunction.H"
 
 namespace Foam
 {
@@ -278,15 +279,7 @@ public:
     {
         if (!searched_)
         {
-            auto& functions = const_cast<CloudType&>(cloud).functions();
-            forAll(functions, i)
-            {
-                counter_ = dynamic_cast<counterType*>(&functions[i]);
-                if (counter_)
-                {
-                    break;
-                }
-            }
+            counter_ = pipeCfdDem::findCloudFunction<counterType>(cloud);
             searched_ = true;
         }
         return counter_;

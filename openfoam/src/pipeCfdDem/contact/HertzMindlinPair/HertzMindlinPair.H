@@ -77,11 +77,9 @@ public:
         PairModel<CloudType>(dict, cloud, typeName),
         law_
         (
+            this->coeffDict(),
             cloud.constProps().youngsModulus(), cloud.constProps().poissonsRatio(),
-            cloud.constProps().youngsModulus(), cloud.constProps().poissonsRatio(),
-            this->coeffDict().getScalar("e"),
-            this->coeffDict().getScalar("mu"),
-            this->coeffDict().template getOrDefault<scalar>("rollingFriction", 0)
+            cloud.constProps().youngsModulus(), cloud.constProps().poissonsRatio()
         ),
         demTimeStep_(this->coeffDict().getScalar("demTimeStep"))
     {}
@@ -128,25 +126,18 @@ public:
             pB.collisionRecords().matchPairRecord(pA.origProc(), pA.origId())
            .collisionData();
 
-        const vector vRel
+        const pipeCfdDem::contactResult c = pipeCfdDem::pairContact
         (
-            pA.U() - pB.U() - ((RA*pA.omega() + RB*pB.omega()) ^ n)
-        );
-        const scalar Rstar = RA*RB/(RA + RB);
-        const scalar mstar = pA.mass()*pB.mass()/(pA.mass() + pB.mass());
-
-        const pipeCfdDem::contactForce c = law_.evaluate
-        (
-            delta, n, vRel, pA.omega() - pB.omega(), Rstar, mstar, RA,
-            this->owner().mesh().time().deltaTValue(), xiAB
+            law_, delta, n, pA.U(), pB.U(), pA.omega(), pB.omega(), RA, RB,
+            pA.mass(), pB.mass(), this->owner().mesh().time().deltaTValue(),
+            xiAB
         );
         xiBA = -xiAB;
 
-        const vector F(c.normal*n + c.tangential);
-        pA.f() += F;
-        pB.f() -= F;
-        pA.torque() += ((-RA*n) ^ c.tangential) + c.rollingTorque;
-        pB.torque() += ((-RB*n) ^ c.tangential) - c.rollingTorque*(RB/RA);
+        pA.f() += c.force;
+        pB.f() -= c.force;
+        pA.torque() += c.torqueA;
+        pB.torque() += c.torqueB;
 
         const bool referred = pB.cell() < 0;
         auto* counter = counter_.get(this->owner());

@@ -70,17 +70,15 @@ class HertzMindlinWall
             return false;
         }
         const vector n(rPW/(distance + VSMALL));
-        const vector vRel(p.U() - data.wallData() - ((R*p.omega()) ^ n));
-
         vector& xi = p.collisionRecords().matchWallRecord(-rPW, R).collisionData();
 
-        const pipeCfdDem::contactForce c = law_.evaluate
+        const pipeCfdDem::contactResult c = pipeCfdDem::wallContact
         (
-            delta, n, vRel, p.omega(), R, p.mass(), R, dt, xi
+            law_, delta, n, p.U(), p.omega(), R, p.mass(), data.wallData(),
+            dt, xi
         );
-
-        p.f() += c.normal*n + c.tangential;
-        p.torque() += ((-R*n) ^ c.tangential) + c.rollingTorque;
+        p.f() += c.force;
+        p.torque() += c.torqueA;
         return true;
     }
 
@@ -93,12 +91,10 @@ public:
         WallModel<CloudType>(dict, cloud, typeName),
         law_
         (
+            this->coeffDict(),
             cloud.constProps().youngsModulus(), cloud.constProps().poissonsRatio(),
             this->coeffDict().getScalar("youngsModulus"),
-            this->coeffDict().getScalar("poissonsRatio"),
-            this->coeffDict().getScalar("e"),
-            this->coeffDict().getScalar("mu"),
-            this->coeffDict().template getOrDefault<scalar>("rollingFriction", 0)
+            this->coeffDict().getScalar("poissonsRatio")
         ),
         demTimeStep_(this->coeffDict().getScalar("demTimeStep"))
     {}

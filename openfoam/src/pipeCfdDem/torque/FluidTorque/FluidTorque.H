@@ -129,6 +129,39 @@ public:
         CloudFunctionObject<CloudType>::postEvolve();
     }
 
+    //- Half the carrier vorticity at the particle (the spin of the fluid
+    //  element it sits in); valid during an evolution
+    vector halfVorticity(const typename CloudType::parcelType& p) const
+    {
+        return 0.5*curlUcInterp_->interpolate(p.coordinates(), p.currentTetIndices());
+    }
+
+    bool active() const
+    {
+        return curlUcInterp_.valid();
+    }
+
+    //- The angular momentum after dt under T_f = k Omega_rel, k frozen over
+    //  the step (the one place of this integration): I Omega_p(t + dt) =
+    //  I (omega_f/2 - Omega_rel exp(-k dt/I))
+    static vector spunAngularMomentum
+    (
+        const vector& halfOmega,
+        const vector& omega,
+        const scalar I,
+        const scalar d,
+        const scalar rhoc,
+        const scalar muc,
+        const scalar dt
+    )
+    {
+        const vector OmegaRel(halfOmega - omega);
+        const scalar Rer = rhoc*mag(OmegaRel)*sqr(d)/muc;
+        const scalar k =
+            muc*pow3(d)*pipeCfdDem::correlations::dennisCRRe(Rer)/64;
+        return I*(halfOmega - OmegaRel*Foam::exp(-k*dt/I));
+    }
+
     //- Spin the particle under T_f over the tracking step dt
     virtual void postMove
     (
@@ -138,26 +171,16 @@ public:
         bool&
     )
     {
-        if (dt <= 0 || !curlUcInterp_.valid())
+        if (dt <= 0 || !active())
         {
             return;
         }
         const label celli = p.cell();
-        const scalar rhoc = this->owner().rho()[celli];
-        const scalar muc = this->owner().mu()[celli];
-        const scalar d = p.d();
-        const scalar I = p.momentOfInertia();
-
-        const vector halfOmega
+        p.angularMomentum() = spunAngularMomentum
         (
-            0.5*curlUcInterp_->interpolate(p.coordinates(), p.currentTetIndices())
+            halfVorticity(p), p.omega(), p.momentOfInertia(), p.d(),
+            this->owner().rho()[celli], this->owner().mu()[celli], dt
         );
-        const vector OmegaRel(halfOmega - p.omega());
-        const scalar Rer = rhoc*mag(OmegaRel)*sqr(d)/muc;
-        const scalar k =
-            muc*pow3(d)*pipeCfdDem::correlations::dennisCRRe(Rer)/64;
-
-        p.angularMomentum() = I*(halfOmega - OmegaRel*Foam::exp(-k*dt/I));
     }
 };
 

@@ -1,0 +1,708 @@
+/*---------------------------------------------------------------------------*\
+    pipeCfdDem -- License: GPL-3.0-or-later
+
+Class
+    Foam::PipeCloud
+
+Description
+    The project's cloud layer on OpenFOAM's colliding cloud: it chooses how
+    a CFD step's DEM sub-steps run (docs/models.md, The DEM loop).
+
+    demLoop openfoam (default): OpenFOAM's leapfrog (CollidingCloud::motion):
+    every sub-step is three passes of Cloud::move (half kick, tracking
+    through the mesh with the fluid step, half kick) round the collision
+    model's contact search.
+
+    demLoop flat: the same leapfrog over flat arrays, and the mesh once per
+    CFD step.  At the step's start every parcel is copied into contiguous
+    arrays (position, velocity, angular momentum, contact force and torque,
+    its fluid forces).  The fluid forces are those of fluidForces
+    perCfdStep, and the carrier velocity at the particle (with the random
+    walk's u', renewed over the step) is held with them: a 2 mm bead moves
+    0.9 mm in a 2e-4 s step, against cells of 2.5-12.5 mm.  Each sub-step
+    then does, per parcel, what OpenFOAM's passes do:
+
+        half kick with the contact force and torque;
+        drift x += dt U;
+        the fluid step: the drag implicit in U with the held coefficients
+        (the cloud's U integration scheme), the explicit forces, Crowe's
+        sources at the velocities before it, the fluid torque on the spin
+        (fluidTorque's exact exponential);
+        contacts: Hertz-Mindlin pairs (hertzMindlinPairCoeffs) from a
+        Verlet list over a linked-cell grid, rebuilt when a parcel has moved
+        half the skin, and the wall (hertzMindlinWallCoeffs);
+        half kick.
+
+    The parcel's momentum and turbulence sources are summed over the
+    sub-steps and deposited once, by the parts (docs/models.md, The fluid
+    fraction; the parts are fixed over a CFD step in either loop).  At the
+    end the parcels take the arrays back and are tracked through the mesh
+    by their displacement (inlet and outlet removal, the wall's backstop
+    rebound), once.  The contact histories are kept in the parcels'
+    collision records between CFD steps, so a run restarts and may switch
+    loops.  Injected parcels wait at their insertion place until their
+    entry time, as PipeParcel::move has them wait.
+
+    The wall of the flat loop is the exact cylinder (flatDemCoeffs: wall
+    cylinder; origin, axis, radius): the round pipe the paper's EDEM
+    geometry stands for.  The faceted mesh wall is the openfoam loop's.
+
+    Serial only for now: a parallel run stops with a message.
+
+    Dictionary (<cloud>Properties, subModels):
+        demLoop         flat;       // openfoam (default) or flat
+        flatDemCoeffs
+        {
+            wall        cylinder;
+            origin      (0 0 0);
+            axis        (0 0 1);
+            radius      0.025;      // m
+            skin        0.5;        // Verlet skin, in largest diameters
+        }
+\*---------------------------------------------------------------------------*/
+
+#ifndef PipeCloud_H
+#define PipeCloud_H
+
+#include "hertzMindlinLaw.H"
+#include "CollisionCounter.H"
+#include "FluidTorque.H"
+#include "findCloudFunction.H"
+#include "dividedCoupling.H"
+#include "readChoice.H"
+#include "boundBox.H"
+#include "HashTable.H"
+#include "labelPair.H"
+
+#include <cstdint>
+#include <unordered_map>
+
+namespace Foam
+{
+
+template<class CloudType>
+class PipeCloud
+:
+    public CloudType
+{
+public:
+
+    typedef typename CloudType::parcelType parcelType;
+    typedef typename parcelType::heldFluid heldFluid;
+    typedef CollisionCounter<typename CloudType::kinematicCloudType> counterType;
+    typedef FluidTorque<typename CloudType::kinematicCloudType> torqueType;
+
+private:
+
+    //- One pair contact's history: A's tangential displacement and the
+    //  sub-step it was last touching in
+    struct pairContactState
+    {
+        vector xi;
+        label stamp;
+    };
+
+    bool flatLoop_ = false;
+    bool flatTracking_ = false;
+
+    point wallOrigin_ = Zero;
+    vector wallAxis_ = vector(0, 0, 1);
+    scalar wallRadius_ = 0;
+    scalar skinFraction_ = 0.5;
+
+    autoPtr<pipeCfdDem::hertzMindlinLaw> pairLaw_;
+    autoPtr<pipeCfdDem::hertzMindlinLaw> wallLaw_;
+
+    // The flat arrays, in the cloud's order
+    List<parcelType*> parcels_;
+    List<vector> x_, x0_, U_, L_, f_, torque_;
+    List<scalar> R_, m_, I_, nParticle_, entry_;
+    List<heldFluid> held_;
+    List<vector> halfOmega_;
+    List<vector> dUTrans_;
+    List<scalar> Spu_, kEnergy_, epsEnergy_;
+    List<vector> wallXi_;
+    List<bool> wallTouching_;
+
+    // The Verlet list (CSR: the neighbours j > i of i from start_[i]) and
+    // the positions it was built at
+    labelList nbrStart_;
+    DynamicList<label> nbr_;
+    List<vector> xBuilt_;
+    scalar skin_ = 0;
+    label nBuilds_ = 0;
+
+    std::unordered_map<std::uint64_t, pairContactState> contacts_;
+
+    static std::uint64_t pairKey(const label i, const label j)
+    {
+        return (std::uint64_t(i) << 32) | std::uint64_t(j);
+    }
+
+    void readFlatLoop()
+    {
+        const dictionary& sub = this->subModelProperties();
+        flatLoop_ =
+            pipeCfdDem::readChoice
+            (
+                sub, "demLoop", {"openfoam", "flat"}, "openfoam"
+            ) == "flat";
+        if (!flatLoop_ || !this->solution().active())
+        {
+            return;
+        }
+
+        const dictionary& coeffs = sub.subDict("flatDemCoeffs");
+        pipeCfdDem::readChoice(coeffs, "wall", {"cylinder"}, "cylinder");
+        wallOrigin_ = coeffs.get<point>("origin");
+        wallAxis_ = normalised(coeffs.get<vector>("axis"));
+        wallRadius_ = coeffs.getScalar("radius");
+        skinFraction_ = coeffs.getOrDefault<scalar>("skin", 0.5);
+        if (wallRadius_ <= 0 || skinFraction_ <= 0)
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "flatDemCoeffs: radius " << wallRadius_ << " m and skin "
+                << skinFraction_ << ": expected both > 0"
+                << exit(FatalIOError);
+        }
+
+        if (!pipeCfdDem::dividedCoupling::readFluidForcesPerCfdStep(this->solution().dict()))
+        {
+            FatalIOErrorInFunction(this->solution().dict())
+                << "demLoop flat holds the fluid forces over a CFD step:"
+                << " expected fluidForces perCfdStep" << exit(FatalIOError);
+        }
+
+        const dictionary& collisionCoeffs = this->collision().coeffDict();
+        if
+        (
+            collisionCoeffs.get<word>("pairModel") != "hertzMindlinPair"
+         || collisionCoeffs.get<word>("wallModel") != "hertzMindlinWall"
+        )
+        {
+            FatalIOErrorInFunction(collisionCoeffs)
+                << "demLoop flat evaluates Hertz-Mindlin contacts: expected"
+                << " pairModel hertzMindlinPair and wallModel hertzMindlinWall"
+                << exit(FatalIOError);
+        }
+        const scalar E = this->constProps().youngsModulus();
+        const scalar nu = this->constProps().poissonsRatio();
+        const dictionary& wallCoeffs =
+            collisionCoeffs.subDict("hertzMindlinWallCoeffs");
+        pairLaw_.reset
+        (
+            new pipeCfdDem::hertzMindlinLaw
+            (
+                collisionCoeffs.subDict("hertzMindlinPairCoeffs"), E, nu, E, nu
+            )
+        );
+        wallLaw_.reset
+        (
+            new pipeCfdDem::hertzMindlinLaw
+            (
+                wallCoeffs, E, nu,
+                wallCoeffs.getScalar("youngsModulus"),
+                wallCoeffs.getScalar("poissonsRatio")
+            )
+        );
+        Info<< "DEM loop: flat arrays, exact cylinder wall of radius "
+            << wallRadius_ << " m" << endl;
+    }
+
+    //- Copy the parcels into the arrays and hold their fluid forces
+    template<class TrackCloudType>
+    void gather
+    (
+        TrackCloudType& cloud,
+        typename parcelType::trackingData& td,
+        const scalar deltaT,
+        const scalar dt,
+        const torqueType* torque
+    )
+    {
+        const label n = this->size();
+        for (auto* l : {&x_, &x0_, &U_, &L_, &f_, &torque_, &halfOmega_, &dUTrans_, &wallXi_})
+        {
+            l->setSize(n);
+        }
+        for (auto* l : {&R_, &m_, &I_, &nParticle_, &entry_, &Spu_, &kEnergy_, &epsEnergy_})
+        {
+            l->setSize(n);
+        }
+        parcels_.setSize(n);
+        held_.setSize(n);
+        wallTouching_.setSize(n);
+
+        HashTable<label, labelPair, labelPair::Hash<>> index(2*n);
+        label i = 0;
+        for (parcelType& p : *this)
+        {
+            p.enterIfAddedByHand();
+            parcels_[i] = &p;
+            x_[i] = p.position();
+            x0_[i] = x_[i];
+            U_[i] = p.U();
+            L_[i] = p.angularMomentum();
+            f_[i] = p.f();
+            torque_[i] = p.torque();
+            R_[i] = 0.5*p.d();
+            m_[i] = p.mass();
+            I_[i] = p.momentOfInertia();
+            nParticle_[i] = p.nParticle();
+            entry_[i] = p.entryTime();
+            held_[i] = p.holdFluidForces(cloud, td, deltaT, dt);
+            halfOmega_[i] = torque ? torque->halfVorticity(p) : Zero;
+            dUTrans_[i] = Zero;
+            Spu_[i] = kEnergy_[i] = epsEnergy_[i] = 0;
+
+            const auto& walls = p.collisionRecords().wallRecords();
+            wallTouching_[i] = !walls.empty();
+            wallXi_[i] = walls.empty() ? Zero : walls[0].collisionData();
+
+            index.insert(labelPair(p.origProc(), p.origId()), i);
+            ++i;
+        }
+
+        // The pair histories: each pair once, from its lower index
+        contacts_.clear();
+        for (label i = 0; i < n; ++i)
+        {
+            for (const auto& rec : parcels_[i]->collisionRecords().pairRecords())
+            {
+                const label j = index.lookup
+                (
+                    labelPair(rec.origProcOfOther(), rec.origIdOfOther()), -1
+                );
+                if (j > i)
+                {
+                    contacts_[pairKey(i, j)] = pairContactState{rec.collisionData(), -1};
+                }
+            }
+        }
+        nbrStart_.clear();
+    }
+
+    //- The Verlet list: pairs closer than their radii plus the skin
+    void buildNeighbours()
+    {
+        const label n = x_.size();
+        nbrStart_.setSize(n + 1);
+        nbr_.clear();
+        xBuilt_ = x_;
+        ++nBuilds_;
+        if (n == 0)
+        {
+            nbrStart_ = 0;
+            return;
+        }
+
+        scalar dMax = 0;
+        for (const scalar R : R_)
+        {
+            dMax = max(dMax, 2*R);
+        }
+        skin_ = skinFraction_*dMax;
+        const scalar h = dMax + skin_;
+        const boundBox bb(x_, false);
+        Vector<label> nCells;
+        for (direction c = 0; c < 3; ++c)
+        {
+            nCells[c] = max(label((bb.max()[c] - bb.min()[c])/h) + 1, 1);
+        }
+        const label nGrid = nCells.x()*nCells.y()*nCells.z();
+        labelList head(nGrid, -1);
+        labelList next(n, -1);
+        labelList cellOf(n);
+        auto cellIndex = [&](const label ix, const label iy, const label iz)
+        {
+            return (iz*nCells.y() + iy)*nCells.x() + ix;
+        };
+        List<Vector<label>> ijk(n);
+        for (label i = n - 1; i >= 0; --i)
+        {
+            for (direction c = 0; c < 3; ++c)
+            {
+                ijk[i][c] = min(label((x_[i][c] - bb.min()[c])/h), nCells[c] - 1);
+            }
+            cellOf[i] = cellIndex(ijk[i].x(), ijk[i].y(), ijk[i].z());
+            next[i] = head[cellOf[i]];
+            head[cellOf[i]] = i;
+        }
+
+        for (label i = 0; i < n; ++i)
+        {
+            nbrStart_[i] = nbr_.size();
+            const Vector<label>& c = ijk[i];
+            for (label iz = max(c.z() - 1, 0); iz <= min(c.z() + 1, nCells.z() - 1); ++iz)
+            {
+                for (label iy = max(c.y() - 1, 0); iy <= min(c.y() + 1, nCells.y() - 1); ++iy)
+                {
+                    for (label ix = max(c.x() - 1, 0); ix <= min(c.x() + 1, nCells.x() - 1); ++ix)
+                    {
+                        for (label j = head[cellIndex(ix, iy, iz)]; j >= 0; j = next[j])
+                        {
+                            if
+                            (
+                                j > i
+                             && magSqr(x_[i] - x_[j]) < sqr(R_[i] + R_[j] + skin_)
+                            )
+                            {
+                                nbr_.append(j);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        nbrStart_[n] = nbr_.size();
+    }
+
+    //- Whether a parcel has moved half the skin since the list was built
+    bool neighboursStale() const
+    {
+        if (nbrStart_.size() != x_.size() + 1)
+        {
+            return true;
+        }
+        const scalar limitSqr = sqr(0.5*skin_);
+        forAll(x_, i)
+        {
+            if (magSqr(x_[i] - xBuilt_[i]) > limitSqr)
+            {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    vector omega(const label i) const
+    {
+        return L_[i]/I_[i];
+    }
+
+    //- The sub-step's contacts: forces and torques into f_ and torque_
+    void contacts(const scalar dt, const label stamp, counterType* counter)
+    {
+        const label n = x_.size();
+        f_ = Zero;
+        torque_ = Zero;
+
+        if (neighboursStale())
+        {
+            buildNeighbours();
+        }
+
+        for (label i = 0; i < n; ++i)
+        {
+            for (label k = nbrStart_[i]; k < nbrStart_[i + 1]; ++k)
+            {
+                const label j = nbr_[k];
+                const vector rAB(x_[i] - x_[j]);
+                const scalar distance = mag(rAB);
+                const scalar delta = R_[i] + R_[j] - distance;
+                if (delta <= 0)
+                {
+                    continue;
+                }
+                const vector n(rAB/(distance + VSMALL));
+                auto found = contacts_.find(pairKey(i, j));
+                const bool newContact = found == contacts_.end();
+                if (newContact)
+                {
+                    found = contacts_.emplace
+                    (
+                        pairKey(i, j), pairContactState{Zero, stamp}
+                    ).first;
+                }
+                pairContactState& state = found->second;
+                state.stamp = stamp;
+
+                const pipeCfdDem::contactResult c = pipeCfdDem::pairContact
+                (
+                    pairLaw_(), delta, n, U_[i], U_[j], omega(i), omega(j),
+                    R_[i], R_[j], m_[i], m_[j], dt, state.xi
+                );
+                f_[i] += c.force;
+                f_[j] -= c.force;
+                torque_[i] += c.torqueA;
+                torque_[j] += c.torqueB;
+
+                if (counter && newContact)
+                {
+                    counter->countPair
+                    (
+                        x_[j] + (R_[j] - 0.5*delta)*n, -((U_[i] - U_[j]) & n)
+                    );
+                }
+            }
+        }
+
+        // Contacts that did not happen this sub-step are over
+        for (auto it = contacts_.begin(); it != contacts_.end(); )
+        {
+            it = (it->second.stamp == stamp) ? std::next(it) : contacts_.erase(it);
+        }
+
+        // The wall: the exact cylinder
+        for (label i = 0; i < n; ++i)
+        {
+            const vector fromAxis(x_[i] - wallOrigin_);
+            const vector radial(fromAxis - (fromAxis & wallAxis_)*wallAxis_);
+            const scalar r = mag(radial);
+            const scalar delta = R_[i] + r - wallRadius_;
+            if (delta <= 0)
+            {
+                wallTouching_[i] = false;
+                wallXi_[i] = Zero;
+                continue;
+            }
+            // From the wall's contact site to the centre: inwards
+            const vector n(-radial/(r + VSMALL));
+            const pipeCfdDem::contactResult c = pipeCfdDem::wallContact
+            (
+                wallLaw_(), delta, n, U_[i], omega(i), R_[i], m_[i], Zero, dt,
+                wallXi_[i]
+            );
+            f_[i] += c.force;
+            torque_[i] += c.torqueA;
+
+            if (counter && !wallTouching_[i])
+            {
+                const point site(x_[i] - (wallRadius_ - r)*n);
+                counter->countWall(site, -(U_[i] & n));
+            }
+            wallTouching_[i] = true;
+        }
+    }
+
+    //- The parcels take the arrays back, deposit their sources and keep
+    //  their contact histories
+    template<class TrackCloudType>
+    void scatter(TrackCloudType& cloud, const bool coupled)
+    {
+        pipeCfdDem::dividedCoupling& coupling =
+            pipeCfdDem::dividedCoupling::New(this->mesh());
+
+        forAll(parcels_, i)
+        {
+            parcelType& p = *parcels_[i];
+            p.U() = U_[i];
+            p.angularMomentum() = L_[i];
+            p.f() = f_[i];
+            p.torque() = torque_[i];
+            p.entryTime() = entry_[i];
+            p.setFlatDisplacement(x_[i] - x0_[i]);
+
+            if (coupled)
+            {
+                p.depositFlatSources
+                (
+                    cloud, coupling, nParticle_[i]*dUTrans_[i],
+                    nParticle_[i]*Spu_[i], kEnergy_[i], epsEnergy_[i]
+                );
+            }
+
+            // Forget the old records, keep the touching contacts
+            p.collisionRecords().update();
+            if (wallTouching_[i])
+            {
+                const vector fromAxis(x_[i] - wallOrigin_);
+                const vector radial(fromAxis - (fromAxis & wallAxis_)*wallAxis_);
+                const scalar r = mag(radial);
+                p.collisionRecords().matchWallRecord
+                (
+                    radial*((wallRadius_ - r)/(r + VSMALL)), R_[i]
+                ).collisionData() = wallXi_[i];
+            }
+        }
+        for (const auto& contact : contacts_)
+        {
+            parcelType& pA = *parcels_[label(contact.first >> 32)];
+            parcelType& pB = *parcels_[label(contact.first & 0xffffffffu)];
+            pA.collisionRecords().matchPairRecord(pB.origProc(), pB.origId())
+                .collisionData() = contact.second.xi;
+            pB.collisionRecords().matchPairRecord(pA.origProc(), pA.origId())
+                .collisionData() = -contact.second.xi;
+        }
+        for (parcelType* p : parcels_)
+        {
+            p->collisionRecords().update();
+        }
+    }
+
+    //- A CFD step of the flat loop
+    template<class TrackCloudType>
+    void flatMotion(TrackCloudType& cloud, typename parcelType::trackingData& td)
+    {
+        if (Pstream::parRun())
+        {
+            FatalErrorInFunction
+                << "demLoop flat runs on one process for now: run serially"
+                << " or with demLoop openfoam" << exit(FatalError);
+        }
+
+        const Time& time = this->db().time();
+        const scalar deltaT = time.deltaTValue();
+        const label nSub = this->collision().nSubCycles();
+        const scalar dt = deltaT/nSub;
+        const scalar tStart = time.value() - deltaT;
+        const scalar tol = 1e-9*dt;
+
+        const bool coupled = this->solution().coupled();
+        const bool meanSlip =
+            pipeCfdDem::dividedCoupling::New(this->mesh()).modulationMeanSlip();
+        counterType* counter = pipeCfdDem::findCloudFunction<counterType>(*this);
+        torqueType* torque = pipeCfdDem::findCloudFunction<torqueType>(*this);
+        if (torque && !torque->active())
+        {
+            torque = nullptr;
+        }
+        const auto& integrator = this->UIntegrator();
+
+        // As CollidingCloud::motion prints it (pycase.bench reads it)
+        Info<< "    " << nSub << " move-collide subCycles (flat DEM loop, "
+            << nBuilds_ << " neighbour lists so far)" << endl;
+
+        gather(cloud, td, deltaT, dt, torque);
+        const label n = x_.size();
+
+        for (label sub = 0; sub < nSub; ++sub)
+        {
+            const scalar t0 = tStart + sub*dt;
+            const scalar t1 = t0 + dt;
+            for (label i = 0; i < n; ++i)
+            {
+                if (entry_[i] >= t1 - tol)
+                {
+                    continue;   // not yet in the pipe
+                }
+                const bool entering = entry_[i] > t0 + tol;
+                if (!entering)
+                {
+                    U_[i] += 0.5*dt*f_[i]/m_[i];
+                    L_[i] += 0.5*dt*torque_[i];
+                }
+                const scalar h = entering ? t1 - entry_[i] : dt;
+                entry_[i] = -GREAT;
+
+                x_[i] += h*U_[i];
+
+                // The fluid step (PipeParcel::calc with the held forces)
+                const heldFluid& fl = held_[i];
+                if (coupled)
+                {
+                    const Pair<scalar> e = parcelType::croweEnergies
+                    (
+                        meanSlip ? fl.UcMean : fl.Uc, U_[i], 2*R_[i], fl.rhoc,
+                        fl.muc, nParticle_[i], h
+                    );
+                    kEnergy_[i] += e.first();
+                    epsEnergy_[i] += e.second();
+                }
+                const vector acp = (fl.Sp*fl.Uc + fl.SuCoupled)/fl.massEff;
+                const vector ancp = fl.SuNonCoupled/fl.massEff;
+                const scalar bcp = fl.Sp/fl.massEff;
+                const vector deltaU = integrator.delta(U_[i], h, acp + ancp, bcp);
+                dUTrans_[i] -= fl.massEff*(deltaU - ancp*h);
+                Spu_[i] += h*fl.Sp;
+                U_[i] += deltaU;
+
+                if (torque)
+                {
+                    L_[i] = torqueType::spunAngularMomentum
+                    (
+                        halfOmega_[i], omega(i), I_[i], 2*R_[i], fl.rhoc,
+                        fl.muc, h
+                    );
+                }
+            }
+
+            contacts(dt, sub, counter);
+
+            for (label i = 0; i < n; ++i)
+            {
+                if (entry_[i] < t1 - tol)
+                {
+                    U_[i] += 0.5*dt*f_[i]/m_[i];
+                    L_[i] += 0.5*dt*torque_[i];
+                }
+            }
+        }
+
+        scatter(cloud, coupled);
+
+        // The mesh, once: each parcel tracked by its displacement
+        flatTracking_ = true;
+        td.part() = parcelType::trackingData::tpLinearTrack;
+        Cloud<parcelType>::move(cloud, td, deltaT);
+        flatTracking_ = false;
+        this->updateCellOccupancy();
+    }
+
+public:
+
+    PipeCloud
+    (
+        const word& cloudName,
+        const volScalarField& rho,
+        const volVectorField& U,
+        const volScalarField& mu,
+        const dimensionedVector& g,
+        bool readFields = true
+    )
+    :
+        CloudType(cloudName, rho, U, mu, g, readFields)
+    {
+        readFlatLoop();
+    }
+
+    PipeCloud(const PipeCloud&) = delete;
+
+    virtual ~PipeCloud() = default;
+
+    //- Whether Cloud::move is the flat loop's end-of-step tracking
+    //  (PipeParcel::move)
+    bool flatTracking() const
+    {
+        return flatTracking_;
+    }
+
+    bool flatLoop() const
+    {
+        return flatLoop_;
+    }
+
+    //- The Verlet list's builds so far (the flat loop)
+    label neighbourBuilds() const
+    {
+        return nBuilds_;
+    }
+
+    //- One CFD step of the cloud (CollidingCloud::evolve, with this layer's
+    //  motion)
+    void evolve()
+    {
+        if (this->solution().canEvolve())
+        {
+            typename parcelType::trackingData td(*this);
+            this->solve(*this, td);
+        }
+    }
+
+    template<class TrackCloudType>
+    void motion(TrackCloudType& cloud, typename parcelType::trackingData& td)
+    {
+        if (flatLoop_)
+        {
+            flatMotion(cloud, td);
+        }
+        else
+        {
+            CloudType::motion(cloud, td);
+        }
+    }
+};
+
+} // End namespace Foam
+
+#endif
