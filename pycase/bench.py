@@ -123,6 +123,9 @@ _FRACTION = re.compile(r"^Fluid fraction \(64 parts\): ([0-9.eE+-]+) s CPU this 
 _SUBCYCLES = re.compile(r"^\s*(\d+) move-collide subCycles")
 _PARCELS = re.compile(r"^\s*Current number of parcels\s*=\s*(\d+)")
 _SPLIT = re.compile(r"^Step CPU split \(s\): cloud (\S+) sources (\S+) fluidFraction (\S+) fluid (\S+)")
+# the flat DEM loop's parts of its cloud step (docs/models.md, The DEM loop)
+_FLAT_SPLIT = re.compile(r"^Flat DEM split \(s\): forces (\S+) motion (\S+) contacts (\S+) handBack (\S+) track (\S+)")
+FLAT_PARTS = ("forces", "motion", "contacts", "hand_back", "track")
 SPLIT_PARTS = ("cloud", "sources", "fluid_fraction", "fluid")
 
 
@@ -165,6 +168,16 @@ def run_timed(case: Path, solver: str, n_procs: int = 1) -> dict:
         if subcycles and len(parcels) > WARMUP_STEPS:
             split["cloud_us_per_parcel_substep"] = (1e6 * split["cloud_s"]
                                                     / (parcels[WARMUP_STEPS] * statistics.median(subcycles)))
+    flat = np.array([[float(v) for v in m.groups()] for line in lines if (m := _FLAT_SPLIT.match(line))])
+    flat_split = None
+    if len(flat) > WARMUP_STEPS and subcycles and len(parcels) > WARMUP_STEPS:
+        medians = np.median(flat[WARMUP_STEPS:], axis=0)
+        flat_split = {f"{part}_s": float(v) for part, v in zip(FLAT_PARTS, medians)}
+        per = 1e6 / (parcels[WARMUP_STEPS] * statistics.median(subcycles))
+        # per parcel and DEM sub-step: the sub-steps' own work, and all of the cloud's
+        flat_split["substep_us_per_parcel_substep"] = per * (flat_split["motion_s"] + flat_split["contacts_s"])
+        flat_split["contacts_us_per_parcel_substep"] = per * flat_split["contacts_s"]
+        flat_split["all_us_per_parcel_substep"] = per * float(np.median(flat[WARMUP_STEPS:].sum(axis=1)))
     return {
         "n_procs": n_procs, "steps": len(step_times), "measured_steps": len(measured),
         "s_per_step_median": float(statistics.median(measured)) if len(measured) else math.nan,
@@ -175,6 +188,7 @@ def run_timed(case: Path, solver: str, n_procs: int = 1) -> dict:
         "dem_substeps_per_step_median": float(statistics.median(subcycles)) if subcycles else None,
         "fluid_fraction_s_per_step_median": float(statistics.median(fractions)) if fractions else None,
         "split_median_s": split,
+        "flat_dem_split_median_s": flat_split,
         # wait4's maximum resident set: the largest single process (one rank on np > 1)
         "max_rss_mb": usage.ru_maxrss / 1024, "wall_s": wall,
         "log": str(log_path.relative_to(case.parent.parent.parent)),
@@ -273,6 +287,9 @@ def main(argv: list[str] | None = None) -> int:
                       f"max RSS {e['max_rss_mb']:.0f} MB)")
                 if e["split_median_s"]:
                     print("bench:     split (median s): " + ", ".join(f"{k} {v:.3g}" for k, v in e["split_median_s"].items()))
+                if e.get("flat_dem_split_median_s"):
+                    print("bench:     flat DEM loop (median s): "
+                          + ", ".join(f"{k} {v:.3g}" for k, v in e["flat_dem_split_median_s"].items()))
         print(f"bench: {name}: flat DEM loop {entry['flat_speedup_per_step']:.2f} x faster per CFD step")
         if "ratio_vs_dpmfoam" in entry:
             print(f"bench: {name}: ours/stock {entry['ratio_vs_dpmfoam']:.2f}, np=2 speed-up "

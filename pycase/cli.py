@@ -147,7 +147,7 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--dem-loop", choices=DEM_LOOPS,
                      help="how the DEM sub-steps run: openfoam, OpenFOAM's leapfrog through the mesh with the "
                           "faceted wall (default); flat, the same over flat arrays with the mesh tracked once per "
-                          "CFD step and the round pipe as the wall (one process)")
+                          "CFD step and the round pipe as the wall (one process: --np defaults to 1 with it)")
     run.add_argument("--wall-function", choices=list(WALL_FUNCTIONS),
                      help="k-epsilon wall treatment: standard log law (default) or Spalding's law (any y+)")
     run.add_argument("--out", type=Path, help="run directory (default runs/<preset>-<case>)")

@@ -457,6 +457,8 @@ def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: flo
     data = _merge({"preset": preset}, PRESETS[preset])
     if n_procs is not None:
         data["n_procs"] = n_procs
+    elif dem_loop == "flat":
+        data["n_procs"] = 1  # the flat DEM loop runs on one process (for now), whatever the preset's
     if seed is not None:
         data["seed"] = seed
     if turbulence_modulation is not None:

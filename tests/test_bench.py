@@ -40,6 +40,11 @@ def test_small_benchmark_record(tmp_path, built, capsys):
     assert entry["denseParticleFoamLoth_flat"]["dem_substeps_per_step_median"] == 10
     assert entry["denseParticleFoamLoth_flat"]["split_median_s"]["cloud_us_per_parcel_substep"] > 0
     assert entry["flat_speedup_per_step"] > 0 and entry["flat_ratio_vs_dpmfoam"] > 0
+    flat = entry["denseParticleFoamLoth_flat"]["flat_dem_split_median_s"]
+    assert set(flat) == {"forces_s", "motion_s", "contacts_s", "hand_back_s", "track_s",
+                         "substep_us_per_parcel_substep", "contacts_us_per_parcel_substep", "all_us_per_parcel_substep"}
+    assert 0 < flat["contacts_us_per_parcel_substep"] < flat["substep_us_per_parcel_substep"]
+    assert entry["denseParticleFoamLoth"]["flat_dem_split_median_s"] is None
     assert entry["DPMFoam"]["dem_substeps_per_step_median"] >= 1
     assert entry["denseParticleFoamLoth"]["fluid_fraction_s_per_step_median"] is not None
     split = entry["denseParticleFoamLoth"]["split_median_s"]

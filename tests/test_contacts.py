@@ -467,6 +467,10 @@ def test_flat_loop_injects_as_openfoams_loop(tmp_path, built):
 
 
 def test_flat_loop_refuses_several_processes():
+    """One process for now: asked for two, it says so before anything runs;
+    not asked, it takes one whatever the preset's (quick: 2)."""
     from pycase.config import ConfigError
     with pytest.raises(ConfigError, match="one process"):
         make_config("smoke", n_procs=2, dem_loop="flat")
+    assert make_config("quick").n_procs == 2
+    assert make_config("quick", dem_loop="flat").n_procs == 1

@@ -74,6 +74,7 @@ Description
 #include "HashTable.H"
 #include "labelPair.H"
 
+#include <chrono>
 #include <cstdint>
 #include <unordered_map>
 
@@ -563,8 +564,21 @@ private:
         Info<< "    " << nSub << " move-collide subCycles (flat DEM loop, "
             << nBuilds_ << " neighbour lists so far)" << endl;
 
+        // Seconds of the step's parts (printed; pycase.bench reads them), by
+        // the steady clock: OpenFOAM's cpuTime ticks in 10 ms
+        auto last = std::chrono::steady_clock::now();
+        auto lap = [&last]()
+        {
+            const auto now = std::chrono::steady_clock::now();
+            const scalar seconds = std::chrono::duration<scalar>(now - last).count();
+            last = now;
+            return seconds;
+        };
+        scalar secondsMotion = 0, secondsContacts = 0;
+
         gather(cloud, td, deltaT, dt, torque);
         const label n = x_.size();
+        const scalar secondsForces = lap();
 
         for (label sub = 0; sub < nSub; ++sub)
         {
@@ -617,7 +631,10 @@ private:
                 }
             }
 
+            secondsMotion += lap();
+
             contacts(dt, sub, counter);
+            secondsContacts += lap();
 
             for (label i = 0; i < n; ++i)
             {
@@ -627,9 +644,11 @@ private:
                     L_[i] += 0.5*dt*torque_[i];
                 }
             }
+            secondsMotion += lap();
         }
 
         scatter(cloud, coupled);
+        const scalar secondsHandBack = lap();
 
         // The mesh, once: each parcel tracked by its displacement
         flatTracking_ = true;
@@ -637,6 +656,11 @@ private:
         Cloud<parcelType>::move(cloud, td, deltaT);
         flatTracking_ = false;
         this->updateCellOccupancy();
+        const scalar secondsTrack = lap();
+
+        Info<< "Flat DEM split (s): forces " << secondsForces << " motion "
+            << secondsMotion << " contacts " << secondsContacts << " handBack "
+            << secondsHandBack << " track " << secondsTrack << endl;
     }
 
 public:
