@@ -56,7 +56,10 @@ def test_interrupted_run_resumes_to_the_same_result(tmp_path, built):
     """run-case stopped twice at random times and resumed each time with
     --resume: first by SIGTERM (the solver writes the time it reached and
     stops), then by SIGKILL (nothing is written, the solver dies with its
-    pipe).  The result matches the uninterrupted run's statistics."""
+    pipe).  The result matches the uninterrupted run's statistics.  It runs
+    the flat DEM loop (docs/models.md, The DEM loop), so this also checks
+    that loop, restarts included (its contact histories live in the written
+    collision records), against the reference run of OpenFOAM's loop."""
     out = tmp_path / "run"
     log = out / "log.denseParticleFoamLoth"
     rng = np.random.default_rng()
@@ -65,7 +68,7 @@ def test_interrupted_run_resumes_to_the_same_result(tmp_path, built):
     t_term = rng.uniform(0.03, 0.07)
     t_kill = rng.uniform(0.11, 0.15)
 
-    proc = _start(["run", "--preset", "smoke", "--quiet", "--out", str(out)], log, t_term)
+    proc = _start(["run", "--preset", "smoke", "--dem-loop", "flat", "--quiet", "--out", str(out)], log, t_term)
     # A second run on the directory is refused while the first holds it
     assert cli.main(["run", "--resume", str(out), "--quiet"]) == 1
     proc.send_signal(signal.SIGTERM)
@@ -105,3 +108,4 @@ def test_interrupted_run_resumes_to_the_same_result(tmp_path, built):
     assert summary["simulated_time_s"] == pytest.approx(0.2)
     assert_same_statistics((summary, prof), read_reference("smoke"))
     assert not (out / runner.LOCK_NAME).exists()
+    assert "DEM loop: flat arrays" in log.read_text()
