@@ -13,10 +13,14 @@ lift, the divided fluid fraction, Crowe modulation, the paper's random walk).
 Per solver: seconds per CFD step (median over the measured steps, the
 solver's ExecutionTime differences), parcels, cells, DEM sub-steps per CFD
 step, max RSS; for ours the split of a step (cloud, sources, fluid fraction,
-fluid: its "Step CPU split" line) and the cloud's cost per parcel and DEM
-sub-step; ours again with the flat DEM loop (--dem-loop flat, one process);
-the ratio ours/stock,
-the np = 2 speed-up and the projected wall time of the paper preset's 4 s.
+fluid: its "Step CPU split" line; the fluid's own parts, momentum,
+pressure, k-epsilon: its "Fluid CPU split" line; the pressure solver's
+iterations per step) and the cloud's cost per parcel and DEM sub-step; ours
+again with the flat DEM loop (--dem-loop flat, one process); ours with water
+alone on the same mesh and steps (the single-phase fluid step the two-phase
+one is measured against); the ratio ours/stock, the np = 2 speed-up and the
+projected wall time of the paper preset's 4 s.  Cases: 11,000 parcels of 2 mm
+(C_v 2.5 %), 22,000 of 2 mm (C_v 5 %) and 88,000 of 1 mm (C_v 2.5 %).
 """
 from __future__ import annotations
 
@@ -122,11 +126,28 @@ _EXEC = re.compile(r"^ExecutionTime = ([0-9.eE+-]+) s")
 _FRACTION = re.compile(r"^Fluid fraction \(64 parts\): ([0-9.eE+-]+) s CPU this step")
 _SUBCYCLES = re.compile(r"^\s*(\d+) move-collide subCycles")
 _PARCELS = re.compile(r"^\s*Current number of parcels\s*=\s*(\d+)")
+# the solver's pressure solves: "GAMG:  Solving for p, ... No Iterations 9"
+_P_SOLVE = re.compile(r"^\w+:\s+Solving for p,.*No Iterations (\d+)")
 _SPLIT = re.compile(r"^Step CPU split \(s\): cloud (\S+) sources (\S+) fluidFraction (\S+) fluid (\S+)")
 # the flat DEM loop's parts of its cloud step (docs/models.md, The DEM loop)
 _FLAT_SPLIT = re.compile(r"^Flat DEM split \(s\): forces (\S+) motion (\S+) contacts (\S+) handBack (\S+) track (\S+)")
 FLAT_PARTS = ("forces", "motion", "contacts", "hand_back", "track")
 SPLIT_PARTS = ("cloud", "sources", "fluid_fraction", "fluid")
+# the fluid's parts (denseParticleFoamLoth.C): momentum matrix and predictor,
+# the pressure correctors, k-epsilon
+_FLUID_SPLIT = re.compile(r"^Fluid CPU split \(s\): momentum (\S+) pressure (\S+) turbulence (\S+)")
+FLUID_PARTS = ("momentum", "pressure", "turbulence")
+
+
+def _per_step(lines: list[str], pattern: re.Pattern) -> list[int]:
+    """Sum of pattern's integer over each CFD step ("Time = " starts one)."""
+    steps: list[int] = []
+    for line in lines:
+        if line.startswith("Time = "):
+            steps.append(0)
+        elif steps and (m := pattern.match(line)):
+            steps[-1] += int(m.group(1))
+    return steps
 
 
 def run_timed(case: Path, solver: str, n_procs: int = 1) -> dict:
@@ -168,6 +189,11 @@ def run_timed(case: Path, solver: str, n_procs: int = 1) -> dict:
         if subcycles and len(parcels) > WARMUP_STEPS:
             split["cloud_us_per_parcel_substep"] = (1e6 * split["cloud_s"]
                                                     / (parcels[WARMUP_STEPS] * statistics.median(subcycles)))
+    fluid = np.array([[float(v) for v in m.groups()] for line in lines if (m := _FLUID_SPLIT.match(line))])
+    fluid_split = None
+    if len(fluid) > WARMUP_STEPS:
+        fluid_split = {f"{part}_s": float(v) for part, v in zip(FLUID_PARTS, np.median(fluid[WARMUP_STEPS:], axis=0))}
+    p_iterations = _per_step(lines, _P_SOLVE)[WARMUP_STEPS:]
     flat = np.array([[float(v) for v in m.groups()] for line in lines if (m := _FLAT_SPLIT.match(line))])
     flat_split = None
     if len(flat) > WARMUP_STEPS and subcycles and len(parcels) > WARMUP_STEPS:
@@ -188,6 +214,8 @@ def run_timed(case: Path, solver: str, n_procs: int = 1) -> dict:
         "dem_substeps_per_step_median": float(statistics.median(subcycles)) if subcycles else None,
         "fluid_fraction_s_per_step_median": float(statistics.median(fractions)) if fractions else None,
         "split_median_s": split,
+        "fluid_split_median_s": fluid_split,
+        "p_iterations_per_step_median": float(statistics.median(p_iterations)) if p_iterations else None,
         "flat_dem_split_median_s": flat_split,
         # wait4's maximum resident set: the largest single process (one rank on np > 1)
         "max_rss_mb": usage.ru_maxrss / 1024, "wall_s": wall,
@@ -220,22 +248,30 @@ def benchmark(out: Path, small: bool = False, log=print, command: str = "python 
     shutil.rmtree(out / "work", ignore_errors=True)
     steps = WARMUP_STEPS + (5 if small else MEASURED_STEPS)
     preset = "smoke" if small else "paper"
-    cases = {"2mm": (2e-3, 300 if small else 11_000)} if small else \
-        {"2mm": (2e-3, 11_000), "1mm": (1e-3, 88_000)}
+    # name: (d_p, parcels, C_v in the paper pipe); stock DPMFoam runs the 2 mm ones
+    cases = {"2mm": (2e-3, 300, 0.025)} if small else \
+        {"2mm": (2e-3, 11_000, 0.025), "2mm_cv5": (2e-3, 22_000, 0.05), "1mm": (1e-3, 88_000, 0.025)}
     # the bench's own earlier record does not count as a change to the code
     dirty = subprocess.run(["git", "-C", str(foamenv.ROOT), "status", "--porcelain", "--untracked-files=no",
                             "--", ".", ":(exclude)bench"], capture_output=True, text=True).stdout.strip()
     record = {"machine": machine(), "command": command, "git_commit": casegen.git_commit(),
               "uncommitted_changes": bool(dirty),
               "date": time.strftime("%Y-%m-%dT%H:%M:%S"), "preset": preset, "cases": {}}
-    for name, (dp, n) in cases.items():
-        cfg = make_config(preset, table2_row=None, cv=0.025, uf=4.5, dp=dp, n_procs=1)
+    water_fluid_s = None
+    for name, (dp, n, cv) in cases.items():
+        cfg = make_config(preset, table2_row=None, cv=cv, uf=4.5, dp=dp, n_procs=1)
         work = out / "work" / name
         positions = prefill(cfg, n)
         ours = our_case(work, cfg, positions, steps)
-        entry = {"dp_m": dp, "parcels": n, "cells": ogrid(cfg.mesh).n_cells, "cfd_steps": steps,
+        entry = {"dp_m": dp, "parcels": n, "cv": cv, "cells": ogrid(cfg.mesh).n_cells, "cfd_steps": steps,
                  "dt_cfd_s": cfg.timing.dt_cfd, "dt_dem_s": cfg.timing.dt_dem}
         if name == "2mm":
+            # water alone on the same mesh and steps: the single-phase fluid step
+            water = our_case(work / "water", dataclasses.replace(cfg, cv=0.0), positions[:0], steps)
+            log(f"bench: {name}: denseParticleFoamLoth, water alone, {steps} steps")
+            entry["denseParticleFoamLoth_water"] = run_timed(water, foamenv.SOLVER)
+            water_fluid_s = entry["denseParticleFoamLoth_water"]["split_median_s"]["fluid_s"]
+        if dp == 2e-3:
             stock = stock_case(work, ours)
             log(f"bench: {name}: DPMFoam, {n} parcels, {steps} steps")
             entry["DPMFoam"] = run_timed(stock, "DPMFoam")
@@ -247,6 +283,11 @@ def benchmark(out: Path, small: bool = False, log=print, command: str = "python 
         entry["denseParticleFoamLoth_flat"] = run_timed(flat, foamenv.SOLVER)
         entry["flat_speedup_per_step"] = (entry["denseParticleFoamLoth"]["s_per_step_median"]
                                           / entry["denseParticleFoamLoth_flat"]["s_per_step_median"])
+        if "DPMFoam" in entry:
+            entry["ratio_vs_dpmfoam"] = (entry["denseParticleFoamLoth"]["s_per_step_median"]
+                                         / entry["DPMFoam"]["s_per_step_median"])
+            entry["flat_ratio_vs_dpmfoam"] = (entry["denseParticleFoamLoth_flat"]["s_per_step_median"]
+                                              / entry["DPMFoam"]["s_per_step_median"])
         if name == "2mm":
             log(f"bench: {name}: denseParticleFoamLoth on 2 processes")
             parallel = work / "np2"
@@ -255,17 +296,26 @@ def benchmark(out: Path, small: bool = False, log=print, command: str = "python 
                 f["pCoarsestCells"] = casegen.coarsest_cells(cfg.mesh, 2)
             entry["denseParticleFoamLoth_np2"] = run_timed(parallel, foamenv.SOLVER, n_procs=2)
             ours_s = entry["denseParticleFoamLoth"]["s_per_step_median"]
-            entry["ratio_vs_dpmfoam"] = ours_s / entry["DPMFoam"]["s_per_step_median"]
-            entry["flat_ratio_vs_dpmfoam"] = (entry["denseParticleFoamLoth_flat"]["s_per_step_median"]
-                                              / entry["DPMFoam"]["s_per_step_median"])
             entry["np2_speedup"] = ours_s / entry["denseParticleFoamLoth_np2"]["s_per_step_median"]
             paper = make_config("paper")
             entry["projected_paper_baseline_h_np2"] = (entry["denseParticleFoamLoth_np2"]["s_per_step_median"]
                                                        * paper.timing.end_time / paper.timing.dt_cfd / 3600)
+        for solver, e in entry.items():
+            if isinstance(e, dict) and "s_per_step_median" in e:
+                # per simulated second: solvers or presets on different CFD steps compare here
+                e["s_per_simulated_s"] = e["s_per_step_median"] / cfg.timing.dt_cfd
+                # the two-phase fluid step against water alone's (issue 21 item 2's target: <= 1.2)
+                split = e["split_median_s"]
+                if split and water_fluid_s and solver != "denseParticleFoamLoth_water":
+                    e["fluid_vs_water"] = split["fluid_s"] / water_fluid_s
         record["cases"][name] = entry
     out.mkdir(parents=True, exist_ok=True)
     atomic_write(out / ("smoke.json" if small else "latest.json"), json.dumps(record, indent=2) + "\n")
     return record
+
+
+SOLVER_ENTRIES = ("DPMFoam", "denseParticleFoamLoth", "denseParticleFoamLoth_flat", "denseParticleFoamLoth_np2",
+                  "denseParticleFoamLoth_water")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -279,7 +329,7 @@ def main(argv: list[str] | None = None) -> int:
     record = benchmark(args.out, small=args.small,
                        command=" ".join(["python -m pycase.bench", *(argv if argv is not None else sys.argv[1:])]))
     for name, entry in record["cases"].items():
-        for solver in ("DPMFoam", "denseParticleFoamLoth", "denseParticleFoamLoth_flat", "denseParticleFoamLoth_np2"):
+        for solver in SOLVER_ENTRIES:
             if solver in entry:
                 e = entry[solver]
                 print(f"bench: {name} {solver}: {e['s_per_step_median']:.3f} s per CFD step "
@@ -287,12 +337,20 @@ def main(argv: list[str] | None = None) -> int:
                       f"max RSS {e['max_rss_mb']:.0f} MB)")
                 if e["split_median_s"]:
                     print("bench:     split (median s): " + ", ".join(f"{k} {v:.3g}" for k, v in e["split_median_s"].items()))
+                if e.get("fluid_split_median_s"):
+                    print("bench:     fluid (median s): "
+                          + ", ".join(f"{k} {v:.3g}" for k, v in e["fluid_split_median_s"].items())
+                          + f"; {e['p_iterations_per_step_median']:.0f} pressure iterations a step"
+                          + (f"; {e['fluid_vs_water']:.2f} x water alone" if "fluid_vs_water" in e else ""))
                 if e.get("flat_dem_split_median_s"):
                     print("bench:     flat DEM loop (median s): "
                           + ", ".join(f"{k} {v:.3g}" for k, v in e["flat_dem_split_median_s"].items()))
         print(f"bench: {name}: flat DEM loop {entry['flat_speedup_per_step']:.2f} x faster per CFD step")
         if "ratio_vs_dpmfoam" in entry:
-            print(f"bench: {name}: ours/stock {entry['ratio_vs_dpmfoam']:.2f}, np=2 speed-up "
+            print(f"bench: {name}: ours/stock {entry['ratio_vs_dpmfoam']:.2f}, flat loop/stock "
+                  f"{entry['flat_ratio_vs_dpmfoam']:.2f}")
+        if "np2_speedup" in entry:
+            print(f"bench: {name}: np=2 speed-up "
                   f"{entry['np2_speedup']:.2f}, paper baseline (4 s) projected "
                   f"{entry['projected_paper_baseline_h_np2']:.1f} h on 2 cores")
     return 0

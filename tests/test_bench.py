@@ -54,3 +54,18 @@ def test_small_benchmark_record(tmp_path, built, capsys):
         pytest.approx(entry["denseParticleFoamLoth"]["s_per_step_median"], abs=0.03)
     assert entry["DPMFoam"]["split_median_s"] is None
     assert entry["ratio_vs_dpmfoam"] > 0 and entry["np2_speedup"] > 0
+    # The fluid's own parts are the fluid within the print's rounding
+    for solver in ("denseParticleFoamLoth", "denseParticleFoamLoth_flat", "denseParticleFoamLoth_water"):
+        e = entry[solver]
+        fluid = e["fluid_split_median_s"]
+        assert set(fluid) == {"momentum_s", "pressure_s", "turbulence_s"}
+        assert sum(fluid.values()) == pytest.approx(e["split_median_s"]["fluid_s"], abs=0.03)
+        # three pressure correctors a step, each at least one GAMG cycle once the flow moves
+        assert e["p_iterations_per_step_median"] >= 1
+        assert e["s_per_simulated_s"] == pytest.approx(e["s_per_step_median"] / entry["dt_cfd_s"])
+    # Water alone: no parcels, no cloud time; the two-phase fluid steps are measured against its
+    water = entry["denseParticleFoamLoth_water"]
+    assert water["parcels_start"] in (None, 0) and water["split_median_s"]["cloud_s"] == 0
+    assert "fluid_vs_water" not in water and "fluid_vs_water" not in entry["DPMFoam"]
+    assert entry["denseParticleFoamLoth"]["fluid_vs_water"] == pytest.approx(
+        entry["denseParticleFoamLoth"]["split_median_s"]["fluid_s"] / water["split_median_s"]["fluid_s"])

@@ -109,25 +109,32 @@ int main(int argc, char *argv[])
         #include "cloudMomentumSource.H"
         sourcesCpu += stepTimer.cpuTimeIncrement();
 
-        // --- Pressure-velocity PIMPLE corrector loop
+        // --- Pressure-velocity PIMPLE corrector loop, its parts timed: the
+        // momentum matrix and predictor, the pressure correctors, k-epsilon
+        scalar momentumCpu = 0, pressureCpu = 0, turbulenceCpu = 0;
         while (pimple.loop())
         {
             #include "UcEqn.H"
+            momentumCpu += stepTimer.cpuTimeIncrement();
 
             while (pimple.correct())
             {
                 #include "pEqn.H"
             }
+            pressureCpu += stepTimer.cpuTimeIncrement();
 
             if (pimple.turbCorr())
             {
                 carrierTurbulence->correct();
             }
+            turbulenceCpu += stepTimer.cpuTimeIncrement();
         }
 
-        const scalar fluidCpu = stepTimer.cpuTimeIncrement();
+        const scalar fluidCpu = momentumCpu + pressureCpu + turbulenceCpu;
         Info<< "Step CPU split (s): cloud " << cloudCpu << " sources " << sourcesCpu
-            << " fluidFraction " << fractionCpu << " fluid " << fluidCpu << endl;
+            << " fluidFraction " << fractionCpu << " fluid " << fluidCpu << nl
+            << "Fluid CPU split (s): momentum " << momentumCpu << " pressure "
+            << pressureCpu << " turbulence " << turbulenceCpu << endl;
 
         runTime.write();
         runTime.printExecutionTime(Info);

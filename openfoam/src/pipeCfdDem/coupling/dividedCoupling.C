@@ -67,6 +67,13 @@ const Foam::List<Foam::vector>& Foam::pipeCfdDem::dividedCoupling::unitParts()
 }
 
 
+Foam::scalar Foam::pipeCfdDem::dividedCoupling::outermostPart()
+{
+    static const scalar outermost = max(mag(unitParts()));
+    return outermost;
+}
+
+
 Foam::pipeCfdDem::dividedCoupling::dividedCoupling
 (
     const fvMesh& mesh,
@@ -95,6 +102,8 @@ Foam::pipeCfdDem::dividedCoupling::dividedCoupling
         readFluidForcesPerCfdStep(cloudProperties.subOrEmptyDict("solution"))
     ),
     axis_(0, 0, 1),
+    faceNormals_(mesh.faceAreas()/mag(mesh.faceAreas())),
+    faceOffsets_(mesh.faceCentres() & faceNormals_),
     solidVolume_(mesh.nCells(), 0),
     kEnergy_(mesh.nCells(), 0),
     epsEnergy_(mesh.nCells(), 0),
@@ -318,16 +327,15 @@ Foam::pipeCfdDem::dividedCoupling::New(const fvMesh& mesh)
 Foam::label Foam::pipeCfdDem::dividedCoupling::walk
 (
     const point& x,
-    const label celli
+    const label start,
+    const label fallback
 ) const
 {
-    const vectorField& Cf = mesh_.faceCentres();
-    const vectorField& Sf = mesh_.faceAreas();
     const labelList& owner = mesh_.faceOwner();
     const labelList& neighbour = mesh_.faceNeighbour();
     const cellList& cells = mesh_.cells();
 
-    label c = celli;
+    label c = start;
     for (label step = 0; step < 50; ++step)
     {
         // The face whose plane x lies furthest beyond (outward from c)
@@ -335,8 +343,8 @@ Foam::label Foam::pipeCfdDem::dividedCoupling::walk
         label exitFace = -1;
         for (const label facei : cells[c])
         {
-            const scalar outward = (owner[facei] == c ? 1 : -1);
-            const scalar beyond = outward*((x - Cf[facei]) & Sf[facei])/mag(Sf[facei]);
+            const scalar along = (x & faceNormals_[facei]) - faceOffsets_[facei];
+            const scalar beyond = (owner[facei] == c ? along : -along);
             if (beyond > furthest)
             {
                 furthest = beyond;
@@ -358,10 +366,30 @@ Foam::label Foam::pipeCfdDem::dividedCoupling::walk
             {
                 return -1 - exitFace;
             }
-            return celli;   // beyond the wall, inlet or outlet
+            return fallback;   // beyond the wall, inlet or outlet
         }
     }
-    return celli;   // no convergence (should not happen): keep the volume
+    return fallback;   // no convergence (should not happen): keep the volume
+}
+
+
+bool Foam::pipeCfdDem::dividedCoupling::sphereInCell
+(
+    const point& x,
+    const scalar r,
+    const label celli
+) const
+{
+    const labelList& owner = mesh_.faceOwner();
+    for (const label facei : mesh_.cells()[celli])
+    {
+        const scalar along = (x & faceNormals_[facei]) - faceOffsets_[facei];
+        if ((owner[facei] == celli ? along : -along) > -r)
+        {
+            return false;
+        }
+    }
+    return true;
 }
 
 
@@ -462,10 +490,26 @@ void Foam::pipeCfdDem::dividedCoupling::locate
     where.clear();
     weights.clear();
     const scalar w = 1.0/nParts;
+    // Clear of the planes by the outermost part and a margin far above the
+    // rounding of the plane tests (1e-12 m against ~1e-16 m), every part's
+    // walk would end where it starts
+    if (sphereInCell(x, R*outermostPart() + 1e-12, celli))
+    {
+        for (const vector& part : unitParts())
+        {
+            spreadPart(x + R*part, celli, w, where, weights);
+        }
+        return;
+    }
+    label previous = celli;
     for (const vector& part : unitParts())
     {
         const point xPart(x + R*part);
-        spreadPart(xPart, walk(xPart, celli), w, where, weights);
+        const label at = walk(xPart, previous, celli);
+        spreadPart(xPart, at, w, where, weights);
+        // the next part starts from this one's cell (from the particle's
+        // own when this one is beyond a processor face)
+        previous = (at >= 0 ? at : celli);
     }
 }
 

@@ -13,10 +13,13 @@ Description
     fraction), its momentum transfer and implicit drag coefficient (docs/models.md,
     The fluid phase) and its Crowe turbulence sources (docs/models.md, Turbulence modulation).
 
-    A part's cell is found by walking from the particle's own cell towards
-    the centroid, across the face whose plane it lies furthest beyond; a part
-    beyond the wall (or the inlet or outlet) goes to the particle's own cell,
-    so the solid volume is kept exactly.  A part beyond a processor boundary
+    A part's cell is found by walking towards the centroid, across the face
+    whose plane it lies furthest beyond, from the cell of the part before it
+    (parts of one shell are neighbours); a part beyond the wall (or the inlet
+    or outlet) goes to the particle's own cell, so the solid volume is kept
+    exactly.  A sphere that lies inside its cell, clear of every face plane
+    by its outermost part, has all its parts there without a walk (the
+    cells are convex).  A part beyond a processor boundary
     is held against that boundary face and, once per step, sent to the cell
     on the other side of it: neither lost nor counted twice.
 
@@ -99,6 +102,11 @@ private:
     //  cell (the far share), sized for processor patches only
     List<labelList> farCells_;
 
+    //- Per face: unit normal (owner to neighbour) and the distance of its
+    //  plane from the origin along it (the walk's plane tests)
+    vectorField faceNormals_;
+    scalarField faceOffsets_;
+
     //- Per-step accumulations in this processor's cells
     scalarField solidVolume_;   //!< m^3
     scalarField kEnergy_;       //!< J, sum of 3 pi mu d f_p |u-v|^2 dt
@@ -138,9 +146,14 @@ private:
         DynamicList<scalar>& weights
     ) const;
 
-    //- The cell of point x, walking from celli; -1 - face for a point beyond
-    //  a processor face; celli for a point beyond any other boundary
-    label walk(const point& x, const label celli) const;
+    //- The cell of point x, walking from cell start; -1 - face for a point
+    //  beyond a processor face; fallback for a point beyond any other
+    //  boundary
+    label walk(const point& x, const label start, const label fallback) const;
+
+    //- Whether the sphere (centre x, radius r) lies inside cell celli,
+    //  clear of each of its face planes by more than r
+    bool sphereInCell(const point& x, const scalar r, const label celli) const;
 
     //- A per-step accumulation as a rate per unit volume, divided by rhoc
     tmp<volScalarField::Internal> rate
@@ -173,6 +186,9 @@ public:
 
     //- The 64 part centroids of the unit sphere (volume centroids)
     static const List<vector>& unitParts();
+
+    //- The largest distance of a part centroid from the centre (unit sphere)
+    static scalar outermostPart();
 
     //- From the cloud's properties (their volumeSpread entry)
     dividedCoupling(const fvMesh& mesh, const dictionary& cloudProperties);

@@ -19,6 +19,15 @@ Description
     core-to-ring cells, from libpipeCfdDem's instantiation (the same call
     in another translation unit happened to be right).  Same formula, no
     aliasing.
+
+    The mesh's part, n_f and inv(sum_f n_f S_f), is computed once per mesh
+    and kept (reconstructGeometry, a mesh object renewed when the points
+    move): the solver reconstructs four times a step, and rebuilding the
+    tensor sums and their inverses each time was a tenth of a water-alone
+    step (perf, paper mesh).
+
+SourceFiles
+    cellReconstruct.C
 \*---------------------------------------------------------------------------*/
 
 #ifndef pipeCfdDem_cellReconstruct_H
@@ -28,11 +37,43 @@ Description
 #include "surfaceFields.H"
 #include "fvcSurfaceIntegrate.H"
 #include "extrapolatedCalculatedFvPatchFields.H"
+#include "MeshObject.H"
 
 namespace Foam
 {
 namespace pipeCfdDem
 {
+
+//- The mesh's part of the reconstruction: the unit face normals and, per
+//  cell, inv(sum_f n_f S_f)
+class reconstructGeometry
+:
+    public MeshObject<fvMesh, MoveableMeshObject, reconstructGeometry>
+{
+    surfaceVectorField SfHat_;
+    tensorField invSS_;
+
+    void compute();
+
+public:
+
+    TypeName("pipeCfdDem::reconstructGeometry");
+
+    explicit reconstructGeometry(const fvMesh& mesh);
+
+    const surfaceVectorField& SfHat() const
+    {
+        return SfHat_;
+    }
+
+    const tensorField& invSS() const
+    {
+        return invSS_;
+    }
+
+    //- The mesh moved: recompute
+    virtual bool movePoints();
+};
 
 template<class Type>
 tmp<GeometricField<typename outerProduct<vector, Type>::type, fvPatchField, volMesh>>
@@ -42,9 +83,9 @@ reconstruct(const GeometricField<Type, fvsPatchField, surfaceMesh>& ssf)
     typedef GeometricField<GradType, fvPatchField, volMesh> resultType;
 
     const fvMesh& mesh = ssf.mesh();
-    const surfaceVectorField SfHat(mesh.Sf()/mesh.magSf());
-    const volTensorField SS(fvc::surfaceSum(SfHat*mesh.Sf()));
-    const resultType S(fvc::surfaceSum(SfHat*ssf));
+    const reconstructGeometry& geometry = reconstructGeometry::New(mesh);
+    const tensorField& invSS = geometry.invSS();
+    const resultType S(fvc::surfaceSum(geometry.SfHat()*ssf));
 
     tmp<resultType> tresult
     (
@@ -59,7 +100,7 @@ reconstruct(const GeometricField<Type, fvsPatchField, surfaceMesh>& ssf)
                 IOobject::NO_WRITE
             ),
             mesh,
-            dimensioned<GradType>(S.dimensions()/SS.dimensions(), Zero),
+            dimensioned<GradType>(S.dimensions()/dimArea, Zero),
             extrapolatedCalculatedFvPatchField<GradType>::typeName
         )
     );
@@ -67,7 +108,7 @@ reconstruct(const GeometricField<Type, fvsPatchField, surfaceMesh>& ssf)
     Field<GradType>& cells = result.primitiveFieldRef();
     forAll(cells, celli)
     {
-        const GradType value(inv(SS[celli]) & S[celli]);
+        const GradType value(invSS[celli] & S[celli]);
         cells[celli] = value;
     }
     result.correctBoundaryConditions();
