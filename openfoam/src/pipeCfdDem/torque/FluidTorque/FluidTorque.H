@@ -19,7 +19,13 @@ Description
     spin from collisions never decays and the spin lift is unbounded.
 
     The fluid vorticity omega_f = curl(U_c) is computed once per cloud
-    evolution and interpolated with the cloud's curlUcDt scheme.
+    evolution and interpolated with the cloud's curlUcDt scheme.  When a
+    lift force (OpenFOAM's LiftForce and the forces derived from it) has
+    registered a field curlUcDt for this evolution (the forces cache their
+    fields before the cloud functions), that one is used, computed once
+    instead of twice a step; at the first evolution it is checked to equal
+    this function's own curl of U exactly (the lift may be set to another
+    velocity), and not used if it does not.
 
     Dictionary (in <cloud>Properties, cloudFunctions):
         fluidTorque
@@ -49,11 +55,16 @@ class FluidTorque
     //- Name of the carrier velocity field
     const word UName_;
 
-    //- Carrier vorticity of the current evolution (not registered)
+    //- Carrier vorticity of the current evolution (not registered), when no
+    //  lift force has registered it
     autoPtr<volVectorField> curlUc_;
 
     //- Its interpolation to the particles
     autoPtr<interpolation<vector>> curlUcInterp_;
+
+    //- Whether the lift's registered curlUcDt is this curl: -1 not yet
+    //  checked, 0 no, 1 yes
+    label shareLiftCurl_ = -1;
 
 public:
 
@@ -96,6 +107,32 @@ public:
         const fvMesh& mesh = this->owner().mesh();
         const volVectorField& Uc =
             mesh.template lookupObject<volVectorField>(UName_);
+        const word liftName("curlUcDt");   // LiftForce::cacheFields' field
+        const volVectorField* liftCurl =
+            mesh.template foundObject<volVectorField>(liftName)
+          ? &mesh.template lookupObject<volVectorField>(liftName)
+          : nullptr;
+        if (liftCurl && shareLiftCurl_ < 0)
+        {
+            const vectorField own(fvc::curl(Uc)().primitiveField());
+            shareLiftCurl_ =
+                returnReduce(own == liftCurl->primitiveField(), andOp<bool>());
+            Info<< "fluidTorque: " << (shareLiftCurl_ ? "shares" : "does not share")
+                << " the lift's curlUcDt" << endl;
+        }
+        if (liftCurl && shareLiftCurl_ == 1)
+        {
+            curlUc_.clear();
+            curlUcInterp_.reset
+            (
+                interpolation<vector>::New
+                (
+                    this->owner().solution().interpolationSchemes(),
+                    *liftCurl
+                ).ptr()
+            );
+            return;
+        }
         curlUc_.reset
         (
             new volVectorField
