@@ -192,11 +192,13 @@ def _parser() -> argparse.ArgumentParser:
                        ("time-study", "one case averaged over windows ending at 1, 1.25 and 1.5 x the end time "
                                       "(paper: 4, 5, 6 s)"),
                        ("coupling-study", "one case at CFD steps of 1e-3, 5e-4 and 2e-4 s (the paper's), the DEM "
-                                          "step kept: each against the paper's step")):
+                                          "step kept: each against the paper's step"),
+                       ("loop-study", "one case with the flat DEM loop (one process, round wall) and OpenFOAM's "
+                                      "loop: the flat against OpenFOAM's")):
         conv = sub.add_parser(name, help=text)
         conv.add_argument("--preset", default="quick", choices=list(PRESETS), help="the mesh and timing preset (default quick)")
         _case_options(conv)
-        if name in ("mesh-study", "coupling-study"):
+        if name in ("mesh-study", "coupling-study", "loop-study"):
             conv.add_argument("--jobs", type=int, default=1, metavar="J", help="runs at a time (default 1)")
         conv.add_argument("--np", type=int, dest="n_procs", help="MPI processes per run (default: the preset's)")
         conv.add_argument("--out", type=Path, help=f"study folder (default runs/{name}-<preset>[-<case>][-<end>s][-w<window>s])")
@@ -429,6 +431,8 @@ def cmd_convergence(args) -> int:
         lines, paths = studies.mesh_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs, **case)
     elif args.command == "coupling-study":
         lines, paths = studies.coupling_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs, **case)
+    elif args.command == "loop-study":
+        lines, paths = studies.loop_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs, **case)
     else:
         lines, paths = studies.time_study(args.preset, folder, n_procs=args.n_procs, **case)
     for line in lines:
@@ -524,7 +528,7 @@ def main(argv: list[str] | None = None) -> int:
             return {"run": cmd_run, "post": cmd_post, "models": cmd_models, "table2": cmd_study,
                     "lift-study": cmd_study, "modulation-study": cmd_study, "report": cmd_report, "publish": cmd_publish,
                     "status": cmd_status, "single-phase": cmd_single_phase, "mesh-study": cmd_convergence,
-                    "time-study": cmd_convergence, "coupling-study": cmd_convergence, "bench": cmd_bench}[args.command](args)
+                    "time-study": cmd_convergence, "coupling-study": cmd_convergence, "loop-study": cmd_convergence, "bench": cmd_bench}[args.command](args)
     except runner.Interrupted as e:
         print(f"run-case: {e}", file=sys.stderr)
         return 130

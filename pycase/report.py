@@ -515,9 +515,11 @@ def report(path: Path) -> Path:
         with open(path / "convergence.csv") as f:
             table = list(csv.DictReader(f))
         first = table[0]["run"] if table else ""
-        kind = "Mesh" if first.startswith("mesh") else "Coupling-interval" if first.startswith("dt-") else "Simulated-time"
+        kind = ("Mesh" if first.startswith("mesh") else "Coupling-interval" if first.startswith("dt-")
+                else "DEM-loop" if first.startswith("dem-") else "Simulated-time")
         lines += [f"# {kind} study: {path.name}", "",
-                  "Each run against the last (the finest mesh / the longest time / the paper's CFD step): the largest difference over "
+                  "Each run against the last (the finest mesh / the longest time / the paper's CFD step / OpenFOAM's "
+                  "DEM loop): the largest difference over "
                   "the rings of each profile relative to the reference profile's largest value, of the "
                   "area-mean alpha_p (d_alpha_p_mean), of I and of the collision rates in the pressure window "
                   "(pp, pw) relative to the reference's, with the combined standard error on the same scale. "

@@ -447,6 +447,20 @@ def coupling_plan(preset: str, **case) -> list[PlannedRun]:
     return plan
 
 
+def loop_plan(preset: str, **case) -> list[PlannedRun]:
+    """One case with the flat DEM loop (one process) and OpenFOAM's loop (the
+    reference, last; the case's processes)."""
+    base = _case_config(preset, **case)
+    plan = []
+    for loop, label in (("flat", "flat DEM loop, round wall, 1 process"), ("openfoam", "OpenFOAM's DEM loop")):
+        cfg = CaseConfig.from_dict(base.to_dict())
+        cfg.dem_loop = loop
+        if loop == "flat":
+            cfg.n_procs = 1  # the flat loop runs serial (docs/models.md, The DEM loop)
+        plan.append(PlannedRun(f"dem-{loop}", cfg.validate(), (), label))
+    return plan
+
+
 def relative_differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -> dict:
     """How far a run's results lie from the reference run's: the largest
     difference over the rings of each profile relative to the reference
@@ -578,7 +592,8 @@ def _each_against_the_last(plan: list[PlannedRun], folder: Path, jobs: int, quie
                            title: str, parameter: tuple[str, object]) -> tuple[list[dict], list[Path]]:
     """Run a plan whose last run is the reference, compare each run with it
     (convergence.csv) and draw them side by side against `parameter`
-    (its axis label and a function of a run's config)."""
+    (its axis label and a function of a run's config; None: a choice, not a
+    number, so no figure of I against it)."""
     results = run_plan(plan, folder, jobs, quiet, log)
     done = {r.run.name: _results_of(r.directory) for r in results if r.ok}
     last = done.get(plan[-1].name)
@@ -589,9 +604,12 @@ def _each_against_the_last(plan: list[PlannedRun], folder: Path, jobs: int, quie
     paths = [_write_convergence(folder, _convergence_lines(entries, reference, extra))]
     runs = [r for r in results if r.ok]
     if runs:
-        label, value_of = parameter
+        axis = None
+        if parameter is not None:
+            label, value_of = parameter
+            axis = (label, [value_of(r.run.cfg) for r in runs])
         paths += plots.compare_runs(Path(folder) / "figures", study, title, [(r.run.label, r.directory) for r in runs],
-                                    parameter=(label, [value_of(r.run.cfg) for r in runs]))
+                                    parameter=axis)
     return _read_convergence(folder), paths
 
 
@@ -618,6 +636,16 @@ def coupling_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None
     return _each_against_the_last(plan, folder, jobs, quiet, log, "coupling-study",
                                   f"Coupling interval: {_case_title(cfg)} (preset {preset}, DEM step "
                                   f"{cfg.timing.dt_dem:g} s)", ("CFD step (s)", lambda c: c.timing.dt_cfd))
+
+
+def loop_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = False,
+               log=print, **case) -> tuple[list[dict], list[Path]]:
+    """The case with the flat DEM loop and with OpenFOAM's loop, the flat
+    against OpenFOAM's (convergence.csv, figures): whether the flat loop's
+    results agree with the default loop's within their noise."""
+    plan = loop_plan(preset, n_procs=n_procs, **case)
+    return _each_against_the_last(plan, folder, jobs, quiet, log, "loop-study",
+                                  f"DEM loops: {_case_title(plan[-1].cfg)} (preset {preset})", None)
 
 
 def time_study(preset: str, folder: Path, n_procs: int | None = None, quiet: bool = False, log=print,

@@ -666,6 +666,30 @@ def test_modulation_study_over_rows_judges_u_rms_against_c_v_for_each_reading(tm
     assert cli.main(["modulation-study", "--preset", "smoke", "--rows", "1,12"]) == 2
 
 
+def test_loop_study_cli_and_report(tmp_path, fake, capsys):
+    """run-case loop-study: the case with the flat DEM loop on one process
+    and with OpenFOAM's loop (the reference, last) on the case's processes,
+    each run's own case.json saying so, compared like the meshes of the
+    mesh study, figures (no I-against-parameter figure: the loop is a
+    choice, not a number) and a report."""
+    fake()
+    out = tmp_path / "loops"
+    assert cli.main(["loop-study", "--preset", "smoke", "--np", "2", "--out", str(out)]) == 0
+    with open(out / "convergence.csv") as f:
+        lines = list(csv.DictReader(f))
+    assert [line["run"] for line in lines] == ["dem-flat", "dem-openfoam"]
+    configs = [casegen.read_config(out / line["run"]) for line in lines]
+    assert [(c.dem_loop, c.n_procs) for c in configs] == [("flat", 1), ("openfoam", 2)]
+    assert all(c.cv == 0.005 and c.timing.dt_cfd == 2e-4 for c in configs)  # the preset's case, both
+    assert lines[-1]["verdict"] == "reference" and lines[0]["verdict"] != "reference" and lines[0]["d_I_total"]
+    for stem in ("profiles", "collisions"):
+        assert (out / "figures" / f"loop-study-{stem}.png").exists()
+    assert not (out / "figures" / "loop-study-I.png").exists()
+    assert "run-case: dem-openfoam (" in capsys.readouterr().out
+    assert cli.main(["report", str(out)]) == 0
+    assert "# DEM-loop study" in (out / "report.md").read_text()
+
+
 @pytest.mark.parametrize("argv,folder", [
     (["table2"], "runs/table2-quick"),
     (["table2", "--preset", "paper", "--end-time", "2", "--window", "0.5"], "runs/table2-paper-2s-w0.5s"),
