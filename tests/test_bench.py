@@ -38,7 +38,8 @@ def test_small_benchmark_record(tmp_path, built, capsys):
     # Ours sub-steps at the DEM step (2e-4 / 2e-5 = 10); stock follows the fastest parcel
     assert entry["denseParticleFoamLoth"]["dem_substeps_per_step_median"] == 10
     assert entry["denseParticleFoamLoth_flat"]["dem_substeps_per_step_median"] == 10
-    assert entry["denseParticleFoamLoth_flat"]["split_median_s"]["cloud_us_per_parcel_substep"] > 0
+    # (>= 0: the split is printed to 0.01 s, and 300 parcels' flat cloud step can take less)
+    assert entry["denseParticleFoamLoth_flat"]["split_median_s"]["cloud_us_per_parcel_substep"] >= 0
     assert entry["flat_speedup_per_step"] > 0 and entry["flat_ratio_vs_dpmfoam"] > 0
     flat = entry["denseParticleFoamLoth_flat"]["flat_dem_split_median_s"]
     assert set(flat) == {"forces_s", "motion_s", "contacts_s", "hand_back_s", "track_s",

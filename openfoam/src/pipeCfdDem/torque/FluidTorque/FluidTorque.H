@@ -115,10 +115,9 @@ public:
         if (liftCurl && shareLiftCurl_ < 0)
         {
             const vectorField own(fvc::curl(Uc)().primitiveField());
+            // (no print: the test applications write JSON to the same stream)
             shareLiftCurl_ =
                 returnReduce(own == liftCurl->primitiveField(), andOp<bool>());
-            Info<< "fluidTorque: " << (shareLiftCurl_ ? "shares" : "does not share")
-                << " the lift's curlUcDt" << endl;
         }
         if (liftCurl && shareLiftCurl_ == 1)
         {
