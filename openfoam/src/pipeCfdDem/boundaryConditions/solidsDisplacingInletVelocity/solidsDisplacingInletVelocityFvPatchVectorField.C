@@ -85,10 +85,13 @@ solidsDisplacingInletVelocityFvPatchVectorField
 
 void Foam::solidsDisplacingInletVelocityFvPatchVectorField::updateCoeffs()
 {
-    if (updated())
+    // Updated in this step already: keep it; updated in an earlier one (and
+    // not evaluated since): recompute (see the class description)
+    if (updated() && updatedTimeIndex_ == db().time().timeIndex())
     {
         return;
     }
+    updatedTimeIndex_ = db().time().timeIndex();
 
     const objectRegistry& db = this->db();
     const word name(cloudName_ + ":injectedSolids");

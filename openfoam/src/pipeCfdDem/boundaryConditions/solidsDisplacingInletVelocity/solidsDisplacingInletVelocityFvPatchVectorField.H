@@ -23,6 +23,16 @@ Description
     before (there the fluid fraction of the inlet cells set it); only its
     timing follows the injection now.
 
+    The value belongs to a time step: it is recomputed at the first update
+    of every step, even when something updated the patch after the previous
+    step's solve and no evaluation has cleared that since (an fvMatrix built
+    on the velocity, as the momentumBalance function object's viscous term
+    is, updates the patch; the plain updated() guard then kept the old
+    step's value for the next step's momentum predictor and first pressure
+    corrector, whose inlet flux the later correctors changed: measured on
+    quick row 1's first 60 steps, 68 pressure iterations a step against 21
+    without the function object).
+
     The solids volume comes from the cloud's injection (pipeInletInjection
     records it as "<cloud>:injectedSolids", pipeCfdDem::injectedSolids);
     without it the patch is a plain fixed value U_mix.
@@ -54,6 +64,9 @@ class solidsDisplacingInletVelocityFvPatchVectorField
 {
     vector mixtureVelocity_;
     word cloudName_;
+
+    //- The time index the value was computed for (-1: none yet)
+    label updatedTimeIndex_ = -1;
 
 public:
 
