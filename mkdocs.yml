@@ -33,6 +33,8 @@ nav:
       - Lift map, quick water run: results/lift-map-quick-water/README.md
       - Coupling interval, quick row 2: results/coupling-study-quick-2/README.md
       - Coupling interval, the report: results/coupling-study-quick-2/report.md
+      - DEM loops, quick row 1: results/loop-study-quick-1/README.md
+      - DEM loops, the report: results/loop-study-quick-1/report.md
       - Pressure drop against C_v, quick: results/quick-cv-4.5ms/README.md
       - "quick, water alone: the run": results/quick-cv-4.5ms/water/results/report.md
       - "quick, C_v 1 %: the run": results/quick-cv-4.5ms/cv1/results/report.md
