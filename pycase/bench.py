@@ -304,9 +304,10 @@ def benchmark(out: Path, small: bool = False, log=print, command: str = "python 
             if isinstance(e, dict) and "s_per_step_median" in e:
                 # per simulated second: solvers or presets on different CFD steps compare here
                 e["s_per_simulated_s"] = e["s_per_step_median"] / cfg.timing.dt_cfd
-                # the two-phase fluid step against water alone's (issue 21 item 2's target: <= 1.2)
+                # the two-phase fluid step against water alone's (issue 21 item 2's target: <= 1.2),
+                # both on one core
                 split = e["split_median_s"]
-                if split and water_fluid_s and solver != "denseParticleFoamLoth_water":
+                if split and water_fluid_s and solver != "denseParticleFoamLoth_water" and e["n_procs"] == 1:
                     e["fluid_vs_water"] = split["fluid_s"] / water_fluid_s
         record["cases"][name] = entry
     out.mkdir(parents=True, exist_ok=True)

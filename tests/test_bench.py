@@ -68,5 +68,6 @@ def test_small_benchmark_record(tmp_path, built, capsys):
     water = entry["denseParticleFoamLoth_water"]
     assert water["parcels_start"] in (None, 0) and water["split_median_s"]["cloud_s"] == 0
     assert "fluid_vs_water" not in water and "fluid_vs_water" not in entry["DPMFoam"]
+    assert "fluid_vs_water" not in entry["denseParticleFoamLoth_np2"]  # water alone ran on one core
     assert entry["denseParticleFoamLoth"]["fluid_vs_water"] == pytest.approx(
         entry["denseParticleFoamLoth"]["split_median_s"]["fluid_s"] / water["split_median_s"]["fluid_s"])

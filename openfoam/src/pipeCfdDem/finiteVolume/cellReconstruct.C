@@ -37,7 +37,6 @@ Foam::pipeCfdDem::reconstructGeometry::reconstructGeometry(const fvMesh& mesh)
 void Foam::pipeCfdDem::reconstructGeometry::compute()
 {
     const fvMesh& mesh = this->mesh_;
-    SfHat_ = mesh.Sf()/mesh.magSf();
     const volTensorField SS(fvc::surfaceSum(SfHat_*mesh.Sf()));
     invSS_.setSize(mesh.nCells());
     forAll(invSS_, celli)
@@ -49,6 +48,7 @@ void Foam::pipeCfdDem::reconstructGeometry::compute()
 
 bool Foam::pipeCfdDem::reconstructGeometry::movePoints()
 {
+    SfHat_ = this->mesh_.Sf()/this->mesh_.magSf();
     compute();
     return true;
 }

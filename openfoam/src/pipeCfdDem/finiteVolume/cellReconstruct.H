@@ -53,6 +53,7 @@ class reconstructGeometry
     surfaceVectorField SfHat_;
     tensorField invSS_;
 
+    //- inv(sum_f n_f S_f) per cell, from SfHat_
     void compute();
 
 public:
