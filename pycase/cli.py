@@ -194,12 +194,19 @@ def _parser() -> argparse.ArgumentParser:
                        ("coupling-study", "one case at CFD steps of 1e-3, 5e-4 and 2e-4 s (the paper's), the DEM "
                                           "step kept: each against the paper's step"),
                        ("loop-study", "one case with the flat DEM loop (one process, round wall) and OpenFOAM's "
-                                      "loop: the flat against OpenFOAM's")):
+                                      "loop: the flat against OpenFOAM's"),
+                       ("pressure-gradient-study", "one case with the paper's F_p = -V_p grad p and with OpenFOAM's "
+                                                   "rho_f V_p DU_f/Dt: the paper's against OpenFOAM's, with each "
+                                                   "run's momentum balance")):
         conv = sub.add_parser(name, help=text)
         conv.add_argument("--preset", default="quick", choices=list(PRESETS), help="the mesh and timing preset (default quick)")
         _case_options(conv)
-        if name in ("mesh-study", "coupling-study", "loop-study"):
+        if name != "time-study":
             conv.add_argument("--jobs", type=int, default=1, metavar="J", help="runs at a time (default 1)")
+        if name != "loop-study":  # the loop study runs both loops
+            conv.add_argument("--dem-loop", choices=DEM_LOOPS,
+                              help="the DEM loop of every run (default: the preset's, OpenFOAM's); flat runs one "
+                                   "process unless --np says otherwise")
         conv.add_argument("--np", type=int, dest="n_procs", help="MPI processes per run (default: the preset's)")
         conv.add_argument("--out", type=Path, help=f"study folder (default runs/{name}-<preset>[-<case>][-<end>s][-w<window>s])")
         _timing_options(conv, "the first averaging window ends at this time" if name == "time-study" else "")
@@ -427,12 +434,17 @@ def cmd_single_phase(args) -> int:
 def cmd_convergence(args) -> int:
     folder = _study_folder(args)
     case = dict(_study_case(args), end_time=args.end_time, window=args.window)
+    if args.command != "loop-study":
+        case["dem_loop"] = args.dem_loop
     if args.command == "mesh-study":
         lines, paths = studies.mesh_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs, **case)
     elif args.command == "coupling-study":
         lines, paths = studies.coupling_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs, **case)
     elif args.command == "loop-study":
         lines, paths = studies.loop_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs, **case)
+    elif args.command == "pressure-gradient-study":
+        lines, paths = studies.pressure_gradient_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs,
+                                                       **case)
     else:
         lines, paths = studies.time_study(args.preset, folder, n_procs=args.n_procs, **case)
     for line in lines:
@@ -528,7 +540,8 @@ def main(argv: list[str] | None = None) -> int:
             return {"run": cmd_run, "post": cmd_post, "models": cmd_models, "table2": cmd_study,
                     "lift-study": cmd_study, "modulation-study": cmd_study, "report": cmd_report, "publish": cmd_publish,
                     "status": cmd_status, "single-phase": cmd_single_phase, "mesh-study": cmd_convergence,
-                    "time-study": cmd_convergence, "coupling-study": cmd_convergence, "loop-study": cmd_convergence, "bench": cmd_bench}[args.command](args)
+                    "time-study": cmd_convergence, "coupling-study": cmd_convergence, "loop-study": cmd_convergence,
+                    "pressure-gradient-study": cmd_convergence, "bench": cmd_bench}[args.command](args)
     except runner.Interrupted as e:
         print(f"run-case: {e}", file=sys.stderr)
         return 130

@@ -22,6 +22,17 @@ from .post.results import MID_RADIUS, area_mean, ring_nearest
 from .studies import P_SIGMAS, SIGMAS, TABLE2_GROUPS
 
 
+# A convergence study's kind by its study.json, or (folders written before
+# it) by its first run's name, and the reference its runs are set against
+# (the plan's last run)
+CONVERGENCE_KINDS = {"mesh": "Mesh", "time": "Simulated-time", "coupling": "Coupling-interval", "loop": "DEM-loop",
+                     "pressure-gradient": "Pressure-gradient"}
+CONVERGENCE_RUN_PREFIXES = (("mesh", "Mesh"), ("dt-", "Coupling-interval"), ("dem-", "DEM-loop"))
+CONVERGENCE_REFERENCES = {"Mesh": "the finest mesh", "Simulated-time": "the longest time",
+                          "Coupling-interval": "the paper's CFD step", "DEM-loop": "OpenFOAM's DEM loop",
+                          "Pressure-gradient": "OpenFOAM's pressure-gradient force, the form of every earlier run"}
+
+
 @dataclass
 class Quantity:
     value: float
@@ -431,6 +442,16 @@ def _convergence_row(line: dict) -> list[str]:
             line.get("within_paper_3_percent", ""), line.get("verdict", "")]
 
 
+def _momentum_row(line: dict) -> list[str]:
+    """A convergence.csv line's momentum columns (studies.MOMENTUM_COLUMNS) as the report shows them."""
+    def number(key):
+        return float(line[key]) if line.get(key) not in (None, "") else None
+
+    return [line["run"], pm(number("frictional_gradient_Pa_m"), number("frictional_gradient_Pa_m_stderr")),
+            pm(number("tau_w_Pa"), number("tau_w_Pa_stderr")), pm(number("momentum_residual_fraction"), None),
+            pm(number("in_situ_solids_fraction"), None), pm(number("mean_slip_velocity_m_s"), None)]
+
+
 def _table(header: list[str], rows: list[list]) -> list[str]:
     out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     out += ["| " + " | ".join(str(v) for v in row) + " |" for row in rows]
@@ -515,11 +536,10 @@ def report(path: Path) -> Path:
         with open(path / "convergence.csv") as f:
             table = list(csv.DictReader(f))
         first = table[0]["run"] if table else ""
-        kind = ("Mesh" if first.startswith("mesh") else "Coupling-interval" if first.startswith("dt-")
-                else "DEM-loop" if first.startswith("dem-") else "Simulated-time")
+        kind = CONVERGENCE_KINDS.get(_study_record(path).get("study")) or next(
+            (k for prefix, k in CONVERGENCE_RUN_PREFIXES if first.startswith(prefix)), "Simulated-time")
         lines += [f"# {kind} study: {path.name}", "",
-                  "Each run against the last (the finest mesh / the longest time / the paper's CFD step / OpenFOAM's "
-                  "DEM loop): the largest difference over "
+                  f"Each run against the last ({CONVERGENCE_REFERENCES[kind]}): the largest difference over "
                   "the rings of each profile relative to the reference profile's largest value, of the "
                   "area-mean alpha_p (d_alpha_p_mean), of I and of the collision rates in the pressure window "
                   "(pp, pw) relative to the reference's, with the combined standard error on the same scale. "
@@ -535,6 +555,15 @@ def report(path: Path) -> Path:
                   "d α_p (area mean)", "d water U_z", "d particle U_z", "d u_RMS", "d pp /s", "d pw /s",
                   "the paper's < 3 %", "verdict"]
         lines += _table(header, [_convergence_row(line) for line in table]) + [""]
+        if any(line.get("tau_w_Pa") for line in table):  # studies written before the momentum columns have none
+            lines += ["## Momentum", "",
+                      "Each run's momentum balance over its window (docs/models.md, Momentum coupling and the "
+                      "pressure drop): the frictional gradient, (pressure force − water column − the solids' "
+                      "buoyant weight)/(A L), the wall shear τ_w, the balance's residual as a fraction of the "
+                      "pressure force, the in-situ solids fraction at the profile plane and the mean slip "
+                      "(the area mean of water less particle U_z over the rings).", ""]
+            lines += _table(["run", "frictional gradient (Pa/m)", "τ_w (Pa)", "residual / pressure force",
+                             "in-situ α_p", "mean slip (m/s)"], [_momentum_row(line) for line in table]) + [""]
         lines += ["The full numbers are in convergence.csv.", ""]
         lines += _figures(path / "figures", path)
         out = path / "report.md"

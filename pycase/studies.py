@@ -29,6 +29,12 @@ from .post.readers import read_columns, read_results
 from .post.results import area_mean
 from .run import Run
 
+# The pressure-gradient study's forms (config.PRESSURE_GRADIENT_FORCES), the
+# reference last: OpenFOAM's form, the one every earlier result used.
+PRESSURE_GRADIENT_STUDY_FORMS = ("full", "carrier-acceleration")
+PRESSURE_GRADIENT_LABELS = {"full": "F_p = -V_p grad p (paper Eq. 20)",
+                            "carrier-acceleration": "rho_f V_p DU_f/Dt (OpenFOAM's)"}
+
 # Ceramic spheres of the lift validation (paper Fig. 2; docs/models.md, The case)
 LIFT_STUDY_DP = 2.32e-3
 # The lift study's sets (docs/models.md, Readings of the lift): run name,
@@ -418,9 +424,10 @@ PROFILES = ("alpha_p", "Uz_fluid_m_s", "Uz_particle_m_s", "u_rms_m_s")
 COLLISION_RATES = ("pp_window_per_s", "pw_window_per_s")
 
 
-def _case_config(preset, table2_row=None, cv=None, uf=None, dp=None, n_procs=None, end_time=None, window=None):
+def _case_config(preset, table2_row=None, cv=None, uf=None, dp=None, n_procs=None, end_time=None, window=None,
+                 dem_loop=None):
     return make_config(preset, table2_row=table2_row, cv=cv, uf=uf, dp=dp, n_procs=n_procs, end_time=end_time,
-                       window=window)
+                       window=window, dem_loop=dem_loop)
 
 
 def mesh_plan(preset: str, **case) -> list[PlannedRun]:
@@ -458,6 +465,19 @@ def loop_plan(preset: str, **case) -> list[PlannedRun]:
         if loop == "flat":
             cfg.n_procs = 1  # the flat loop runs serial (docs/models.md, The DEM loop)
         plan.append(PlannedRun(f"dem-{loop}", cfg.validate(), (), label))
+    return plan
+
+
+def pressure_gradient_plan(preset: str, **case) -> list[PlannedRun]:
+    """One case with the paper's pressure-gradient force F_p = -V_p grad p
+    (Eq. 20) and with OpenFOAM's rho_f V_p DU_f/Dt (the reference, last:
+    the form every earlier result used)."""
+    base = _case_config(preset, **case)
+    plan = []
+    for form in PRESSURE_GRADIENT_STUDY_FORMS:
+        cfg = CaseConfig.from_dict(base.to_dict())
+        cfg.pressure_gradient = form
+        plan.append(PlannedRun(f"pg-{form}", cfg.validate(), (), PRESSURE_GRADIENT_LABELS[form]))
     return plan
 
 
@@ -506,6 +526,9 @@ def relative_differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -
     return out
 
 
+# Each run's momentum balance beside its differences (_momentum_columns)
+MOMENTUM_COLUMNS = ("frictional_gradient_Pa_m", "frictional_gradient_Pa_m_stderr", "tau_w_Pa", "tau_w_Pa_stderr",
+                    "momentum_residual_fraction", "in_situ_solids_fraction", "mean_slip_velocity_m_s")
 CONVERGENCE_COLUMNS = ["run", "status", "reason", "n_cells", "dt_cfd_s", "end_time_s", "averaging_window_s", "I_total",
                        "I_total_stderr", "I_excess", "d_I_total", "d_I_total_stderr", "d_I_excess",
                        "d_I_excess_stderr", "d_alpha_p", "d_alpha_p_stderr", "d_alpha_p_mean",
@@ -513,7 +536,7 @@ CONVERGENCE_COLUMNS = ["run", "status", "reason", "n_cells", "dt_cfd_s", "end_ti
                        "d_Uz_fluid_m_s_stderr", "d_Uz_particle_m_s", "d_Uz_particle_m_s_stderr", "d_u_rms_m_s",
                        "d_u_rms_m_s_stderr", "d_pp_window_per_s", "d_pp_window_per_s_stderr",
                        "d_pw_window_per_s", "d_pw_window_per_s_stderr", "p_alpha_p", "p_Uz_fluid_m_s",
-                       "p_Uz_particle_m_s", "p_u_rms_m_s",
+                       "p_Uz_particle_m_s", "p_u_rms_m_s", *MOMENTUM_COLUMNS,
                        "within_paper_3_percent", "verdict"]
 
 
@@ -567,6 +590,7 @@ def _convergence_lines(entries: list[tuple[str, str, str, dict]], reference: tup
             line.update(I_total=s["pressure"]["I_total"], I_total_stderr=s["pressure"]["I_total_stderr"],
                         I_excess=s["pressure"]["I_excess"],
                         averaging_window_s="-".join(f"{v:g}" for v in s["averaging_window_s"]))
+            line.update(_momentum_columns(s))
             if reference is None:
                 line["verdict"] = f"no reference yet: {entries[-1][0]} has not finished"
         if results and reference is not None and s is reference[0]:
@@ -581,6 +605,20 @@ def _convergence_lines(entries: list[tuple[str, str, str, dict]], reference: tup
             line["verdict"] = convergence_verdict(diff)
         lines.append(line)
     return lines
+
+
+def _momentum_columns(summary: dict) -> dict:
+    """A run's momentum balance as convergence.csv carries it: the frictional
+    gradient and the wall shear with their errors, the balance's residual,
+    the in-situ solids and the mean slip (None where a summary has none,
+    which write_csv leaves empty)."""
+    balance = summary.get("momentum_balance") or {}
+    return {"frictional_gradient_Pa_m": balance.get("frictional_gradient_Pa_m"),
+            "frictional_gradient_Pa_m_stderr": balance.get("frictional_gradient_Pa_m_stderr"),
+            "tau_w_Pa": summary.get("tau_w_Pa"), "tau_w_Pa_stderr": summary.get("tau_w_Pa_stderr"),
+            "momentum_residual_fraction": summary.get("momentum_residual_fraction"),
+            "in_situ_solids_fraction": summary.get("in_situ_solids_fraction_profile_plane"),
+            "mean_slip_velocity_m_s": summary.get("mean_slip_velocity_m_s")}
 
 
 def _results_of(run_dir: Path) -> dict:
@@ -601,7 +639,8 @@ def _each_against_the_last(plan: list[PlannedRun], folder: Path, jobs: int, quie
     entries = [(r.run.name, r.status, r.reason, done.get(r.run.name, {})) for r in results]
     extra = [{"n_cells": ogrid(r.run.cfg.mesh).n_cells, "dt_cfd_s": r.run.cfg.timing.dt_cfd,
               "end_time_s": r.run.cfg.timing.end_time} for r in results]
-    paths = [_write_convergence(folder, _convergence_lines(entries, reference, extra))]
+    paths = [_write_convergence(folder, _convergence_lines(entries, reference, extra)),
+             write_study_record(folder, study.removesuffix("-study"), plan[-1].cfg.preset, plan)]
     runs = [r for r in results if r.ok]
     if runs:
         axis = None
@@ -648,6 +687,17 @@ def loop_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = N
                                   f"DEM loops: {_case_title(plan[-1].cfg)} (preset {preset})", None)
 
 
+def pressure_gradient_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None,
+                            quiet: bool = False, log=print, **case) -> tuple[list[dict], list[Path]]:
+    """The case with the paper's F_p and with OpenFOAM's carrier-acceleration
+    form, the paper's against OpenFOAM's (convergence.csv with each run's
+    momentum balance, figures): what the frictional gradient's force on the
+    beads changes in the slip, I and the solids' profile."""
+    plan = pressure_gradient_plan(preset, n_procs=n_procs, **case)
+    return _each_against_the_last(plan, folder, jobs, quiet, log, "pressure-gradient-study",
+                                  f"Pressure-gradient force: {_case_title(plan[-1].cfg)} (preset {preset})", None)
+
+
 def time_study(preset: str, folder: Path, n_procs: int | None = None, quiet: bool = False, log=print,
                **case) -> tuple[list[dict], list[Path]]:
     """The case run once to 1.5 x the end time (the preset's, or case's
@@ -673,7 +723,10 @@ def time_study(preset: str, folder: Path, n_procs: int | None = None, quiet: boo
         extra.append({"n_cells": ogrid(cfg.mesh).n_cells, "end_time_s": end})
     last = entries[-1][3]
     reference = (last["summary"], last["profiles"]) if last else None
-    paths = [_write_convergence(folder, _convergence_lines(entries, reference, extra))]
+    paths = [_write_convergence(folder, _convergence_lines(entries, reference, extra)),
+             write_study_record(folder, "time", preset, [PlannedRun(f"window-{end:g}s", cfg, (),
+                                                                    f"averaged {end - length:g}-{end:g} s")
+                                                         for end in ends])]
     if dirs:
         title = (f"Time study: C_v {cfg.cv * 100:g} %, U_f {cfg.uf:g} m/s, d {cfg.dp * 1e3:g} mm (preset {preset})")
         paths += plots.compare_runs(Path(folder) / "figures", "time-study", title, dirs,

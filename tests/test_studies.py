@@ -93,7 +93,13 @@ class FakeSolver:
                    "averaging_window_s": [cfg.timing.average_start, cfg.timing.average_end],
                    "particles": {"injected": 600, "in_pipe": 500}, "simulated_time_s": cfg.timing.end_time,
                    "in_situ_solids_fraction_profile_plane": cfg.cv, "mean_slip_velocity_m_s": 0.2,
+                   # the paper's F_p pushes the beads up: less slip, and (in this fake) more friction
+                   "momentum_balance": {"frictional_gradient_Pa_m": 5000.0 + 100 * (cfg.pressure_gradient == "full"),
+                                        "frictional_gradient_Pa_m_stderr": 12.0},
+                   "tau_w_Pa": 40.0, "tau_w_Pa_stderr": 0.25, "momentum_residual_fraction": 1e-4,
                    "wall_time_s": timings or {}}
+        if cfg.pressure_gradient == "full":
+            summary["mean_slip_velocity_m_s"] = 0.15
         results = run_dir / "results"
         results.mkdir(exist_ok=True)
         (results / "summary.json").write_text(json.dumps(summary))
@@ -464,7 +470,7 @@ def test_mesh_study_without_its_reference_says_so(tmp_path, fake, capsys):
     assert "no reference yet: mesh-fine has not finished" in printed and "from the reference" not in printed
     assert cli.main(["report", str(out)]) == 0  # blank differences, the reason in the verdict
     rows = {cells[0]: cells for row in (out / "report.md").read_text().splitlines() if row.startswith("| mesh-")
-            for cells in [[c.strip() for c in row.strip("|").split("|")]]}
+            for cells in [[c.strip() for c in row.strip("|").split("|")]] if len(cells) > 6}  # not the momentum table
     assert rows["mesh-coarse"][3] == "0.0002"  # the CFD step column
     assert rows["mesh-coarse"][6].startswith("1.") and rows["mesh-coarse"][7:16] == [""] * 9
     assert rows["mesh-coarse"][16] == "no reference yet: mesh-fine has not finished"
@@ -688,6 +694,43 @@ def test_loop_study_cli_and_report(tmp_path, fake, capsys):
     assert "run-case: dem-openfoam (" in capsys.readouterr().out
     assert cli.main(["report", str(out)]) == 0
     assert "# DEM-loop study" in (out / "report.md").read_text()
+
+
+def test_pressure_gradient_study_cli_and_report(tmp_path, fake, capsys):
+    """run-case pressure-gradient-study: the case with the paper's F_p and
+    with OpenFOAM's carrier-acceleration form (the reference, last), both on
+    the DEM loop asked for (flat: one process), compared like the meshes, and
+    the report's momentum table with each run's frictional gradient, tau_w,
+    residual and slip (the fake's numbers above)."""
+    fake()
+    out = tmp_path / "pg"
+    assert cli.main(["pressure-gradient-study", "--preset", "smoke", "--case", "1", "--dem-loop", "flat",
+                     "--out", str(out)]) == 0
+    with open(out / "convergence.csv") as f:
+        lines = list(csv.DictReader(f))
+    assert [line["run"] for line in lines] == ["pg-full", "pg-carrier-acceleration"]
+    configs = [casegen.read_config(out / line["run"]) for line in lines]
+    assert [(c.pressure_gradient, c.dem_loop, c.n_procs, c.cv) for c in configs] == \
+        [("full", "flat", 1, 0.01), ("carrier-acceleration", "flat", 1, 0.01)]  # Table 2 row 1
+    assert lines[-1]["verdict"] == "reference" and lines[0]["verdict"] != "reference"
+    assert [float(line["frictional_gradient_Pa_m"]) for line in lines] == [5100.0, 5000.0]
+    assert [float(line["mean_slip_velocity_m_s"]) for line in lines] == [0.15, 0.2]
+    assert "run-case: pg-carrier-acceleration (" in capsys.readouterr().out
+    assert cli.main(["report", str(out)]) == 0
+    text = (out / "report.md").read_text()
+    assert json.loads((out / "study.json").read_text())["study"] == "pressure-gradient"  # the report's kind
+    assert "# Pressure-gradient study" in text and "against the last (OpenFOAM's pressure-gradient force" in text
+    assert "| pg-full | 5100 ± 12 | 40.00 ± 0.25 | 0.0001 | 0.01 | 0.15 |" in text
+    assert "| pg-carrier-acceleration | 5000 ± 12 | 40.00 ± 0.25 | 0.0001 | 0.01 | 0.2 |" in text
+    # a study written before the momentum columns existed has no momentum table
+    old = out.parent / "old"
+    old.mkdir()
+    with open(out / "convergence.csv") as f:
+        rows = list(csv.DictReader(f))
+    keep = [k for k in rows[0] if k not in studies.MOMENTUM_COLUMNS]
+    studies.write_csv(old / "convergence.csv", keep, [{k: row[k] for k in keep} for row in rows])
+    assert cli.main(["report", str(old)]) == 0
+    assert "## Momentum" not in (old / "report.md").read_text()
 
 
 @pytest.mark.parametrize("argv,folder", [
