@@ -12,7 +12,8 @@ source "$here/env.sh"
 deps="$PIPECFDDEM_ROOT/.deps"
 mkdir -p "$deps"
 
-packages=(openfoam build-essential flex dpkg-dev libopenmpi-dev openmpi-bin python3-venv ccache)
+# slurm-wlm and munge: the real Slurm that tests/test_slurm.py starts (docs/clusters.md)
+packages=(openfoam build-essential flex dpkg-dev libopenmpi-dev openmpi-bin python3-venv ccache slurm-wlm munge)
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

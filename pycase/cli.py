@@ -11,7 +11,7 @@ import sys
 from importlib import metadata
 from pathlib import Path
 
-from . import bench, foamenv, liftmap, models, publish, report, runner, studies
+from . import bench, foamenv, liftmap, models, publish, report, runner, slurm, studies
 from .casegen import disk_estimate, git_commit, read_config
 from .config import LIFT_MODELS, LOTH_SPIN_READINGS, PRESETS, SLIP_READINGS, DEM_LOOPS, PRESSURE_GRADIENT_FORCES, TABLE2, VOLUME_SPREADS, WALL_FUNCTIONS, ConfigError, load_config_file, make_config, retimed
 from .models import MODELS
@@ -23,6 +23,25 @@ def _timing_options(parser, end_note: str = "") -> None:
                         help=f"simulated time in s (default: the preset's; {end_note or 'the averaging window ends here'})")
     parser.add_argument("--window", type=float, metavar="S",
                         help="length of the averaging window in s (default: the preset's)")
+
+
+def _slurm_options(parser) -> None:
+    """A study's runs as Slurm jobs instead of here (pycase/slurm.py, docs/clusters.md)."""
+    group = parser.add_argument_group("Slurm (docs/clusters.md)")
+    group.add_argument("--slurm", action="store_true",
+                       help="write the study's runs and submit each as a Slurm batch job (requeued at its time "
+                            "limit until its run finishes), then a job after them for the summary and report")
+    group.add_argument("--time-limit", default=slurm.SlurmOptions.time_limit, metavar="TIME",
+                       help="each job's time limit, in sbatch's formats (default %(default)s)")
+    group.add_argument("--stop-before", type=int, default=slurm.SlurmOptions.stop_before, metavar="S",
+                       help="seconds before the time limit at which a run writes and stops (default %(default)s)")
+    group.add_argument("--partition", help="the jobs' partition (default: the cluster's)")
+    group.add_argument("--account", help="the jobs' account (default: the cluster's)")
+    group.add_argument("--sbatch-file", type=Path, metavar="FILE",
+                       help="extra '#SBATCH ...' lines, copied into every job script")
+    group.add_argument("--collect", action="store_true",
+                       help="run nothing: the summary, figures and report of the runs finished (what the "
+                            "report job of --slurm does)")
 
 
 def _case_options(parser) -> None:
@@ -168,6 +187,7 @@ def _parser() -> argparse.ArgumentParser:
         study.add_argument("--resume", action="store_true",
                            help="continue the study folder (it must exist); the same command without it "
                                 "resumes too, but would also start a new folder")
+        _slurm_options(study)
         if name in ("lift-study", "modulation-study"):
             _case_options(study)
         if name == "modulation-study":
@@ -187,6 +207,7 @@ def _parser() -> argparse.ArgumentParser:
     sp.add_argument("--jobs", type=int, default=1, metavar="J", help="runs at a time (default 1)")
     sp.add_argument("--np", type=int, dest="n_procs", help="MPI processes per run (default: the preset's)")
     sp.add_argument("--out", type=Path, help="study folder (default runs/single-phase-<preset>-<wall function>)")
+    _slurm_options(sp)
 
     for name, text in (("mesh-study", "one case on the paper's three meshes (about 6e4, 9e4, 1.1e5 cells on paper)"),
                        ("time-study", "one case averaged over windows ending at 1, 1.25 and 1.5 x the end time "
@@ -210,6 +231,7 @@ def _parser() -> argparse.ArgumentParser:
         conv.add_argument("--np", type=int, dest="n_procs", help="MPI processes per run (default: the preset's)")
         conv.add_argument("--out", type=Path, help=f"study folder (default runs/{name}-<preset>[-<case>][-<end>s][-w<window>s])")
         _timing_options(conv, "the first averaging window ends at this time" if name == "time-study" else "")
+        _slurm_options(conv)
 
     bench = sub.add_parser("bench", help="stock DPMFoam against denseParticleFoamLoth on the same pre-filled pipe "
                                          "(make bench): bench/latest.json")
@@ -453,7 +475,9 @@ def cmd_convergence(args) -> int:
                     f"{line['averaging_window_s']} s): I_total {float(line['I_total']):.4f} "
                     f"+- {float(line['I_total_stderr']):.4f}")
             if line["d_I_total"]:
-                pct = {k: f"{float(line[f'd_{k}']):.1%} +- {float(line[f'd_{k}_stderr']):.1%}"
+                # blank where a difference could not be formed (e.g. no error over a window too short)
+                pct = {k: (f"{float(line[f'd_{k}']):.1%} +- {float(line[f'd_{k}_stderr'] or 'nan'):.1%}"
+                           if line[f"d_{k}"] else "n/a")
                        for k in ("alpha_p", "alpha_p_mean", "Uz_fluid_m_s", "I_total")}
                 text += (f"; from the reference: alpha_p {pct['alpha_p']} (largest ring), {pct['alpha_p_mean']} "
                          f"(area mean), water U_z {pct['Uz_fluid_m_s']}, I_total {pct['I_total']}")
@@ -484,7 +508,12 @@ def cmd_status(args) -> int:
                               "a directory made by run-case run, or a study folder")
         runs += found
     for run_dir in runs:
-        print(f"run-case: {run_dir}: {Run(run_dir).status()}")
+        job = slurm.job_state(run_dir)  # a run submitted with --slurm: its job's state too
+        print(f"run-case: {run_dir}: {Run(run_dir).status()}" + (f"; {job}" if job else ""))
+    for path in args.paths:
+        report_job = slurm.report_job_state(path)
+        if report_job:
+            print(f"run-case: {path}: summary and report: {report_job}")
     return 0
 
 
@@ -530,13 +559,26 @@ def cmd_models(args) -> int:
     return 0
 
 
+def _dispatch(args, argv: list[str]):
+    """How a study's runs are dispatched (slurm.dispatch): here, as Slurm
+    jobs (--slurm; its options checked before anything is written), or
+    none of them (--collect)."""
+    if getattr(args, "collect", False):
+        return slurm.COLLECT
+    if not getattr(args, "slurm", False):
+        return None
+    options = slurm.SlurmOptions(time_limit=args.time_limit, stop_before=args.stop_before, partition=args.partition,
+                                 account=args.account, sbatch_file=args.sbatch_file).validate()
+    return slurm.Submission(options, [str(a) for a in argv], args.command)
+
+
 def main(argv: list[str] | None = None) -> int:
     try:
         args = _parser().parse_args(argv)
     except SystemExit as e:  # argparse: a usage error (2, its message printed) or --help/--version (0)
         return int(e.code or 0)
     try:
-        with runner.stop_on_signals():
+        with runner.stop_on_signals(), slurm.dispatching(_dispatch(args, sys.argv[1:] if argv is None else argv)):
             return {"run": cmd_run, "post": cmd_post, "models": cmd_models, "table2": cmd_study,
                     "lift-study": cmd_study, "modulation-study": cmd_study, "report": cmd_report, "publish": cmd_publish,
                     "status": cmd_status, "single-phase": cmd_single_phase, "mesh-study": cmd_convergence,
@@ -545,6 +587,9 @@ def main(argv: list[str] | None = None) -> int:
     except runner.Interrupted as e:
         print(f"run-case: {e}", file=sys.stderr)
         return 130
+    except slurm.Submitted as e:
+        print(f"run-case: submitted {len(e.jobs)} Slurm jobs ({e}); `run-case status {e.folder}` follows them")
+        return 0
     except (ConfigError, models.ModelInputError) as e:
         print(f"run-case: error: {e}", file=sys.stderr)
         return 2

@@ -130,10 +130,21 @@ class Run:
             for warning in casegen.resume_warnings(self.path):
                 log(f"run-case: warning: {warning}")
         else:
-            foamenv.check_built()
-            casegen.generate(self.config, self.path)
+            self._generate()
         timings = runner.run_case(self.path, quiet=quiet, log=status_log)
         return post_process(self.path, timings)
+
+    def prepare(self) -> None:
+        """Write the run directory as run() would, without running it (a
+        batch job runs it: slurm.submit_plan); a directory that holds the
+        case already is left as it is."""
+        self.check()
+        if not self.exists:
+            self._generate()
+
+    def _generate(self) -> None:
+        foamenv.check_built()
+        casegen.generate(self.config, self.path)
 
     def continue_to(self, end_time: float, window: float | None = None, **run_options) -> dict:
         """The run continued to a later end time (and window), from its own

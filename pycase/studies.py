@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import plots, runner, validation
+from . import plots, runner, slurm, validation
 from .atomic import atomic_write
 from .config import TABLE2, CaseConfig, ConfigError, make_config, retimed
 from .mesh import ogrid
@@ -160,6 +160,10 @@ def run_plan(plan: list[PlannedRun], folder: Path, jobs: int = 1, quiet: bool = 
         log(f"run-case: warning: {jobs} runs x {n_procs} processes on {cores} cores: they will share cores")
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
+    how = slurm.dispatch()
+    if isinstance(how, slurm.Submission):  # run-case <study> --slurm: batch jobs run them (raises Submitted)
+        slurm.submit_plan(plan, folder, how, prepare=lambda run, out: Run(out, run.cfg).prepare(),
+                          finished=lambda run, out: Run(out, run.cfg).finished, log=log)
 
     def one(run: PlannedRun) -> RunResult:
         out = folder / run.name
@@ -168,6 +172,10 @@ def run_plan(plan: list[PlannedRun], folder: Path, jobs: int = 1, quiet: bool = 
         if Run(out, run.cfg).finished:
             log(f"run-case: {run.name}: finished before, skipped")
             return RunResult(run, out, "skipped", summary=json.loads((out / "results" / "summary.json").read_text()))
+        if how == slurm.COLLECT:  # the report job: summarise, run nothing
+            state = Run(out).status() if (out / "case.json").exists() else "not started"
+            log(f"run-case: {run.name}: not finished ({state})")
+            return RunResult(run, out, "failed", f"not finished: {state}")
         try:
             log(f"run-case: {run.name}: {run.label} ({'resuming' if out.exists() else 'starting'})")
             summary = Run(out, run.cfg).run(quiet=quiet, log=log, status_log=log)

@@ -227,6 +227,28 @@ def test_status_of_a_stopped_and_a_running_run(tmp_path):
     assert (run_dir / LOCK_NAME).exists()
 
 
+def test_a_requeued_slurm_job_takes_over_its_own_lock_from_another_node(tmp_path, monkeypatch):
+    """A job requeued onto another node finds the lock its previous instance
+    left there (killed at the time limit): the same job id may take it, any
+    other run (another job, or none) is refused, naming the machine."""
+    lock = tmp_path / LOCK_NAME
+    lock.write_text("run-case 4242 2026-12-13T18:00:00 node17 slurm-job=77\n")
+    assert runner.lock_slurm_job(tmp_path) == "77"
+    for job in (None, "78"):
+        if job is None:
+            monkeypatch.delenv("SLURM_JOB_ID", raising=False)
+        else:
+            monkeypatch.setenv("SLURM_JOB_ID", job)
+        with pytest.raises(RunError, match="locked on node17"):
+            with runner.run_lock(tmp_path):
+                pass
+    monkeypatch.setenv("SLURM_JOB_ID", "77")
+    with runner.run_lock(tmp_path):
+        first = lock.read_text().split()
+        assert first[1] == str(os.getpid()) and first[3] == socket.gethostname() and first[4] == "slurm-job=77"
+    assert not lock.exists()
+
+
 def test_status_of_finished_and_unstarted_runs_and_of_a_study_folder(tmp_path, capsys):
     from pycase import cli
 

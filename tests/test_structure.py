@@ -20,7 +20,7 @@ LAYERS = [
     {"validation", "contacts", "render", "liftmap"},
     {"plots"},
     {"post.results", "post"},
-    {"run", "bench"},
+    {"run", "bench", "slurm"},
     {"studies"},
     {"report"},
     {"publish"},

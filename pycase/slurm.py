@@ -1,0 +1,283 @@
+"""Studies as Slurm jobs (`run-case <study> --slurm`; docs/clusters.md).
+
+A study submitted to Slurm is generated here as it would be for a local
+run (its run directories, case.json and all), then each unfinished run
+becomes one batch job that runs `run-case run --resume DIR` on the run's own
+process count.  Slurm signals the job's shell `stop_before` seconds before
+its time limit (`#SBATCH --signal=B:TERM@S`); the script passes the signal
+to run-case, which has the solver write its time and stop (exit 130), and
+the job requeues itself (`scontrol requeue`: the same job id, pending
+again) until its run is finished.  One more job, dependent on all of them
+(`afterany`), runs the study's own command with `--collect`: the summary,
+figures and report of every run finished, without running any.
+
+Each run directory keeps its job in `.slurm-job.json`, which `run-case
+status` reads to add the job's Slurm state to what the files say.
+"""
+from __future__ import annotations
+
+import contextlib
+import contextvars
+import json
+import re
+import shlex
+import shutil
+import subprocess
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from .atomic import atomic_write
+from .config import ConfigError
+
+JOB_RECORD = ".slurm-job.json"
+SCRIPTS = "slurm"  # the study folder's subfolder of job scripts and their logs
+# Exit code of run-case stopped on request (cli.main): the job requeues on it
+STOPPED = 130
+
+
+@dataclass
+class SlurmOptions:
+    """What every job of a study asks Slurm for."""
+
+    time_limit: str = "24:00:00"  # per job, in sbatch's --time formats
+    stop_before: int = 120  # s before the time limit at which run-case is asked to write and stop
+    partition: str | None = None
+    account: str | None = None
+    sbatch_file: Path | None = None  # extra "#SBATCH ..." lines, copied into every script
+
+    def validate(self) -> "SlurmOptions":
+        """Check every option before anything is written or submitted."""
+        limit = time_limit_seconds(self.time_limit)
+        if not (isinstance(self.stop_before, int) and 0 < self.stop_before < limit):
+            raise ConfigError("stop_before", self.stop_before,
+                              f"seconds before the time limit ({limit} s) at which a job's run writes and stops",
+                              f"an integer between 1 and {limit - 1}")
+        for name, value in (("partition", self.partition), ("account", self.account)):
+            if value is not None and not re.fullmatch(r"[A-Za-z0-9_.,-]+", value):
+                raise ConfigError(name, value, "not a Slurm name", "letters, digits, '_', '.', ',' and '-'")
+        self.extra_lines()
+        if shutil.which("sbatch") is None:
+            raise ConfigError("slurm", "sbatch", "Slurm's sbatch is not on PATH",
+                              "a machine with Slurm's client commands (a cluster's login node)")
+        return self
+
+    def extra_lines(self) -> list[str]:
+        """The sbatch file's '#SBATCH' lines (blank lines and '#' comments skipped)."""
+        if self.sbatch_file is None:
+            return []
+        path = Path(self.sbatch_file)
+        if not path.is_file():
+            raise ConfigError("sbatch_file", str(path), "no such file", "a file of '#SBATCH ...' lines")
+        lines = []
+        for number, line in enumerate(path.read_text().splitlines(), 1):
+            line = line.strip()
+            if not line or (line.startswith("#") and not line.startswith("#SBATCH")):
+                continue
+            if not line.startswith("#SBATCH "):
+                raise ConfigError("sbatch_file", f"{path}:{number}", f"not an #SBATCH line: {line!r}",
+                                  "lines of the form '#SBATCH --option=value'")
+            lines.append(line)
+        return lines
+
+
+def time_limit_seconds(limit: str) -> int:
+    """sbatch's --time in seconds: M, M:S, H:M:S, D-H, D-H:M or D-H:M:S."""
+    text = str(limit).strip()
+    match = re.fullmatch(r"(?:(\d+)-)?(\d+)(?::(\d+))?(?::(\d+))?", text)
+    if not match:
+        raise ConfigError("time_limit", limit, "not a Slurm time limit",
+                          "minutes, MM:SS, HH:MM:SS, D-HH, D-HH:MM or D-HH:MM:SS")
+    days, a, b, c = match.groups()
+    if days is not None:  # D-H[:M[:S]]
+        seconds = int(days) * 86400 + int(a) * 3600 + int(b or 0) * 60 + int(c or 0)
+    elif c is not None:  # H:M:S
+        seconds = int(a) * 3600 + int(b) * 60 + int(c)
+    elif b is not None:  # M:S
+        seconds = int(a) * 60 + int(b)
+    else:  # M
+        seconds = int(a) * 60
+    if seconds <= 0:
+        raise ConfigError("time_limit", limit, "a job needs some time", "a positive time limit")
+    return seconds
+
+
+# ---- how a study's runs are dispatched --------------------------------------
+# None: run here (the default); a Submission: submit them; COLLECT: run none,
+# summarise those finished (the report job).
+COLLECT = "collect"
+_dispatch: contextvars.ContextVar = contextvars.ContextVar("dispatch", default=None)
+
+
+@dataclass
+class Submission:
+    options: SlurmOptions
+    command: list[str]  # the study's command line (without the program), for the report job
+    study: str
+
+
+class Submitted(Exception):
+    """Every unfinished run of a study is submitted (not an error): the
+    jobs, for the command to print."""
+
+    def __init__(self, jobs: list[tuple[str, str]], folder: Path):
+        self.jobs, self.folder = jobs, folder
+        super().__init__(", ".join(f"{name}: job {job}" for name, job in jobs))
+
+
+@contextlib.contextmanager
+def dispatching(how):
+    token = _dispatch.set(how)
+    try:
+        yield
+    finally:
+        _dispatch.reset(token)
+
+
+def dispatch():
+    return _dispatch.get()
+
+
+def run_case_program() -> str:
+    """The run-case executable the jobs call: this one."""
+    found = shutil.which("run-case")
+    here = Path(sys.executable).with_name("run-case")
+    return str(here if here.exists() else Path(found).resolve() if found else "run-case")
+
+
+def _header(name: str, n_tasks: int, log: Path, options: SlurmOptions, extra: list[str]) -> list[str]:
+    lines = ["#!/bin/bash", f"#SBATCH --job-name={name}", f"#SBATCH --ntasks={n_tasks}",
+             f"#SBATCH --time={options.time_limit}", f"#SBATCH --output={log}", "#SBATCH --open-mode=append"]
+    lines += [f"#SBATCH --partition={options.partition}"] if options.partition else []
+    lines += [f"#SBATCH --account={options.account}"] if options.account else []
+    return lines + extra
+
+
+def run_script(run_dir: Path, n_procs: int, study: str, options: SlurmOptions, cwd: Path) -> str:
+    """The batch script of one run: run it to its end time, writing and
+    stopping when Slurm's signal comes, and requeue while it is not finished."""
+    run_dir = Path(run_dir).resolve()
+    folder = run_dir.parent
+    lines = _header(f"{study}-{run_dir.name}", n_procs, folder / SCRIPTS / f"{run_dir.name}.log", options,
+                    options.extra_lines())
+    lines += [f"#SBATCH --signal=B:TERM@{options.stop_before}", "#SBATCH --requeue", "",
+              f"# Written by run-case {study} --slurm: runs {run_dir} to its end time.",
+              "# Slurm signals this shell before the time limit; run-case then has the solver",
+              "# write its time and stop (exit 130), and the job requeues itself to go on.",
+              f"cd {shlex.quote(str(cwd))}",
+              'echo "run-case job $SLURM_JOB_ID (restart ${SLURM_RESTART_COUNT:-0}) on $(hostname) at $(date -Is)"',
+              f"{shlex.quote(run_case_program())} run --resume {shlex.quote(str(run_dir))} --quiet &",
+              "pid=$!",
+              "trap 'kill -TERM $pid' TERM",
+              "wait $pid; code=$?",
+              "while kill -0 $pid 2>/dev/null; do wait $pid; code=$?; done  # the trap ends the first wait early",
+              f"if [ $code -eq {STOPPED} ]; then",
+              '    echo "run-case: stopped before the time limit at $(date -Is): requeued"',
+              "    scontrol requeue $SLURM_JOB_ID",
+              "fi",
+              "exit $code", ""]
+    return "\n".join(lines)
+
+
+def report_script(folder: Path, command: list[str], study: str, options: SlurmOptions, cwd: Path) -> str:
+    """The batch script of the study's summary, figures and report, after its runs."""
+    folder = Path(folder).resolve()
+    lines = _header(f"{study}-report", 1, folder / SCRIPTS / "report.log", options, options.extra_lines())
+    lines += ["", f"# Written by run-case {study} --slurm: after the runs, the study's summary,",
+              "# figures and report from the runs finished (--collect runs none).",
+              f"cd {shlex.quote(str(cwd))}",
+              " ".join(shlex.quote(a) for a in [run_case_program(), *command, "--collect"]) + "; code=$?",
+              "# the report of what there is, even when a run did not finish (the summary says which)",
+              f"{shlex.quote(run_case_program())} report {shlex.quote(str(folder))} || code=$?",
+              "exit $code", ""]
+    return "\n".join(lines)
+
+
+def sbatch(script: Path, *options: str) -> str:
+    """Submit a script; its job id."""
+    done = subprocess.run(["sbatch", "--parsable", *options, str(script)], capture_output=True, text=True)
+    if done.returncode != 0:
+        raise ConfigError("slurm", str(script), f"sbatch refused it: {done.stderr.strip()}",
+                          "options the cluster accepts (partition, account, time limit)")
+    return done.stdout.strip().split(";")[0]
+
+
+def write_job_record(run_dir: Path, job: str, script: Path) -> None:
+    atomic_write(Path(run_dir) / JOB_RECORD, json.dumps(
+        {"job_id": job, "script": str(script), "submitted": time.strftime("%Y-%m-%dT%H:%M:%S%z")}, indent=2) + "\n")
+
+
+def job_record(run_dir: Path) -> dict | None:
+    path = Path(run_dir) / JOB_RECORD
+    return json.loads(path.read_text()) if path.exists() else None
+
+
+def job_fields(job: str) -> dict[str, str] | None:
+    """Slurm's fields of a job (`scontrol show job -o`), None when Slurm
+    no longer knows it (purged after MinJobAge) or cannot be asked."""
+    if shutil.which("scontrol") is None:
+        return None
+    done = subprocess.run(["scontrol", "show", "job", "-o", str(job)], capture_output=True, text=True)
+    if done.returncode != 0 or not done.stdout.strip():
+        return None
+    return dict(re.findall(r"(\w+)=(\S*)", done.stdout.splitlines()[0]))
+
+
+def job_state(run_dir: Path) -> str | None:
+    """The Slurm state of the job a run was submitted as, in words; None
+    for a run not submitted."""
+    record = job_record(run_dir)
+    return None if record is None else _state_of(record["job_id"])
+
+
+def report_job_state(folder: Path) -> str | None:
+    """The Slurm state of a study folder's report job; None if it has none."""
+    path = Path(folder) / SCRIPTS / "report.json"
+    return _state_of(json.loads(path.read_text())["job_id"]) if path.exists() else None
+
+
+def _state_of(job: str) -> str:
+    fields = job_fields(job)
+    if fields is None:
+        return f"Slurm job {job}: no longer known to Slurm"
+    state, reason = fields.get("JobState", "?"), fields.get("Reason", "None")
+    restarts = int(fields.get("Restarts", "0") or 0)
+    text = f"Slurm job {job}: {state.lower()}"
+    if state == "PENDING" and reason not in ("None", ""):
+        text += f" ({reason})"
+    if restarts:
+        text += f", requeued {restarts} time{'s' if restarts > 1 else ''}"
+    if state in ("FAILED", "TIMEOUT", "NODE_FAIL", "OUT_OF_MEMORY", "CANCELLED", "BOOT_FAIL", "DEADLINE"):
+        text += f" (exit code {fields.get('ExitCode', '?')}, reason {reason})"
+    return text
+
+
+def submit_plan(plan, folder: Path, submission: Submission, prepare, finished, log=print):
+    """Write every unfinished run of `plan` (prepare(run, out): its run
+    directory, as a local run would write it) and its batch script, submit
+    them, then the report job after them; raises Submitted with the jobs."""
+    folder = Path(folder)
+    scripts = folder / SCRIPTS
+    scripts.mkdir(parents=True, exist_ok=True)
+    cwd = Path.cwd()
+    jobs = []
+    for run in plan:
+        out = folder / run.name
+        if finished(run, out):
+            log(f"run-case: {run.name}: finished before, not submitted")
+            continue
+        prepare(run, out)
+        script = scripts / f"{run.name}.sbatch"
+        atomic_write(script, run_script(out, run.cfg.n_procs, submission.study, submission.options, cwd))
+        job = sbatch(script)
+        write_job_record(out, job, script)
+        log(f"run-case: {run.name}: {run.label}: submitted as Slurm job {job} ({script})")
+        jobs.append((run.name, job))
+    script = scripts / "report.sbatch"
+    atomic_write(script, report_script(folder, submission.command, submission.study, submission.options, cwd))
+    after = ["--dependency=afterany:" + ":".join(job for _, job in jobs)] if jobs else []
+    job = sbatch(script, *after)
+    atomic_write(scripts / "report.json", json.dumps({"job_id": job, "after": [j for _, j in jobs]}, indent=2) + "\n")
+    log(f"run-case: the summary, figures and report: Slurm job {job}, after the runs ({script})")
+    raise Submitted(jobs + [("report", job)], folder)

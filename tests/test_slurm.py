@@ -1,0 +1,189 @@
+"""`run-case <study> --slurm` against a real Slurm: Debian's slurmctld, slurmd
+and munge started on this machine for the module (one node, its CPUs, a
+short MaxTime, everything in a temporary folder, its own ports, localhost
+only), and stopped whatever happens.  `make deps` installs the packages."""
+import json
+import os
+import shutil
+import socket
+import subprocess
+import tempfile
+import time
+from pathlib import Path
+
+import pytest
+
+from pycase import cli, slurm
+from pycase.config import ConfigError
+from pycase.run import Run
+from reference_runs import assert_same_statistics, read_reference, read_run
+
+pytestmark = pytest.mark.solver
+DAEMONS = ("munged", "slurmctld", "slurmd")
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _config(root: Path, node: str) -> str:
+    return "\n".join([
+        "ClusterName=pycase-test", f"SlurmctldHost={node}(127.0.0.1)",
+        f"SlurmctldPort={_free_port()}", f"SlurmdPort={_free_port()}",
+        "AuthType=auth/munge", f"AuthInfo=socket={root}/socket/munge.socket", "CredType=cred/munge",
+        # what works without cgroups or accounting (a container, as root)
+        "ProctrackType=proctrack/linuxproc", "TaskPlugin=task/none", "JobAcctGatherType=jobacct_gather/none",
+        "SelectType=select/cons_tres", "SelectTypeParameters=CR_Core", "SchedulerType=sched/backfill",
+        f"StateSaveLocation={root}/state", f"SlurmdSpoolDir={root}/spool",
+        f"SlurmctldPidFile={root}/slurmctld.pid", f"SlurmdPidFile={root}/slurmd.pid",
+        f"SlurmctldLogFile={root}/log/slurmctld.log", f"SlurmdLogFile={root}/log/slurmd.log",
+        "SlurmUser=root", "SlurmdUser=root", "ReturnToService=2", "JobRequeue=1",
+        "MinJobAge=1800",  # finished jobs stay known to scontrol for the test's checks
+        "KillWait=10",
+        f"NodeName={node} NodeAddr=127.0.0.1 CPUs={os.cpu_count()} State=UNKNOWN",
+        f"PartitionName=test Nodes={node} Default=YES MaxTime=10 State=UP", ""])
+
+
+@pytest.fixture(scope="module")
+def slurm_cluster():
+    """A one-node Slurm on localhost: {'SLURM_CONF': path}."""
+    missing = [tool for tool in (*DAEMONS, "sbatch", "scontrol", "sinfo") if shutil.which(tool) is None]
+    assert not missing, f"{missing} not installed: make deps installs slurm-wlm and munge"
+    if os.geteuid() != 0:
+        pytest.skip("the test's Slurm runs its daemons as root (SlurmdUser=root)")
+    # munged wants its socket's folder and every one above it searchable by
+    # all: pytest's own temporary folders are not (0700)
+    root = Path(tempfile.mkdtemp(prefix="pycase-slurm-"))
+    root.chmod(0o755)
+    for sub, mode in (("munge", 0o700), ("socket", 0o755), ("state", 0o700), ("spool", 0o700), ("log", 0o700)):
+        (root / sub).mkdir(mode=mode)
+    key = root / "munge" / "munge.key"
+    key.write_bytes(os.urandom(1024))
+    key.chmod(0o400)
+    conf = root / "slurm.conf"
+    conf.write_text(_config(root, socket.gethostname().split(".")[0]))
+    env = dict(os.environ, SLURM_CONF=str(conf))
+    started = []
+    try:
+        started.append(subprocess.Popen(
+            ["munged", "-F", f"--key-file={key}", f"--socket={root}/socket/munge.socket",
+             f"--pid-file={root}/munge/munged.pid", f"--log-file={root}/munge/munged.log",
+             f"--seed-file={root}/munge/seed"], env=env))
+        _wait(lambda: (root / "socket" / "munge.socket").exists(), 30, "munged's socket")
+        for daemon in ("slurmctld", "slurmd"):
+            started.append(subprocess.Popen([daemon, "-D"], env=env, stdout=subprocess.DEVNULL,
+                                            stderr=subprocess.DEVNULL))
+        _wait(lambda: subprocess.run(["sinfo", "-h", "-o", "%t"], env=env, capture_output=True,
+                                     text=True).stdout.strip() == "idle", 60, "the node idle in sinfo")
+        yield {"SLURM_CONF": str(conf)}
+    finally:
+        # the jobs first (their processes belong to slurmstepd, not to the daemons), then the daemons
+        subprocess.run(["scancel", "--full", "--partition=test"], env=env, capture_output=True)
+        with_jobs = lambda: subprocess.run(["squeue", "-h"], env=env, capture_output=True, text=True).stdout
+        deadline = time.time() + 30
+        while started and with_jobs().strip() and time.time() < deadline:
+            time.sleep(1)
+        for proc in reversed(started):
+            proc.terminate()
+        for proc in reversed(started):
+            try:
+                proc.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+        shutil.rmtree(root, ignore_errors=True)
+
+
+def _wait(ready, seconds: float, what: str) -> None:
+    deadline = time.time() + seconds
+    while not ready():
+        assert time.time() < deadline, f"Slurm test set-up: no {what} after {seconds} s"
+        time.sleep(0.5)
+
+
+def test_time_limit_formats():
+    """sbatch's --time formats in seconds, and what is refused."""
+    assert [slurm.time_limit_seconds(t) for t in ("3", "2:30", "1:00:00", "1-2", "1-2:3", "1-0:0:5")] == \
+        [180, 150, 3600, 93600, 93780, 86405]
+    for bad in ("0", "1h", "", "-3"):
+        with pytest.raises(ConfigError):
+            slurm.time_limit_seconds(bad)
+
+
+def test_bad_slurm_options_are_refused_before_anything_is_written(tmp_path, capsys):
+    extra = tmp_path / "extra.sbatch"
+    extra.write_text("#SBATCH --qos=short\n--mem=4G\n")
+    for options, said in ((["--time-limit", "2", "--stop-before", "120"], "stop_before"),
+                          (["--time-limit", "2h"], "time_limit"), (["--partition", "a b"], "partition"),
+                          (["--sbatch-file", str(extra)], "not an #SBATCH line")):
+        out = tmp_path / "study"
+        assert cli.main(["loop-study", "--preset", "smoke", "--slurm", *options, "--out", str(out)]) == 2
+        assert said in capsys.readouterr().err and not out.exists()
+
+
+def _released(env: dict) -> None:
+    """Slurm holds a requeued job for 2 minutes (its fixed BeginTime after a
+    requeue); the test lets it go at once."""
+    pending = subprocess.run(["squeue", "-h", "-t", "PD", "-o", "%i %r"], env=env, capture_output=True,
+                             text=True).stdout.split("\n")
+    for job, reason in (line.split() for line in pending if line.strip()):
+        if reason == "BeginTime":
+            subprocess.run(["scontrol", "update", f"JobId={job}", "StartTime=now"], env=env, capture_output=True)
+
+
+def test_a_study_runs_as_slurm_jobs_stopped_at_their_limit_and_requeued(slurm_cluster, tmp_path, monkeypatch,
+                                                                          capsys, built):
+    """The smoke loop study (two runs) as Slurm jobs whose 2-minute limit,
+    with the runs asked to stop 50 s before it, is shorter than a run (about
+    110 s each on one core, measured): each
+    run is stopped by its limit at least once, requeued and resumed, and
+    finishes; its results are the local run's (the stored smoke reference)
+    within their statistical error; the report job ran after both; and
+    `run-case status` told the states on the way."""
+    for name, value in slurm_cluster.items():
+        monkeypatch.setenv(name, value)
+    monkeypatch.chdir(tmp_path)
+    env = dict(os.environ)
+    folder = tmp_path / "loops"
+    extra = tmp_path / "extra.sbatch"
+    extra.write_text("# the site's own lines, copied into every script\n#SBATCH --comment=pycase-test\n")
+    assert cli.main(["loop-study", "--preset", "smoke", "--slurm", "--time-limit", "2", "--stop-before", "50",
+                     "--sbatch-file", str(extra), "--out", str(folder)]) == 0
+    printed = capsys.readouterr().out
+    runs = ("dem-flat", "dem-openfoam")
+    jobs = {name: slurm.job_record(folder / name)["job_id"] for name in runs}
+    report_job = json.loads((folder / "slurm" / "report.json").read_text())["job_id"]
+    assert f"submitted as Slurm job {jobs['dem-flat']}" in printed and "after the runs" in printed
+    script = (folder / "slurm" / "dem-openfoam.sbatch").read_text()
+    assert "#SBATCH --signal=B:TERM@50" in script and "#SBATCH --comment=pycase-test" in script
+    assert "#SBATCH --ntasks=1" in script and f"run --resume {folder / 'dem-openfoam'}" in script
+
+    seen = []
+    deadline = time.time() + 40 * 60
+    while time.time() < deadline:
+        _released(env)
+        assert cli.main(["status", str(folder)]) == 0
+        seen += capsys.readouterr().out.splitlines()
+        report_state = (slurm.job_fields(report_job) or {}).get("JobState")
+        if report_state not in ("PENDING", "RUNNING", "CONFIGURING", "COMPLETING", None):
+            break
+        time.sleep(5)
+    fields = {name: slurm.job_fields(job) for name, job in jobs.items()}
+    report_fields = slurm.job_fields(report_job)
+    logs = {name: (folder / "slurm" / f"{name}.log").read_text() for name in runs}
+    assert report_fields["JobState"] == "COMPLETED", (report_fields, logs)
+    for name in runs:
+        assert Run(folder / name).finished, logs[name]
+        assert fields[name]["JobState"] == "COMPLETED"
+        assert int(fields[name]["Restarts"]) >= 1 and "requeued" in logs[name], logs[name]  # stopped by its limit
+        assert fields[name]["EndTime"] <= report_fields["StartTime"]  # ISO times: the report after the runs
+    assert (folder / "report.md").exists() and (folder / "convergence.csv").exists()
+    assert "# DEM-loop study" in (folder / "report.md").read_text()
+    # what status told on the way: a run's job pending or running, then requeued; the report job waiting
+    run_lines = [line for line in seen if "/dem-" in line]
+    assert any(f"Slurm job {jobs['dem-openfoam']}: running" in line for line in run_lines)
+    assert any("requeued" in line for line in run_lines)
+    assert any(f"summary and report: Slurm job {report_job}: pending (Dependency)" in line for line in seen)
+    # OpenFOAM's loop on one process is the smoke reference's case: stopped and resumed, the same statistics
+    assert_same_statistics(read_run(folder / "dem-openfoam"), read_reference("smoke"))
