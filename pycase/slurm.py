@@ -1,12 +1,12 @@
 """Studies as Slurm jobs (`run-case <study> --slurm`; docs/clusters.md).
 
 A study submitted to Slurm is generated here as it would be for a local
-run (its run directories, case.json and all), then each unfinished run
-becomes one batch job that runs `run-case run --resume DIR` on the run's own
-process count.  Slurm signals the job's shell `stop_before` seconds before
+run (its run directories, case.json and all), then its unfinished runs
+become a job array, one task per run (one array per process count), each
+task running `run-case run --resume DIR` on its run's process count.  Slurm signals the job's shell `stop_before` seconds before
 its time limit (`#SBATCH --signal=B:TERM@S`); the script passes the signal
-to run-case, which has the solver write its time and stop (exit 130), and
-the job requeues itself (`scontrol requeue`: the same job id, pending
+to run-case, which has the solver write its time and stop, and
+the task requeues itself (`scontrol requeue`: the same job id, pending
 again) until its run is finished.  One more job, dependent on all of them
 (`afterany`), runs the study's own command with `--collect`: the summary,
 figures and report of every run finished, without running any.
@@ -33,8 +33,9 @@ from .config import ConfigError
 
 JOB_RECORD = ".slurm-job.json"
 SCRIPTS = "slurm"  # the study folder's subfolder of job scripts and their logs
-# Exit code of run-case stopped on request (cli.main): the job requeues on it
-STOPPED = 130
+# Whether a run directory holds its finished run (a task's script asks it
+# when run-case has ended: finished, or stopped by the signal, or failed)
+FINISHED_CHECK = "import sys; from pycase.run import Run; sys.exit(0 if Run(sys.argv[1]).finished else 1)"
 
 
 @dataclass
@@ -154,29 +155,51 @@ def _header(name: str, n_tasks: int, log: Path, options: SlurmOptions, extra: li
     return lines + extra
 
 
-def run_script(run_dir: Path, n_procs: int, study: str, options: SlurmOptions, cwd: Path) -> str:
-    """The batch script of one run: run it to its end time, writing and
-    stopping when Slurm's signal comes, and requeue while it is not finished."""
-    run_dir = Path(run_dir).resolve()
-    folder = run_dir.parent
-    lines = _header(f"{study}-{run_dir.name}", n_procs, folder / SCRIPTS / f"{run_dir.name}.log", options,
-                    options.extra_lines())
-    lines += [f"#SBATCH --signal=B:TERM@{options.stop_before}", "#SBATCH --requeue", "",
-              f"# Written by run-case {study} --slurm: runs {run_dir} to its end time.",
+def array_name(n_procs: int) -> str:
+    """The job array of a study's runs on n_procs processes (slurm/<name>.sbatch)."""
+    return f"runs-np{n_procs}"
+
+
+def run_log(folder: Path, n_procs: int, index: int) -> Path:
+    """The Slurm log of one task of the array (its --output)."""
+    return Path(folder).resolve() / SCRIPTS / f"{array_name(n_procs)}-{index}.log"
+
+
+def array_script(run_dirs: list[Path], n_procs: int, study: str, options: SlurmOptions, cwd: Path) -> str:
+    """The batch script of a study's runs on n_procs processes, a job array
+    with one task per run: each task runs its run to the end time, writing
+    and stopping when Slurm's signal comes, and requeues itself while the
+    run is not finished.  `sbatch --array=I` on it runs task I alone."""
+    run_dirs = [Path(d).resolve() for d in run_dirs]
+    folder = run_dirs[0].parent
+    log = run_log(folder, n_procs, 0).with_name(f"{array_name(n_procs)}-%a.log")
+    lines = _header(f"{study}-{array_name(n_procs)}", n_procs, log, options, options.extra_lines())
+    lines += [f"#SBATCH --array=0-{len(run_dirs) - 1}", f"#SBATCH --signal=B:TERM@{options.stop_before}",
+              "#SBATCH --requeue", "",
+              f"# Written by run-case {study} --slurm: task I runs runs[I] to its end time.",
               "# Slurm signals this shell before the time limit; run-case then has the solver",
-              "# write its time and stop (exit 130), and the job requeues itself to go on.",
+              "# write its time and stop, and the task requeues itself to go on.",
+              "runs=(", *[f"    {shlex.quote(str(d))}  # task {i}" for i, d in enumerate(run_dirs)], ")",
+              'run_dir="${runs[$SLURM_ARRAY_TASK_ID]}"',
               f"cd {shlex.quote(str(cwd))}",
-              'echo "run-case job $SLURM_JOB_ID (restart ${SLURM_RESTART_COUNT:-0}) on $(hostname) at $(date -Is)"',
-              f"{shlex.quote(run_case_program())} run --resume {shlex.quote(str(run_dir))} --quiet &",
+              'echo "run-case: task ${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID} (restart ${SLURM_RESTART_COUNT:-0})'
+              ' on $(hostname) at $(date -Is): $run_dir"',
+              f'{shlex.quote(run_case_program())} run --resume "$run_dir" --quiet &',
               "pid=$!",
-              "trap 'kill -TERM $pid' TERM",
-              "wait $pid; code=$?",
-              "while kill -0 $pid 2>/dev/null; do wait $pid; code=$?; done  # the trap ends the first wait early",
-              f"if [ $code -eq {STOPPED} ]; then",
+              "signalled=0",
+              "trap 'signalled=1; kill -TERM $pid 2>/dev/null' TERM",
+              "wait $pid",
+              "while kill -0 $pid 2>/dev/null; do wait $pid; done  # the trap ends the first wait early",
+              "# what the run's files say, not an exit code: the signal may come as the run ends",
+              f"if {shlex.quote(sys.executable)} -c {shlex.quote(FINISHED_CHECK)} \"$run_dir\"; then",
+              "    exit 0",
+              "elif [ $signalled -eq 1 ]; then",
               '    echo "run-case: stopped before the time limit at $(date -Is): requeued"',
-              "    scontrol requeue $SLURM_JOB_ID",
+              '    scontrol requeue "${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}"',
+              "    exit 0",
               "fi",
-              "exit $code", ""]
+              'echo "run-case: $run_dir did not finish and was not stopped by the time limit (its log says why)"',
+              "exit 1", ""]
     return "\n".join(lines)
 
 
@@ -203,9 +226,10 @@ def sbatch(script: Path, *options: str) -> str:
     return done.stdout.strip().split(";")[0]
 
 
-def write_job_record(run_dir: Path, job: str, script: Path) -> None:
+def write_job_record(run_dir: Path, job: str, script: Path, log: Path) -> None:
     atomic_write(Path(run_dir) / JOB_RECORD, json.dumps(
-        {"job_id": job, "script": str(script), "submitted": time.strftime("%Y-%m-%dT%H:%M:%S%z")}, indent=2) + "\n")
+        {"job_id": job, "script": str(script), "log": str(log),
+         "submitted": time.strftime("%Y-%m-%dT%H:%M:%S%z")}, indent=2) + "\n")
 
 
 def job_record(run_dir: Path) -> dict | None:
@@ -255,25 +279,32 @@ def _state_of(job: str) -> str:
 
 def submit_plan(plan, folder: Path, submission: Submission, prepare, finished, log=print):
     """Write every unfinished run of `plan` (prepare(run, out): its run
-    directory, as a local run would write it) and its batch script, submit
-    them, then the report job after them; raises Submitted with the jobs."""
+    directory, as a local run would write it), submit them as job arrays
+    (one per process count: a task's --ntasks is its array's), then the
+    report job after them; raises Submitted with the jobs."""
     folder = Path(folder)
     scripts = folder / SCRIPTS
     scripts.mkdir(parents=True, exist_ok=True)
     cwd = Path.cwd()
-    jobs = []
+    groups: dict[int, list] = {}
     for run in plan:
         out = folder / run.name
         if finished(run, out):
             log(f"run-case: {run.name}: finished before, not submitted")
             continue
         prepare(run, out)
-        script = scripts / f"{run.name}.sbatch"
-        atomic_write(script, run_script(out, run.cfg.n_procs, submission.study, submission.options, cwd))
-        job = sbatch(script)
-        write_job_record(out, job, script)
-        log(f"run-case: {run.name}: {run.label}: submitted as Slurm job {job} ({script})")
-        jobs.append((run.name, job))
+        groups.setdefault(run.cfg.n_procs, []).append((run, out))
+    jobs = []
+    for n_procs, members in groups.items():
+        script = scripts / f"{array_name(n_procs)}.sbatch"
+        atomic_write(script, array_script([out for _, out in members], n_procs, submission.study,
+                                          submission.options, cwd))
+        array = sbatch(script)
+        for index, (run, out) in enumerate(members):
+            task = f"{array}_{index}"
+            write_job_record(out, task, script, run_log(folder, n_procs, index))
+            log(f"run-case: {run.name}: {run.label}: submitted as Slurm job {task} ({script})")
+        jobs.append((array_name(n_procs), array))
     script = scripts / "report.sbatch"
     atomic_write(script, report_script(folder, submission.command, submission.study, submission.options, cwd))
     after = ["--dependency=afterany:" + ":".join(job for _, job in jobs)] if jobs else []

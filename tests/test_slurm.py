@@ -134,7 +134,7 @@ def _released(env: dict) -> None:
 
 def test_a_study_runs_as_slurm_jobs_stopped_at_their_limit_and_requeued(slurm_cluster, tmp_path, monkeypatch,
                                                                           capsys, built):
-    """The smoke loop study (two runs) as Slurm jobs whose 2-minute limit,
+    """The smoke loop study (two runs) as a Slurm job array whose 2-minute limit,
     with the runs asked to stop 50 s before it, is shorter than a run (about
     110 s each on one core, measured): each
     run is stopped by its limit at least once, requeued and resumed, and
@@ -152,12 +152,16 @@ def test_a_study_runs_as_slurm_jobs_stopped_at_their_limit_and_requeued(slurm_cl
                      "--sbatch-file", str(extra), "--out", str(folder)]) == 0
     printed = capsys.readouterr().out
     runs = ("dem-flat", "dem-openfoam")
-    jobs = {name: slurm.job_record(folder / name)["job_id"] for name in runs}
+    records = {name: slurm.job_record(folder / name) for name in runs}
+    jobs = {name: record["job_id"] for name, record in records.items()}
     report_job = json.loads((folder / "slurm" / "report.json").read_text())["job_id"]
+    array = jobs["dem-flat"].split("_")[0]
+    assert [jobs[name] for name in runs] == [f"{array}_0", f"{array}_1"]  # the study is one job array
     assert f"submitted as Slurm job {jobs['dem-flat']}" in printed and "after the runs" in printed
-    script = (folder / "slurm" / "dem-openfoam.sbatch").read_text()
+    script = (folder / "slurm" / "runs-np1.sbatch").read_text()
     assert "#SBATCH --signal=B:TERM@50" in script and "#SBATCH --comment=pycase-test" in script
-    assert "#SBATCH --ntasks=1" in script and f"run --resume {folder / 'dem-openfoam'}" in script
+    assert "#SBATCH --ntasks=1" in script and "#SBATCH --array=0-1" in script
+    assert f"{folder / 'dem-openfoam'}  # task 1" in script
 
     seen = []
     deadline = time.time() + 40 * 60
@@ -171,7 +175,7 @@ def test_a_study_runs_as_slurm_jobs_stopped_at_their_limit_and_requeued(slurm_cl
         time.sleep(5)
     fields = {name: slurm.job_fields(job) for name, job in jobs.items()}
     report_fields = slurm.job_fields(report_job)
-    logs = {name: (folder / "slurm" / f"{name}.log").read_text() for name in runs}
+    logs = {name: Path(records[name]["log"]).read_text() for name in runs}
     assert report_fields["JobState"] == "COMPLETED", (report_fields, logs)
     for name in runs:
         assert Run(folder / name).finished, logs[name]
@@ -187,3 +191,42 @@ def test_a_study_runs_as_slurm_jobs_stopped_at_their_limit_and_requeued(slurm_cl
     assert any(f"summary and report: Slurm job {report_job}: pending (Dependency)" in line for line in seen)
     # OpenFOAM's loop on one process is the smoke reference's case: stopped and resumed, the same statistics
     assert_same_statistics(read_run(folder / "dem-openfoam"), read_reference("smoke"))
+
+
+@pytest.mark.parametrize("case", ["finishes", "stopped", "finishes-as-signalled", "fails"])
+def test_a_task_script_decides_by_the_runs_files(case, tmp_path, monkeypatch):
+    """A task's script, run here with stand-ins for run-case and scontrol:
+    it completes when the run finished, requeues only when the run was
+    stopped by the signal and did not finish, even when the signal comes as
+    the run ends (run-case's exit code is not what decides), and fails when
+    the run failed by itself."""
+    bin_dir = tmp_path / "bin"
+    bin_dir.mkdir()
+    (bin_dir / "scontrol").write_text(f"#!/bin/bash\necho \"$@\" >> {tmp_path}/scontrol.calls\n")
+    behaviour = {  # the stand-in run-case: what it does, and on SIGTERM
+        "finishes": "touch \"$3/finished\"; exit 0",
+        "stopped": "sleep 30 > /dev/null & s=$!; trap 'kill $s; exit 130' TERM; wait",
+        "finishes-as-signalled": "sleep 30 > /dev/null & s=$!; trap 'kill $s; touch \"$3/finished\"; exit 143' TERM; wait",
+        "fails": "exit 1",
+    }[case]
+    (bin_dir / "run-case").write_text(f"#!/bin/bash\n{behaviour}\n")
+    for tool in ("scontrol", "run-case"):
+        (bin_dir / tool).chmod(0o755)
+    monkeypatch.setattr(slurm, "run_case_program", lambda: str(bin_dir / "run-case"))
+    monkeypatch.setattr(slurm, "FINISHED_CHECK",
+                        "import os, sys; sys.exit(0 if os.path.exists(sys.argv[1] + '/finished') else 1)")
+    run_dir = tmp_path / "study" / "run-a"
+    run_dir.mkdir(parents=True)
+    script = tmp_path / "task.sbatch"
+    script.write_text(slurm.array_script([run_dir], 1, "test-study", slurm.SlurmOptions(), tmp_path))
+    env = dict(os.environ, PATH=f"{bin_dir}:{os.environ['PATH']}", SLURM_ARRAY_JOB_ID="41",
+               SLURM_ARRAY_TASK_ID="0")
+    proc = subprocess.Popen(["bash", str(script)], env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            text=True)
+    if case in ("stopped", "finishes-as-signalled"):
+        time.sleep(1.0)  # the stand-in is waiting; Slurm's signal comes
+        proc.send_signal(15)
+    out, _ = proc.communicate(timeout=30)
+    calls = (tmp_path / "scontrol.calls").read_text() if (tmp_path / "scontrol.calls").exists() else ""
+    assert (proc.returncode, calls) == {"finishes": (0, ""), "stopped": (0, "requeue 41_0\n"),
+                                        "finishes-as-signalled": (0, ""), "fails": (1, "")}[case], out
