@@ -209,22 +209,18 @@ def _parser() -> argparse.ArgumentParser:
     sp.add_argument("--out", type=Path, help="study folder (default runs/single-phase-<preset>-<wall function>)")
     _slurm_options(sp)
 
-    for name, text in (("mesh-study", "one case on the paper's three meshes (about 6e4, 9e4, 1.1e5 cells on paper)"),
-                       ("time-study", "one case averaged over windows ending at 1, 1.25 and 1.5 x the end time "
-                                      "(paper: 4, 5, 6 s)"),
-                       ("coupling-study", "one case at CFD steps of 1e-3, 5e-4 and 2e-4 s (the paper's), the DEM "
-                                          "step kept: each against the paper's step"),
-                       ("loop-study", "one case with the flat DEM loop (one process, round wall) and OpenFOAM's "
-                                      "loop: the flat against OpenFOAM's"),
-                       ("pressure-gradient-study", "one case with the paper's F_p = -V_p grad p and with OpenFOAM's "
-                                                   "rho_f V_p DU_f/Dt: the paper's against OpenFOAM's, with each "
-                                                   "run's momentum balance")):
+    # The studies that set each run against the last (studies.AGAINST_THE_LAST), and the time
+    # study, which averages one run over several windows (after the mesh study, as in the docs)
+    convergence = [(s.command, s.help, True, s.dem_loop_option) for s in studies.AGAINST_THE_LAST.values()]
+    convergence.insert(1, ("time-study", "one case averaged over windows ending at 1, 1.25 and 1.5 x the end time "
+                                         "(paper: 4, 5, 6 s)", False, True))
+    for name, text, several_runs, dem_loop_option in convergence:
         conv = sub.add_parser(name, help=text)
         conv.add_argument("--preset", default="quick", choices=list(PRESETS), help="the mesh and timing preset (default quick)")
         _case_options(conv)
-        if name != "time-study":
+        if several_runs:
             conv.add_argument("--jobs", type=int, default=1, metavar="J", help="runs at a time (default 1)")
-        if name != "loop-study":  # the loop study runs both loops
+        if dem_loop_option:
             conv.add_argument("--dem-loop", choices=DEM_LOOPS,
                               help="the DEM loop of every run (default: the preset's, OpenFOAM's); flat runs one "
                                    "process unless --np says otherwise")
@@ -456,17 +452,11 @@ def cmd_single_phase(args) -> int:
 def cmd_convergence(args) -> int:
     folder = _study_folder(args)
     case = dict(_study_case(args), end_time=args.end_time, window=args.window)
-    if args.command != "loop-study":
+    if hasattr(args, "dem_loop"):  # not the loop study, which runs both loops
         case["dem_loop"] = args.dem_loop
-    if args.command == "mesh-study":
-        lines, paths = studies.mesh_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs, **case)
-    elif args.command == "coupling-study":
-        lines, paths = studies.coupling_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs, **case)
-    elif args.command == "loop-study":
-        lines, paths = studies.loop_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs, **case)
-    elif args.command == "pressure-gradient-study":
-        lines, paths = studies.pressure_gradient_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs,
-                                                       **case)
+    if args.command in studies.AGAINST_THE_LAST:
+        lines, paths = studies.against_the_last(args.command, args.preset, folder, jobs=args.jobs,
+                                                n_procs=args.n_procs, **case)
     else:
         lines, paths = studies.time_study(args.preset, folder, n_procs=args.n_procs, **case)
     for line in lines:
@@ -581,9 +571,8 @@ def main(argv: list[str] | None = None) -> int:
         with runner.stop_on_signals(), slurm.dispatching(_dispatch(args, sys.argv[1:] if argv is None else argv)):
             return {"run": cmd_run, "post": cmd_post, "models": cmd_models, "table2": cmd_study,
                     "lift-study": cmd_study, "modulation-study": cmd_study, "report": cmd_report, "publish": cmd_publish,
-                    "status": cmd_status, "single-phase": cmd_single_phase, "mesh-study": cmd_convergence,
-                    "time-study": cmd_convergence, "coupling-study": cmd_convergence, "loop-study": cmd_convergence,
-                    "pressure-gradient-study": cmd_convergence, "bench": cmd_bench}[args.command](args)
+                    "status": cmd_status, "single-phase": cmd_single_phase, "time-study": cmd_convergence,
+                    **dict.fromkeys(studies.AGAINST_THE_LAST, cmd_convergence), "bench": cmd_bench}[args.command](args)
     except runner.Interrupted as e:
         print(f"run-case: {e}", file=sys.stderr)
         return 130

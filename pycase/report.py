@@ -19,18 +19,16 @@ import numpy as np
 from .atomic import atomic_write
 from .post.readers import read_columns
 from .post.results import MID_RADIUS, area_mean, ring_nearest
-from .studies import P_SIGMAS, SIGMAS, TABLE2_GROUPS
+from .studies import AGAINST_THE_LAST, P_SIGMAS, SIGMAS, TABLE2_GROUPS
 
 
-# A convergence study's kind by its study.json, or (folders written before
-# it) by its first run's name, and the reference its runs are set against
-# (the plan's last run)
-CONVERGENCE_KINDS = {"mesh": "Mesh", "time": "Simulated-time", "coupling": "Coupling-interval", "loop": "DEM-loop",
-                     "pressure-gradient": "Pressure-gradient"}
-CONVERGENCE_RUN_PREFIXES = (("mesh", "Mesh"), ("dt-", "Coupling-interval"), ("dem-", "DEM-loop"))
-CONVERGENCE_REFERENCES = {"Mesh": "the finest mesh", "Simulated-time": "the longest time",
-                          "Coupling-interval": "the paper's CFD step", "DEM-loop": "OpenFOAM's DEM loop",
-                          "Pressure-gradient": "OpenFOAM's pressure-gradient force, the form of every earlier run"}
+# A convergence study's heading and the reference its runs are set against
+# (the plan's last run), by its study.json's kind: the studies of
+# studies.AGAINST_THE_LAST and the time study; folders written before
+# study.json existed are told by their first run's name
+CONVERGENCE_KINDS = {"time": ("Simulated-time", "the longest time"),
+                     **{s.kind: (s.heading, s.reference) for s in AGAINST_THE_LAST.values()}}
+CONVERGENCE_RUN_PREFIXES = (("mesh", "mesh"), ("dt-", "coupling"), ("dem-", "loop"))
 
 
 @dataclass
@@ -536,10 +534,11 @@ def report(path: Path) -> Path:
         with open(path / "convergence.csv") as f:
             table = list(csv.DictReader(f))
         first = table[0]["run"] if table else ""
-        kind = CONVERGENCE_KINDS.get(_study_record(path).get("study")) or next(
-            (k for prefix, k in CONVERGENCE_RUN_PREFIXES if first.startswith(prefix)), "Simulated-time")
-        lines += [f"# {kind} study: {path.name}", "",
-                  f"Each run against the last ({CONVERGENCE_REFERENCES[kind]}): the largest difference over "
+        kind = _study_record(path).get("study") or next(
+            (k for prefix, k in CONVERGENCE_RUN_PREFIXES if first.startswith(prefix)), "time")
+        heading, reference = CONVERGENCE_KINDS[kind]
+        lines += [f"# {heading} study: {path.name}", "",
+                  f"Each run against the last ({reference}): the largest difference over "
                   "the rings of each profile relative to the reference profile's largest value, of the "
                   "area-mean alpha_p (d_alpha_p_mean), of I and of the collision rates in the pressure window "
                   "(pp, pw) relative to the reference's, with the combined standard error on the same scale. "

@@ -634,12 +634,12 @@ def _results_of(run_dir: Path) -> dict:
     return {"summary": summary, "profiles": profiles}
 
 
-def _each_against_the_last(plan: list[PlannedRun], folder: Path, jobs: int, quiet: bool, log, study: str,
-                           title: str, parameter: tuple[str, object]) -> tuple[list[dict], list[Path]]:
+def _each_against_the_last(plan: list[PlannedRun], folder: Path, jobs: int, quiet: bool, log,
+                           study: "AgainstTheLast", title: str) -> tuple[list[dict], list[Path]]:
     """Run a plan whose last run is the reference, compare each run with it
-    (convergence.csv) and draw them side by side against `parameter`
-    (its axis label and a function of a run's config; None: a choice, not a
-    number, so no figure of I against it)."""
+    (convergence.csv) and draw them side by side against the study's
+    parameter (its axis label and a function of a run's config; None: a
+    choice, not a number, so no figure of I against it)."""
     results = run_plan(plan, folder, jobs, quiet, log)
     done = {r.run.name: _results_of(r.directory) for r in results if r.ok}
     last = done.get(plan[-1].name)
@@ -648,15 +648,15 @@ def _each_against_the_last(plan: list[PlannedRun], folder: Path, jobs: int, quie
     extra = [{"n_cells": ogrid(r.run.cfg.mesh).n_cells, "dt_cfd_s": r.run.cfg.timing.dt_cfd,
               "end_time_s": r.run.cfg.timing.end_time} for r in results]
     paths = [_write_convergence(folder, _convergence_lines(entries, reference, extra)),
-             write_study_record(folder, study.removesuffix("-study"), plan[-1].cfg.preset, plan)]
+             write_study_record(folder, study.kind, plan[-1].cfg.preset, plan)]
     runs = [r for r in results if r.ok]
     if runs:
         axis = None
-        if parameter is not None:
-            label, value_of = parameter
+        if study.parameter is not None:
+            label, value_of = study.parameter
             axis = (label, [value_of(r.run.cfg) for r in runs])
-        paths += plots.compare_runs(Path(folder) / "figures", study, title, [(r.run.label, r.directory) for r in runs],
-                                    parameter=axis)
+        paths += plots.compare_runs(Path(folder) / "figures", study.command, title,
+                                    [(r.run.label, r.directory) for r in runs], parameter=axis)
     return _read_convergence(folder), paths
 
 
@@ -664,46 +664,49 @@ def _case_title(cfg: CaseConfig) -> str:
     return f"C_v {cfg.cv * 100:g} %, U_f {cfg.uf:g} m/s, d {cfg.dp * 1e3:g} mm"
 
 
-def mesh_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = False,
-               log=print, **case) -> tuple[list[dict], list[Path]]:
-    """The case on three meshes; each compared with the finest (convergence.csv, figures)."""
-    plan = mesh_plan(preset, n_procs=n_procs, **case)
-    return _each_against_the_last(plan, folder, jobs, quiet, log, "mesh-study",
-                                  f"Mesh study: {_case_title(plan[1].cfg)} (preset {preset})",
-                                  ("cells (–)", lambda cfg: ogrid(cfg.mesh).n_cells))
+@dataclass(frozen=True)
+class AgainstTheLast:
+    """A study of one case run several ways, each run set against the plan's
+    last (the reference), as the mesh study sets each mesh against the
+    finest: convergence.csv, study.json and figures.  A new study of this
+    kind is a plan function and one entry of AGAINST_THE_LAST; the CLI's
+    subcommand and the report's heading come from the entry."""
+    command: str  # run-case <command>
+    kind: str  # study.json's "study"
+    help: str
+    heading: str  # the report's "# <heading> study"; the figures' title
+    reference: str  # what the last run is, in the report's words
+    plan: object  # (preset, **case) -> list[PlannedRun], the reference last
+    parameter: tuple[str, object] | None = None  # the figures' axis: label, value of a run's config (None: a choice)
+    dem_loop_option: bool = True  # takes --dem-loop for all its runs (not the loop study, which runs both)
 
 
-def coupling_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = False,
-                   log=print, **case) -> tuple[list[dict], list[Path]]:
-    """The case at CFD steps of 1e-3, 5e-4 and 2e-4 s (the paper's), each
-    compared with the paper's step (convergence.csv, figures): whether a
-    longer coupling interval changes the results beyond their noise."""
-    plan = coupling_plan(preset, n_procs=n_procs, **case)
+AGAINST_THE_LAST = {study.command: study for study in (
+    AgainstTheLast("mesh-study", "mesh", "one case on the paper's three meshes (about 6e4, 9e4, 1.1e5 cells on paper)",
+                   "Mesh", "the finest mesh", mesh_plan, ("cells (–)", lambda cfg: ogrid(cfg.mesh).n_cells)),
+    AgainstTheLast("coupling-study", "coupling", "one case at CFD steps of 1e-3, 5e-4 and 2e-4 s (the paper's), the "
+                   "DEM step kept: each against the paper's step", "Coupling-interval", "the paper's CFD step",
+                   coupling_plan, ("CFD step (s)", lambda cfg: cfg.timing.dt_cfd)),
+    AgainstTheLast("loop-study", "loop", "one case with the flat DEM loop (one process, round wall) and OpenFOAM's "
+                   "loop: the flat against OpenFOAM's", "DEM-loop", "OpenFOAM's DEM loop", loop_plan,
+                   dem_loop_option=False),
+    AgainstTheLast("pressure-gradient-study", "pressure-gradient", "one case with the paper's F_p = -V_p grad p and "
+                   "with OpenFOAM's rho_f V_p DU_f/Dt: the paper's against OpenFOAM's, with each run's momentum "
+                   "balance", "Pressure-gradient", "OpenFOAM's pressure-gradient force, the form of every earlier run",
+                   pressure_gradient_plan),
+)}
+
+
+def against_the_last(command: str, preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None,
+                     quiet: bool = False, log=print, **case) -> tuple[list[dict], list[Path]]:
+    """Run the study AGAINST_THE_LAST[command] on one case and set each run
+    against the last (convergence.csv with each run's momentum balance,
+    study.json, figures); returns convergence.csv's lines and the paths written."""
+    study = AGAINST_THE_LAST[command]
+    plan = study.plan(preset, n_procs=n_procs, **case)
     cfg = plan[-1].cfg
-    return _each_against_the_last(plan, folder, jobs, quiet, log, "coupling-study",
-                                  f"Coupling interval: {_case_title(cfg)} (preset {preset}, DEM step "
-                                  f"{cfg.timing.dt_dem:g} s)", ("CFD step (s)", lambda c: c.timing.dt_cfd))
-
-
-def loop_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = False,
-               log=print, **case) -> tuple[list[dict], list[Path]]:
-    """The case with the flat DEM loop and with OpenFOAM's loop, the flat
-    against OpenFOAM's (convergence.csv, figures): whether the flat loop's
-    results agree with the default loop's within their noise."""
-    plan = loop_plan(preset, n_procs=n_procs, **case)
-    return _each_against_the_last(plan, folder, jobs, quiet, log, "loop-study",
-                                  f"DEM loops: {_case_title(plan[-1].cfg)} (preset {preset})", None)
-
-
-def pressure_gradient_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None,
-                            quiet: bool = False, log=print, **case) -> tuple[list[dict], list[Path]]:
-    """The case with the paper's F_p and with OpenFOAM's carrier-acceleration
-    form, the paper's against OpenFOAM's (convergence.csv with each run's
-    momentum balance, figures): what the frictional gradient's force on the
-    beads changes in the slip, I and the solids' profile."""
-    plan = pressure_gradient_plan(preset, n_procs=n_procs, **case)
-    return _each_against_the_last(plan, folder, jobs, quiet, log, "pressure-gradient-study",
-                                  f"Pressure-gradient force: {_case_title(plan[-1].cfg)} (preset {preset})", None)
+    title = f"{study.heading} study: {_case_title(cfg)} (preset {preset}, DEM step {cfg.timing.dt_dem:g} s)"
+    return _each_against_the_last(plan, folder, jobs, quiet, log, study, title)
 
 
 def time_study(preset: str, folder: Path, n_procs: int | None = None, quiet: bool = False, log=print,
