@@ -65,6 +65,7 @@ def _study_case(args) -> dict:
 STUDY_EXIT_CODES = """exit codes: 0 every run finished; 1 a run failed (the others still ran; see
 summary.csv); 2 bad input (nothing was written or run); 130 stopped on
 request (the same command continues where it stopped)."""
+CONVERGENCE_EXIT_CODES = STUDY_EXIT_CODES.replace("summary.csv", "convergence.csv")
 STUDY_EPILOGS = {
     "table2": """examples:
   run-case table2 --preset quick --np 2                 the nine rows as seven runs
@@ -84,6 +85,31 @@ STUDY_EPILOGS = {
   run-case report runs/modulation-study-quick-rows1_2_3
 
 """ + STUDY_EXIT_CODES,
+    "mesh-study": """examples:
+  run-case mesh-study --preset paper --case 1 --end-time 4 --window 2 --jobs 2 --np 1
+  run-case report runs/mesh-study-paper-row1-4s-w2s
+
+""" + CONVERGENCE_EXIT_CODES,
+    "time-study": """examples:
+  run-case time-study --preset paper --case 1           one run to 6 s, averaged 2-4, 3-5, 4-6 s
+  run-case report runs/time-study-paper-row1
+
+""" + CONVERGENCE_EXIT_CODES,
+    "coupling-study": """examples:
+  run-case coupling-study --preset quick --case 2 --end-time 3 --window 1 --jobs 2 --np 1
+  run-case report runs/coupling-study-quick-row2-3s-w1s
+
+""" + CONVERGENCE_EXIT_CODES,
+    "loop-study": """examples:
+  run-case loop-study --preset quick --case 1 --end-time 1 --window 0.4 --jobs 2 --np 1
+  run-case report runs/loop-study-quick-row1-1s-w0.4s
+
+""" + CONVERGENCE_EXIT_CODES,
+    "pressure-gradient-study": """examples:
+  run-case pressure-gradient-study --preset quick --case 1 --end-time 3 --window 1 --jobs 2 --dem-loop flat
+  run-case report runs/pressure-gradient-study-quick-row1-3s-w1s
+
+""" + CONVERGENCE_EXIT_CODES,
 }
 
 EPILOG = """examples:
@@ -215,7 +241,8 @@ def _parser() -> argparse.ArgumentParser:
     convergence.insert(1, ("time-study", "one case averaged over windows ending at 1, 1.25 and 1.5 x the end time "
                                          "(paper: 4, 5, 6 s)", False, True))
     for name, text, several_runs, dem_loop_option in convergence:
-        conv = sub.add_parser(name, help=text)
+        conv = sub.add_parser(name, help=text, description=text, epilog=STUDY_EPILOGS[name],
+                              formatter_class=argparse.RawDescriptionHelpFormatter)
         conv.add_argument("--preset", default="quick", choices=list(PRESETS), help="the mesh and timing preset (default quick)")
         _case_options(conv)
         if several_runs:
