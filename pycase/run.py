@@ -14,8 +14,11 @@ from pathlib import Path
 
 from . import casegen, foamenv, runner
 from .config import CaseConfig, ConfigError, retimed
+from .locks import run_lock
 from .post.results import post_process
 from .post.readers import read_results
+from .progress import run_status
+from .timedirs import is_finished, latest_time
 
 # Settings that do not change the case's results: a run directory may be
 # resumed with others (e.g. one written before the setting existed)
@@ -67,13 +70,13 @@ class Run:
 
     @property
     def latest_time(self) -> float:
-        return runner.latest_time(self.path)
+        return latest_time(self.path)
 
     @property
     def finished(self) -> bool:
         """Its results are written and its latest time is the case's end time."""
         stored = self.stored_config
-        return stored is not None and same_case(stored, self.config) and runner.is_finished(self.path, self.config)
+        return stored is not None and same_case(stored, self.config) and is_finished(self.path, self.config)
 
     def retimes(self) -> bool:
         """Whether the case continues the directory's run to another end time
@@ -121,7 +124,7 @@ class Run:
         (runner.run_solver)."""
         retiming = self.check(retime)
         if retiming:
-            with runner.run_lock(self.path):
+            with run_lock(self.path):
                 kept = casegen.retime(self.path, self.config)
             log(f"run-case: {self.path}: end time now {self.config.timing.end_time:g} s, averaged over "
                 f"{self.config.timing.average_start:g}-{self.config.timing.average_end:g} s"
@@ -161,7 +164,7 @@ class Run:
 
     def status(self) -> str:
         """Where the run stands, from its files alone (run-case status)."""
-        return runner.run_status(self.path)
+        return run_status(self.path)
 
     def results(self) -> tuple[dict, dict]:
         """The post-processed results: summary.json and profiles.csv (column -> array)."""

@@ -1,4 +1,6 @@
-"""Run a generated case: mesh, check, (decompose), solve, (reconstruct).
+"""Run a generated case: mesh, check, (decompose), solve, (reconstruct),
+holding the run's lock (locks), watching for divergence (watch), showing
+progress (progress), and stopping on request with a restartable time.
 
 Every tool writes its own log.<tool> in the run directory.  The solver's
 output is followed line by line with PyFoam's log analyser, which feeds a
@@ -10,12 +12,9 @@ startFrom latestTime); the mesh is only made once.
 """
 from __future__ import annotations
 
-import collections
 import contextlib
-import math
 import os
 import signal
-import socket
 import subprocess
 import sys
 import threading
@@ -26,21 +25,13 @@ from rich.console import Console
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
 from . import foamenv
-from .timedirs import is_finished, latest_time, set_aside_incomplete_times, time_dirs  # noqa: F401 (runner.is_finished, runner.latest_time for callers)
-from .logs import CONTINUITY, COURANT, KINETIC, MASS, RESIDUAL, TIME, latest_parcels, log_progress, solver_analyzer
 from .casegen import read_config
-
-class RunError(RuntimeError):
-    pass
-
-
-class Interrupted(RunError):
-    """The run was stopped on request after writing a restartable time."""
-
-
-class Diverged(RunError):
-    """The solver was stopped because its numbers blew up."""
-
+from .errors import Diverged, Interrupted, RunError  # noqa: F401 (runner.RunError, runner.Interrupted: what a run raises)
+from .locks import note_solver, run_lock
+from .logs import latest_parcels, solver_analyzer
+from .progress import StatusLines
+from .timedirs import latest_time, set_aside_incomplete_times, time_dirs
+from .watch import SolverWatch
 
 # ---- stopping on request (Ctrl-C, SIGTERM) --------------------------------
 # The case's controlDict sets OptimisationSwitches/stopAtWriteNowSignal to
@@ -89,167 +80,7 @@ def stop_on_signals():
             signal.signal(sig, handler)
 
 
-# ---- one run directory, one run at a time -----------------------------------
-LOCK_NAME = ".run-case.lock"
-
-
-@contextlib.contextmanager
-def run_lock(run_dir: Path):
-    """Hold run_dir/.run-case.lock while running: its first line names the
-    owner's process id and machine, later lines the solver's (note_solver).
-    A second run on the same directory is refused while any of them lives; a
-    lock whose processes are all gone (kill -9) is taken over.  A lock taken
-    on another machine (a shared file system) cannot be checked from here:
-    it is refused, saying which machine, until it is removed, unless it was
-    taken by this same Slurm job (its id in the lock): a job requeued onto
-    another node runs only after Slurm has ended its previous instance."""
-    path = Path(run_dir) / LOCK_NAME
-    job = os.environ.get("SLURM_JOB_ID")
-    for _ in range(2):
-        try:
-            fd = os.open(path, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o644)
-            break
-        except FileExistsError:
-            alive, host = lock_holders(run_dir), lock_host(run_dir)
-            elsewhere = host not in (None, socket.gethostname())
-            if elsewhere and job is not None and lock_slurm_job(run_dir) == job:
-                path.unlink(missing_ok=True)  # this job's own lock from its previous instance
-                continue
-            if alive:
-                raise RunError(f"{run_dir} is in use by process {alive[0]} (lock {path}): another run-case "
-                               f"is running this directory; wait for it or stop it first") from None
-            if elsewhere:
-                raise RunError(f"{run_dir} was locked on {host} (lock {path}), which this machine cannot "
-                               f"check: if no run-case runs it there any more, remove the lock") from None
-            path.unlink(missing_ok=True)  # stale: its processes are gone
-    else:
-        raise RunError(f"could not take the lock {path}")
-    with os.fdopen(fd, "w") as f:
-        f.write(f"run-case {os.getpid()} {time.strftime('%Y-%m-%dT%H:%M:%S')} {socket.gethostname()}"
-                + (f" slurm-job={job}" if job else "") + "\n")
-    try:
-        yield
-    finally:
-        path.unlink(missing_ok=True)
-
-
-def note_solver(run_dir: Path, pid: int) -> None:
-    """Record the solver's process id in the run's lock (an orphaned solver
-    keeps the directory locked until it is gone)."""
-    path = Path(run_dir) / LOCK_NAME
-    if path.exists():
-        with open(path, "a") as f:
-            f.write(f"solver {pid}\n")
-
-
-def _lock_pids(path: Path) -> list[int]:
-    pids = []
-    with contextlib.suppress(OSError):
-        for line in path.read_text().splitlines():
-            parts = line.split()
-            if len(parts) >= 2 and parts[1].isdigit():
-                pids.append(int(parts[1]))
-    return pids
-
-
-def _alive(pid: int) -> bool:
-    """Does the process exist (a zombie, exited but not yet reaped, does not)?"""
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        return True
-    with contextlib.suppress(OSError, IndexError):
-        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
-    return True
-
-
-def lock_host(run_dir: Path) -> str | None:
-    """The machine named in run_dir's lock (None: no lock, or one without)."""
-    with contextlib.suppress(OSError, IndexError):
-        parts = (Path(run_dir) / LOCK_NAME).read_text().splitlines()[0].split()
-        return parts[3] if len(parts) >= 4 else None
-    return None
-
-
-def lock_slurm_job(run_dir: Path) -> str | None:
-    """The Slurm job named in run_dir's lock (None: no lock, or not taken in a job)."""
-    with contextlib.suppress(OSError, IndexError):
-        for part in (Path(run_dir) / LOCK_NAME).read_text().splitlines()[0].split()[4:]:
-            if part.startswith("slurm-job="):
-                return part.removeprefix("slurm-job=")
-    return None
-
-
-def lock_holders(run_dir: Path) -> list[int]:
-    """The living processes named in run_dir's lock (empty: free)."""
-    path = Path(run_dir) / LOCK_NAME
-    return [pid for pid in _lock_pids(path) if _alive(pid)] if path.exists() else []
-
-
-# ---- watching the solver for divergence -----------------------------------
-
-
-class SolverWatch:
-    """Reads the solver log line by line and says when a run has blown up:
-    NaN or inf anywhere in the numbers, a Courant number beyond COURANT_MAX,
-    a continuity error beyond CONTINUITY_MAX, or particles whose mean speed
-    exceeds SPEED_FACTOR x U_f.  Limits: a sound run of this case has Courant
-    numbers below 0.5 and local continuity errors below 1e-4 (measured over
-    the presets); particles move at about U_f."""
-
-    COURANT_MAX = 20.0
-    CONTINUITY_MAX = 1e-2
-    SPEED_FACTOR = 20.0
-
-    def __init__(self, uf: float, dt_cfd: float):
-        self.uf, self.dt_cfd = uf, dt_cfd
-        self.time = math.nan
-        self.mass = 0.0
-
-    def line(self, text: str) -> str | None:
-        """A diagnosis if this line shows divergence, else None."""
-        text = text.strip()
-        if m := TIME.match(text):
-            self.time = float(m.group(1))
-            return None
-        when = f"at t = {self.time:g} s"
-        if m := COURANT.match(text):
-            mean, peak = float(m.group(1)), float(m.group(2))
-            if not (math.isfinite(mean) and math.isfinite(peak)):
-                return f"the Courant number is {peak} {when}: the velocity field holds NaN/inf ({self._cause()})"
-            if peak > self.COURANT_MAX:
-                return (f"the Courant number reached {peak:.3g} (mean {mean:.3g}) {when}, beyond "
-                        f"{self.COURANT_MAX:g}: the CFD step {self.dt_cfd:g} s is too large for this mesh and "
-                        f"speed, or the velocity is blowing up ({self._cause()})")
-        elif m := CONTINUITY.match(text):
-            err = float(m.group(1))
-            if not math.isfinite(err) or err > self.CONTINUITY_MAX:
-                return (f"the continuity error reached {err:.3g} {when} (sound runs: < 1e-4): the pressure "
-                        f"solution failed ({self._cause()})")
-        elif m := RESIDUAL.search(text):
-            field, initial, final = m.group(1), float(m.group(2)), float(m.group(3))
-            if not (math.isfinite(initial) and math.isfinite(final)):
-                return f"the {field} solver returned a residual of {final} {when}: {field} holds NaN/inf ({self._cause()})"
-        elif m := MASS.match(text):
-            self.mass = float(m.group(1))
-        elif m := KINETIC.match(text):
-            energy = float(m.group(1))
-            if not math.isfinite(energy):
-                return f"the particles' kinetic energy is {energy} {when} (a particle's velocity is NaN/inf; {self._cause()})"
-            if self.mass > 0:
-                speed = math.sqrt(2 * energy / self.mass)
-                if speed > self.SPEED_FACTOR * self.uf:
-                    return (f"the particles' mean speed reached {speed:.3g} m/s {when}, over {self.SPEED_FACTOR:g} "
-                            f"x U_f: contact forces are not resolved (DEM step or overlaps at injection; "
-                            f"{self._cause()})")
-        return None
-
-    def _cause(self) -> str:
-        return f"likely causes: the CFD step {self.dt_cfd:g} s, the mesh, or the loading"
-
-
+# ---- the solver and OpenFOAM's tools ----------------------------------------
 def run_tool(run_dir: Path, args: list[str], log_name: str | None = None) -> None:
     """Run one OpenFOAM tool in run_dir with its log; raise with the log's tail on failure."""
     log = run_dir / f"log.{log_name or args[0]}"
@@ -259,90 +90,6 @@ def run_tool(run_dir: Path, args: list[str], log_name: str | None = None) -> Non
     if proc.returncode != 0:
         tail = "".join(log.read_text(errors="replace").splitlines(keepends=True)[-25:])
         raise RunError(f"{' '.join(args)} failed (exit {proc.returncode}); see {log}:\n{tail}")
-
-
-# A run whose output goes to a file (nohup, a batch job) or that is one of a
-# study's gets a status line this often instead of the live bar, which a file
-# cannot show
-STATUS_EVERY_S = 60.0
-
-
-def _minutes(seconds: float) -> str:
-    return f"{seconds / 60:.0f} min" if seconds >= 60 else f"{seconds:.0f} s"
-
-
-class StatusLines:
-    """Progress as plain lines: the first once the solver reports a time, then
-    one every `every` seconds of wall time.  The ETA is the remaining
-    simulated time at the rate over the last RATE_LINES lines (about 10 min):
-    a step costs more as the pipe fills, and a pause (a suspended job) leaves
-    the rate once it is that far back.  None before a minute of it."""
-
-    RATE_LINES = 10
-
-    def __init__(self, name: str, start_time: float, end_time: float, log, every: float = STATUS_EVERY_S,
-                 clock=time.monotonic):
-        self.name, self.start_time, self.end_time, self.log = name, start_time, end_time, log
-        self.every, self.clock, self.t0, self.last = every, clock, clock(), None
-        self.history = collections.deque([(self.t0, start_time)], maxlen=self.RATE_LINES)
-
-    def line(self, t: float, parcels: int | None) -> str:
-        now = self.clock()
-        (then, t_then), elapsed = self.history[0], now - self.t0
-        eta = (f"ETA {_minutes((self.end_time - t) * (now - then) / (t - t_then))}"
-               if t > t_then and now - then >= self.every else "ETA not yet known")
-        count = "particles not yet counted" if parcels is None else f"{parcels} particles in the pipe"
-        return f"run-case: {self.name}: t = {t:.4f} / {self.end_time:g} s, {count}, {_minutes(elapsed)} elapsed, {eta}"
-
-    def update(self, t: float | None, parcels: int | None) -> bool:
-        """Log a line if one is due; returns whether it did."""
-        if t is None:
-            return False
-        now = self.clock()
-        if self.last is not None and now - self.last < self.every:
-            return False
-        self.last = now
-        self.log(self.line(t, parcels))
-        self.history.append((now, t))
-        return True
-
-
-# ---- the state of a run directory (run-case status) -------------------------
-# A running solver writes to its log every step; a log this long unchanged
-# means a suspended job (or a stuck one)
-QUIET_LOG_S = 300.0
-
-
-def run_status(run_dir: Path, now: float | None = None) -> str:
-    """One line on a run directory: running (with its time, particles, rate
-    and ETA), stopped (where, and how to continue), finished or not started."""
-    run_dir = Path(run_dir)
-    cfg = read_config(run_dir)
-    end, written = cfg.timing.end_time, latest_time(run_dir)
-    log = run_dir / f"log.{foamenv.SOLVER}"
-    if is_finished(run_dir, cfg):
-        return f"finished: t = {end:g} s, results in {run_dir / 'results'}"
-    if not log.exists():
-        return f"not started (no solver log); end time {end:g} s"
-    progress = log_progress(log)
-    t = progress["time"] if progress["time"] is not None else written
-    parts = [f"t = {t:.4f} / {end:g} s", f"written {written:g} s",
-             "particles not yet counted" if progress["parcels"] is None else
-             f"{progress['parcels']} particles in the pipe"]
-    if progress["rate"]:
-        parts.append(f"{60 * progress['rate']:.3g} s of simulated time a minute")
-    holders, host = lock_holders(run_dir), lock_host(run_dir)
-    elsewhere = host not in (None, socket.gethostname())
-    if not holders and not elsewhere:
-        more = f", about {_minutes((end - written) / progress['rate'])} more" if progress["rate"] else ""
-        return (f"stopped: {', '.join(parts)}; continue with run-case run --resume {run_dir}{more}")
-    quiet = (time.time() if now is None else now) - log.stat().st_mtime
-    if quiet > QUIET_LOG_S:
-        parts.append(f"the log has not changed for {_minutes(quiet)} (suspended?)")
-    elif progress["rate"]:
-        parts.append(f"ETA {_minutes((end - t) / progress['rate'])}")
-    who = f"on {host}, by its lock" if elsewhere else f"process {holders[0]}"
-    return f"running ({who}): {', '.join(parts)}"
 
 
 def _stderr_line(line: str) -> None:

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pycase import cli, runner
+from pycase import cli, locks, timedirs
 from reference_runs import assert_same_statistics, read_reference, read_run
 
 pytestmark = pytest.mark.solver
@@ -75,7 +75,7 @@ def test_interrupted_run_resumes_to_the_same_result(tmp_path, built):
     text = proc.communicate(timeout=300)[0]
     assert proc.returncode == 130, text
     assert "stopped on request" in text and "--resume" in text
-    written = runner.latest_time(out)
+    written = timedirs.latest_time(out)
     assert t_term - 1e-9 <= written < 2 * WRITE_INTERVAL  # where it stopped, not at the last regular write
 
     proc = _start(["run", "--resume", str(out), "--quiet"], log, t_kill)
@@ -85,13 +85,13 @@ def test_interrupted_run_resumes_to_the_same_result(tmp_path, built):
     # The orphaned solver dies at its next write to the closed pipe; until
     # then it holds the directory's lock (a resume is refused meanwhile)
     deadline = time.monotonic() + 60
-    while runner.lock_holders(out) and time.monotonic() < deadline:
+    while locks.lock_holders(out) and time.monotonic() < deadline:
         time.sleep(0.2)
-    assert not runner.lock_holders(out)
+    assert not locks.lock_holders(out)
     # Only the regular writes: the last multiple of the write interval the
     # solver reached (the step of the log's last "Time =" may have been cut
     # before its write)
-    killed_at = runner.latest_time(out)
+    killed_at = timedirs.latest_time(out)
     reached = _solver_time(log)
     regular = {round(math.floor(t / WRITE_INTERVAL + 1e-6) * WRITE_INTERVAL, 9) for t in (reached, reached - CFD_STEP)}
     assert round(killed_at, 9) in regular, (killed_at, reached)
@@ -100,12 +100,12 @@ def test_interrupted_run_resumes_to_the_same_result(tmp_path, built):
     assert cli.main(["run", "--resume", str(out), "--quiet"]) == 0
     # Written at the end time and on the write grid (the fields and the
     # profile plane), also after a stop between writes
-    assert runner.latest_time(out) == pytest.approx(0.2)
+    assert timedirs.latest_time(out) == pytest.approx(0.2)
     sampled = [float(p.name) for p in (out / "postProcessing" / "profilePlane").iterdir()]
     assert all(abs(t / WRITE_INTERVAL - round(t / WRITE_INTERVAL)) < 1e-6 for t in sampled), sorted(sampled)
     assert max(sampled) == pytest.approx(0.2)
     summary, prof = read_run(out)
     assert summary["simulated_time_s"] == pytest.approx(0.2)
     assert_same_statistics((summary, prof), read_reference("smoke"))
-    assert not (out / runner.LOCK_NAME).exists()
+    assert not (out / locks.LOCK_NAME).exists()
     assert "DEM loop: flat arrays" in log.read_text()

@@ -7,8 +7,11 @@ import subprocess
 
 import pytest
 
-from pycase import logs, runner
-from pycase.runner import LOCK_NAME, RunError, SolverWatch, StatusLines
+from pycase import locks, logs, progress, runner, timedirs
+from pycase.errors import RunError
+from pycase.locks import LOCK_NAME
+from pycase.progress import StatusLines
+from pycase.watch import SolverWatch
 
 DIVIDER = b"\n// ************************************************************************* //\n"
 
@@ -50,11 +53,11 @@ def test_divergence_is_diagnosed(bad, words):
 
 
 def test_second_run_on_a_directory_is_refused(tmp_path):
-    with runner.run_lock(tmp_path):
+    with locks.run_lock(tmp_path):
         assert (tmp_path / LOCK_NAME).read_text().split()[1] == str(os.getpid())
-        assert runner.lock_host(tmp_path) == socket.gethostname()
+        assert locks.lock_host(tmp_path) == socket.gethostname()
         with pytest.raises(RunError, match="in use by process"):
-            with runner.run_lock(tmp_path):
+            with locks.run_lock(tmp_path):
                 pass
     assert not (tmp_path / LOCK_NAME).exists()  # released
 
@@ -63,7 +66,7 @@ def test_lock_of_a_dead_process_is_taken_over(tmp_path):
     dead = subprocess.Popen(["true"])
     dead.wait()
     (tmp_path / LOCK_NAME).write_text(f"run-case {dead.pid} 2026-12-13T00:00:00\n")
-    with runner.run_lock(tmp_path):
+    with locks.run_lock(tmp_path):
         assert (tmp_path / LOCK_NAME).read_text().split()[1] == str(os.getpid())
 
 
@@ -73,7 +76,7 @@ def test_a_living_solver_keeps_the_lock(tmp_path):
     try:
         (tmp_path / LOCK_NAME).write_text(f"run-case {dead.pid} 2026\nsolver {alive.pid}\n")
         with pytest.raises(RunError, match=str(alive.pid)):
-            with runner.run_lock(tmp_path):
+            with locks.run_lock(tmp_path):
                 pass
     finally:
         alive.kill()
@@ -98,10 +101,10 @@ def test_half_written_times_are_set_aside(tmp_path):
     _write_time(tmp_path, "0.1", fields)
     _write_time(tmp_path, "0.15", fields, cut=500)   # killed while writing k.water
     _write_time(tmp_path, "0.2", fields[:2])          # killed before k.water
-    moved = runner.set_aside_incomplete_times(tmp_path)
+    moved = timedirs.set_aside_incomplete_times(tmp_path)
     assert sorted(p.name for p in moved) == ["0.15.incomplete", "0.2.incomplete"]
-    assert runner.latest_time(tmp_path) == pytest.approx(0.1)
-    assert runner.set_aside_incomplete_times(tmp_path) == []  # nothing more to do
+    assert timedirs.latest_time(tmp_path) == pytest.approx(0.1)
+    assert timedirs.set_aside_incomplete_times(tmp_path) == []  # nothing more to do
 
 
 @pytest.mark.parametrize("written", [(), ("0.05",)])
@@ -206,23 +209,23 @@ def test_status_of_a_stopped_and_a_running_run(tmp_path):
     run_dir, log, cfg = _status_run(tmp_path)
     assert cfg.timing.end_time == 0.2
     assert logs.log_progress(log) == {"time": 0.05, "parcels": 12, "rate": pytest.approx(0.01 / 60)}
-    assert runner.run_status(run_dir) == (
+    assert progress.run_status(run_dir) == (
         f"stopped: t = 0.0500 / 0.2 s, written 0.05 s, 12 particles in the pipe, 0.01 s of simulated time a "
         f"minute; continue with run-case run --resume {run_dir}, about 15 min more")
     # A living process holds the lock: running, with the ETA; a log unchanged
     # for 10 min says so instead of an ETA
     (run_dir / LOCK_NAME).write_text(f"run-case {os.getpid()} 2026-12-13T18:00:00\n")
     mtime = log.stat().st_mtime
-    running = runner.run_status(run_dir, now=mtime + 1)
+    running = progress.run_status(run_dir, now=mtime + 1)
     assert running.startswith(f"running (process {os.getpid()}): t = 0.0500 / 0.2 s") and running.endswith(
         "0.01 s of simulated time a minute, ETA 15 min")
-    assert runner.run_status(run_dir, now=mtime + 600).endswith("the log has not changed for 10 min (suspended?)")
+    assert progress.run_status(run_dir, now=mtime + 600).endswith("the log has not changed for 10 min (suspended?)")
     # A lock taken on another machine (a shared file system): running there, as
     # far as this machine can tell; a second run here is refused, naming it
     (run_dir / LOCK_NAME).write_text("run-case 4242 2026-12-13T18:00:00 node17\n")
-    assert runner.run_status(run_dir, now=mtime + 1).startswith("running (on node17, by its lock): t = 0.0500")
+    assert progress.run_status(run_dir, now=mtime + 1).startswith("running (on node17, by its lock): t = 0.0500")
     with pytest.raises(RunError, match="locked on node17"):
-        with runner.run_lock(run_dir):
+        with locks.run_lock(run_dir):
             pass
     assert (run_dir / LOCK_NAME).exists()
 
@@ -233,17 +236,17 @@ def test_a_requeued_slurm_job_takes_over_its_own_lock_from_another_node(tmp_path
     other run (another job, or none) is refused, naming the machine."""
     lock = tmp_path / LOCK_NAME
     lock.write_text("run-case 4242 2026-12-13T18:00:00 node17 slurm-job=77\n")
-    assert runner.lock_slurm_job(tmp_path) == "77"
+    assert locks.lock_slurm_job(tmp_path) == "77"
     for job in (None, "78"):
         if job is None:
             monkeypatch.delenv("SLURM_JOB_ID", raising=False)
         else:
             monkeypatch.setenv("SLURM_JOB_ID", job)
         with pytest.raises(RunError, match="locked on node17"):
-            with runner.run_lock(tmp_path):
+            with locks.run_lock(tmp_path):
                 pass
     monkeypatch.setenv("SLURM_JOB_ID", "77")
-    with runner.run_lock(tmp_path):
+    with locks.run_lock(tmp_path):
         first = lock.read_text().split()
         assert first[1] == str(os.getpid()) and first[3] == socket.gethostname() and first[4] == "slurm-job=77"
     assert not lock.exists()
@@ -254,11 +257,11 @@ def test_status_of_finished_and_unstarted_runs_and_of_a_study_folder(tmp_path, c
 
     run_dir, log, _ = _status_run(tmp_path)
     log.unlink()
-    assert runner.run_status(run_dir) == "not started (no solver log); end time 0.2 s"
+    assert progress.run_status(run_dir) == "not started (no solver log); end time 0.2 s"
     (run_dir / "0.2").mkdir()
     (run_dir / "results").mkdir()
     (run_dir / "results" / "summary.json").write_text("{}")
-    assert runner.run_status(run_dir) == f"finished: t = 0.2 s, results in {run_dir / 'results'}"
+    assert progress.run_status(run_dir) == f"finished: t = 0.2 s, results in {run_dir / 'results'}"
     # A study folder: each run in it; a folder without runs is refused before anything is printed
     assert cli.main(["status", str(run_dir.parent)]) == 0
     assert capsys.readouterr().out == f"run-case: {run_dir}: finished: t = 0.2 s, results in {run_dir / 'results'}\n"

@@ -8,7 +8,7 @@ import shutil
 import numpy as np
 import pytest
 
-from pycase import cli, liftmap, runner
+from pycase import cli, liftmap, locks, timedirs
 from pycase.casegen import disk_estimate, read_config
 from pycase.config import WATER_DENSITY, WATER_VISCOSITY
 from pycase.post.readers import plane_samples
@@ -346,7 +346,7 @@ def test_a_finished_run_continues_to_a_later_end_time(water, tmp_path, capsys):
     # The first step's time comes before its cloud's count in the log
     assert status and status[0].startswith(f"run-case: {out}: t = 0.1002 / 0.15 s, particles not yet counted")
     assert log.read_text().count("\nTime = ") - steps_before == 250
-    assert runner.latest_time(out) == pytest.approx(0.15)
+    assert timedirs.latest_time(out) == pytest.approx(0.15)
     again = json.loads((out / "results" / "summary.json").read_text())
     assert again["simulated_time_s"] == pytest.approx(0.15)
     assert again["averaging_window_s"] == pytest.approx([0.05, 0.15])
@@ -370,8 +370,8 @@ def test_unstable_run_is_stopped_with_a_diagnosis(tmp_path, capsys, built):
     assert "run-case: error:" in err and "Traceback" not in err
     assert "at t = " in err and "likely causes" in err and "CFD step 0.025 s" in err
     assert "stopped by the divergence watch" in (out / "log.denseParticleFoamLoth").read_text()
-    assert runner.latest_time(out) < 0.2
-    assert not (out / runner.LOCK_NAME).exists()
+    assert timedirs.latest_time(out) < 0.2
+    assert not (out / locks.LOCK_NAME).exists()
 
 
 def test_window_results_of_a_finished_run(particles, tmp_path):

@@ -10,11 +10,12 @@ from pathlib import Path
 PACKAGE = Path(__file__).resolve().parents[1] / "pycase"
 
 LAYERS = [
-    {"atomic", "dem", "foamenv", "timedirs"},
-    {"mesh"},
+    {"atomic", "dem", "errors", "foamenv", "timedirs"},
+    {"mesh", "locks"},
     {"config"},
     {"casegen", "models", "forces"},
     {"logs"},
+    {"watch", "progress"},
     {"runner"},
     {"post.readers"},
     {"validation", "contacts", "render", "liftmap"},
@@ -114,5 +115,5 @@ def test_the_check_sees_backward_and_hidden_imports(tmp_path):
         f.write("\n\ndef late():\n    from . import dem\n    return dem\n")
     found = violations(copy)
     assert len(found) == 2, found
-    assert "config (layer 2) imports runner (layer 5)" in found[0]
+    assert "config (layer 2) imports runner (layer 6)" in found[0]
     assert found[1].startswith("mesh.py:") and "without a reason" in found[1]
