@@ -271,6 +271,10 @@ def _parser() -> argparse.ArgumentParser:
     rep = sub.add_parser("report", help="a Markdown report of a run or of a study folder")
     rep.add_argument("path", type=Path, help="a run directory or a study folder")
 
+    figs = sub.add_parser("figures", help="draw a study folder's figures again from its runs' result files "
+                                          "(a published folder in docs/results/ too)")
+    figs.add_argument("folder", type=Path, help="a study folder (with study.json)")
+
     pub = sub.add_parser("publish", help="a run or a study folder as small files (tables, records, figures) "
                                          "and its report written from them, e.g. into docs/results/")
     pub.add_argument("source", type=Path, help="a run directory or a study folder")
@@ -543,6 +547,12 @@ def cmd_report(args) -> int:
     return 0
 
 
+def cmd_figures(args) -> int:
+    paths = studies.study_figures(args.folder)
+    print("run-case: wrote " + (", ".join(str(p) for p in paths) or "no figures: no run of the study has results"))
+    return 0
+
+
 def cmd_publish(args) -> int:
     try:
         out = publish.publish(args.source, args.dest)
@@ -597,7 +607,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         with runner.stop_on_signals(), slurm.dispatching(_dispatch(args, sys.argv[1:] if argv is None else argv)):
             return {"run": cmd_run, "post": cmd_post, "models": cmd_models, "table2": cmd_study,
-                    "lift-study": cmd_study, "modulation-study": cmd_study, "report": cmd_report, "publish": cmd_publish,
+                    "lift-study": cmd_study, "modulation-study": cmd_study, "report": cmd_report, "figures": cmd_figures, "publish": cmd_publish,
                     "status": cmd_status, "single-phase": cmd_single_phase, "time-study": cmd_convergence,
                     **dict.fromkeys(studies.AGAINST_THE_LAST, cmd_convergence), "bench": cmd_bench}[args.command](args)
     except runner.Interrupted as e:

@@ -23,6 +23,7 @@ import numpy as np
 from . import plots, runner, slurm, validation
 from .atomic import atomic_write
 from .config import TABLE2, CaseConfig, ConfigError, make_config, retimed
+from .casegen import read_config
 from .mesh import ogrid
 from .post import results as post_results  # the module: tests replace its window_results
 from .post.readers import read_columns, read_results
@@ -291,15 +292,21 @@ def table2(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None,
     asked = {res.run.name for res in results}
     everything = results + [_as_found(run, folder) for run in plan if run.name not in asked]
     paths = [write_summary(folder, everything, by_row=True), write_study_record(folder, "table2", preset, plan)]
-    by_row = {row: res for res in everything for row in res.run.rows}
+    return results, paths + _table2_figures(folder, preset, everything)
+
+
+def _table2_figures(folder: Path, preset: str, results: list[RunResult]) -> list[Path]:
+    """One figure set per group of TABLE2_GROUPS, of its finished runs."""
+    paths = []
+    by_row = {row: res for res in results for row in res.run.rows}
     for group, (rows, xlabel, value) in TABLE2_GROUPS.items():
-        runs = [by_row[row] for row in rows if by_row[row].ok]
+        runs = [by_row[row] for row in rows if row in by_row and by_row[row].ok]
         if runs:
             title = f"Table 2 rows {', '.join(map(str, rows))} (preset {preset}): {xlabel}"
-            paths += plots.compare_runs(folder / "figures", f"table2-{group}", title,
+            paths += plots.compare_runs(Path(folder) / "figures", f"table2-{group}", title,
                                         [(r.run.label, r.directory) for r in runs],
                                         parameter=(xlabel, [value(r.run.cfg) for r in runs]))
-    return results, paths
+    return paths
 
 
 def write_study_record(folder: Path, study: str, preset: str, plan: list[PlannedRun], **extra) -> Path:
@@ -320,14 +327,16 @@ def lift_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = N
     plan = lift_plan(preset, n_procs, end_time, window, **case)
     results = run_plan(plan, folder, jobs, quiet, log)
     paths = [write_summary(folder, results, by_row=False), write_study_record(folder, "lift", preset, plan)]
+    return results, paths + _lift_figures(folder, preset, results)
+
+
+def _lift_figures(folder: Path, preset: str, results: list[RunResult]) -> list[Path]:
     runs = [r for r in results if r.ok]
-    if runs:
-        cfg = plan[0].cfg
-        title = (f"Lift models, d {cfg.dp * 1e3:g} mm, C_v {cfg.cv * 100:g} %, "
-                 f"U_f {cfg.uf:g} m/s (preset {preset})")
-        paths += plots.compare_runs(folder / "figures", "lift-study", title,
-                                    [(r.run.label, r.directory) for r in runs])
-    return results, paths
+    if not runs:
+        return []
+    cfg = runs[0].run.cfg
+    title = f"Lift models, d {cfg.dp * 1e3:g} mm, C_v {cfg.cv * 100:g} %, U_f {cfg.uf:g} m/s (preset {preset})"
+    return plots.compare_runs(Path(folder) / "figures", "lift-study", title, [(r.run.label, r.directory) for r in runs])
 
 
 def modulation_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = False,
@@ -343,6 +352,12 @@ def modulation_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | No
     results = run_plan(plan, folder, jobs, quiet, log)
     paths = [write_summary(folder, results, by_row=False),
              write_study_record(folder, "modulation", preset, plan, rows=list(rows or []))]
+    return results, paths + _modulation_figures(folder, preset, results, rows)
+
+
+def _modulation_figures(folder: Path, preset: str, results: list[RunResult], rows: list[int] | None) -> list[Path]:
+    """One figure set per case: its runs with the water run at its U_f."""
+    paths = []
     water = [r for r in results if r.run.name.startswith(WATER_RUN) and r.ok]
     for row in rows or [None]:
         runs = [r for r in results if r.ok and not r.run.name.startswith(WATER_RUN)
@@ -353,9 +368,9 @@ def modulation_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | No
         same_speed = [w for w in water if w.run.cfg.uf == cfg.uf]
         title = (f"Turbulence modulation: C_v {cfg.cv * 100:g} %, U_f {cfg.uf:g} m/s, "
                  f"d {cfg.dp * 1e3:g} mm (preset {preset})")
-        paths += plots.compare_runs(folder / "figures", "modulation-study" + (f"-row{row}" if row else ""), title,
-                                    [(r.run.label, r.directory) for r in runs + same_speed])
-    return results, paths
+        paths += plots.compare_runs(Path(folder) / "figures", "modulation-study" + (f"-row{row}" if row else ""),
+                                    title, [(r.run.label, r.directory) for r in runs + same_speed])
+    return paths
 
 
 def single_phase_plan(preset: str, wall_function: str = "standard", end_time: float | None = None,
@@ -649,15 +664,19 @@ def _each_against_the_last(plan: list[PlannedRun], folder: Path, jobs: int, quie
               "end_time_s": r.run.cfg.timing.end_time} for r in results]
     paths = [_write_convergence(folder, _convergence_lines(entries, reference, extra)),
              write_study_record(folder, study.kind, plan[-1].cfg.preset, plan)]
+    return _read_convergence(folder), paths + _against_figures(folder, study, title, results)
+
+
+def _against_figures(folder: Path, study: "AgainstTheLast", title: str, results: list[RunResult]) -> list[Path]:
     runs = [r for r in results if r.ok]
-    if runs:
-        axis = None
-        if study.parameter is not None:
-            label, value_of = study.parameter
-            axis = (label, [value_of(r.run.cfg) for r in runs])
-        paths += plots.compare_runs(Path(folder) / "figures", study.command, title,
-                                    [(r.run.label, r.directory) for r in runs], parameter=axis)
-    return _read_convergence(folder), paths
+    if not runs:
+        return []
+    axis = None
+    if study.parameter is not None:
+        label, value_of = study.parameter
+        axis = (label, [value_of(r.run.cfg) for r in runs])
+    return plots.compare_runs(Path(folder) / "figures", study.command, title,
+                              [(r.run.label, r.directory) for r in runs], parameter=axis)
 
 
 def _case_title(cfg: CaseConfig) -> str:
@@ -704,9 +723,42 @@ def against_the_last(command: str, preset: str, folder: Path, jobs: int = 1, n_p
     study.json, figures); returns convergence.csv's lines and the paths written."""
     study = AGAINST_THE_LAST[command]
     plan = study.plan(preset, n_procs=n_procs, **case)
-    cfg = plan[-1].cfg
-    title = f"{study.heading} study: {_case_title(cfg)} (preset {preset}, DEM step {cfg.timing.dt_dem:g} s)"
-    return _each_against_the_last(plan, folder, jobs, quiet, log, study, title)
+    return _each_against_the_last(plan, folder, jobs, quiet, log, study, _against_title(study, plan[-1].cfg))
+
+
+def _against_title(study: AgainstTheLast, cfg: CaseConfig) -> str:
+    return f"{study.heading} study: {_case_title(cfg)} (preset {cfg.preset}, DEM step {cfg.timing.dt_dem:g} s)"
+
+
+def study_figures(folder: Path) -> list[Path]:
+    """Draw a study folder's figures again from its runs' result files
+    (results/profiles.csv, collisions.csv, summary.json and case.json: what
+    `run-case publish` keeps), as the study drew them: `run-case figures`.
+    The study and its runs' labels and rows come from study.json."""
+    folder = Path(folder)
+    path = folder / "study.json"
+    if not path.exists():
+        raise ConfigError("folder", str(folder), "no study.json: not a study folder, or one written before "
+                          "studies recorded themselves", "a folder made by a run-case study command")
+    record = json.loads(path.read_text())
+    results = []
+    for run in record["runs"]:
+        out = folder / run["name"]
+        if (out / "results" / "summary.json").exists() and (out / "case.json").exists():
+            planned = PlannedRun(run["name"], read_config(out), tuple(run.get("rows", ())), run.get("label", ""))
+            results.append(RunResult(planned, out, "done"))
+    kind, preset = record["study"], record["preset"]
+    if kind == "table2":
+        return _table2_figures(folder, preset, results)
+    if kind == "lift":
+        return _lift_figures(folder, preset, results)
+    if kind == "modulation":
+        return _modulation_figures(folder, preset, results, record.get("rows") or None)
+    study = next((s for s in AGAINST_THE_LAST.values() if s.kind == kind), None)
+    if study is None:
+        raise ConfigError("folder", str(folder), f"the {kind} study's figures are drawn by the study itself",
+                          "a Table 2, lift, modulation, mesh, coupling, DEM-loop or pressure-gradient study")
+    return _against_figures(folder, study, _against_title(study, results[-1].run.cfg), results) if results else []
 
 
 def time_study(preset: str, folder: Path, n_procs: int | None = None, quiet: bool = False, log=print,

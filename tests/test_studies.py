@@ -132,6 +132,26 @@ def read_summary(folder):
         return list(csv.DictReader(f))
 
 
+def test_figures_of_a_published_matrix_and_lift_study_are_drawn_again(tmp_path, fake, capsys):
+    """run-case figures: a published study's figures from its committed
+    files (study.json, each run's case.json and results), the same figures
+    the study drew; a folder without study.json is refused."""
+    fake()
+    for argv, name in ((["table2", "--preset", "smoke", "--rows", "1,2,3"], "table2"),
+                       (["lift-study", "--preset", "smoke"], "lift")):
+        out, published = tmp_path / name, tmp_path / f"{name}-published"
+        assert cli.main([*argv, "--out", str(out)]) == 0
+        drawn = sorted(p.name for p in (out / "figures").glob("*.png"))
+        assert drawn and cli.main(["publish", str(out), str(published)]) == 0
+        for png in (published / "figures").glob("*.png"):
+            png.unlink()
+        assert cli.main(["figures", str(published)]) == 0
+        assert sorted(p.name for p in (published / "figures").glob("*.png")) == drawn
+    capsys.readouterr()
+    assert cli.main(["figures", str(tmp_path)]) == 2
+    assert "no study.json" in capsys.readouterr().err
+
+
 def test_interrupted_matrix_resumes_without_redoing_finished_runs(tmp_path, fake):
     folder = tmp_path / "table2"
     first = fake(fail={"row5"})
@@ -722,6 +742,15 @@ def test_pressure_gradient_study_cli_and_report(tmp_path, fake, capsys):
     assert "# Pressure-gradient study" in text and "against the last (OpenFOAM's pressure-gradient force" in text
     assert "| pg-full | 5100 ± 12 | 40.00 ± 0.25 | 0.0001 | 0.01 | 0.15 |" in text
     assert "| pg-carrier-acceleration | 5000 ± 12 | 40.00 ± 0.25 | 0.0001 | 0.01 | 0.2 |" in text
+    # the figures drawn again from the result files alone, as `run-case publish` keeps them
+    drawn = sorted(p.name for p in (out / "figures").glob("*.png"))
+    assert drawn == ["pressure-gradient-study-collisions.png", "pressure-gradient-study-profiles.png"]
+    published = out.parent / "published"
+    assert cli.main(["publish", str(out), str(published)]) == 0
+    for png in (published / "figures").glob("*.png"):
+        png.unlink()
+    assert cli.main(["figures", str(published)]) == 0
+    assert sorted(p.name for p in (published / "figures").glob("*.png")) == drawn
     # a study written before the momentum columns existed has no momentum table
     old = out.parent / "old"
     old.mkdir()
