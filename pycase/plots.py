@@ -202,7 +202,64 @@ def compare_runs(folder: Path, stem: str, title: str, runs: list[tuple[str, Path
         fig.tight_layout()
         paths.append(Path(folder) / f"{stem}-I.png")
         _save(fig, paths[-1])
+    # the runs' own directories (a time study's windows have no case.json, and share one run's particles)
+    sections = [(label, Path(d)) for label, d in runs
+                if (Path(d) / "results" / PLANE_PARTICLES_FILE).exists() and (Path(d) / "case.json").exists()]
+    if sections:
+        paths.append(cross_sections_figure(Path(folder) / f"{stem}-cross-sections.png", title, sections))
     return paths
+
+
+# Written by post.results.write_plane_particles (the particles in the slab round the profile plane)
+PLANE_PARTICLES_FILE = "profile_plane_particles.csv"
+
+
+def cross_sections_figure(path: Path, title: str, runs: list[tuple[str, Path]]) -> Path:
+    """The particles in the slab round the profile plane, one pipe section a
+    run (paper Figs. 3, 7, 11 type), drawn to scale and coloured by their
+    axial velocity on one scale for all."""
+    import json
+
+    plt = _pyplot()
+    data = []
+    for label, run_dir in runs:
+        col = read_columns(run_dir / "results" / PLANE_PARTICLES_FILE)
+        cfg = json.loads((run_dir / "case.json").read_text())["config"]
+        data.append((label, col, cfg["mesh"]["diameter"] / 2, cfg["sampling"]))
+    speeds = np.concatenate([col["Uz_m_s"] for _, col, _, _ in data if col and len(col["Uz_m_s"])] or [np.zeros(1)])
+    vmin, vmax = float(np.min(speeds)), float(np.max(speeds))
+    n = len(data)
+    columns = min(n, 4)
+    rows = (n + columns - 1) // columns
+    from matplotlib.collections import EllipseCollection
+
+    fig, axes = plt.subplots(rows, columns, figsize=(3.6 * columns + 1.6, 3.6 * rows + 0.3), squeeze=False,
+                             layout="constrained")
+    scatter = None
+    for ax, (label, col, radius, sampling) in zip(axes.flat, data):
+        ax.add_patch(plt.Circle((0, 0), radius * 1e3, fill=False, color="k"))
+        count = len(col["x_m"]) if col else 0
+        if count:
+            # each bead a circle of its own diameter in the axes' millimetres
+            d = col["d_m"] * 1e3
+            scatter = EllipseCollection(d, d, np.zeros_like(d), units="xy",
+                                        offsets=np.column_stack([col["x_m"], col["y_m"]]) * 1e3,
+                                        offset_transform=ax.transData, cmap="viridis")
+            scatter.set_array(col["Uz_m_s"])
+            scatter.set_clim(vmin, vmax)
+            ax.add_collection(scatter)
+        t = f", t = {col['t_s'][0]:g} s" if count else ""
+        ax.set(aspect="equal", xlim=(-1.1e3 * radius, 1.1e3 * radius), ylim=(-1.1e3 * radius, 1.1e3 * radius),
+               xlabel="x (mm)", ylabel="y (mm)")
+        ax.set_title(f"{label}\n{count} particles within ±{sampling['slab_half_width'] * 1e3:g} mm of "
+                     f"z = {sampling['z_profile']:g} m{t}", fontsize=7)
+    for ax in list(axes.flat)[n:]:
+        ax.axis("off")
+    if scatter is not None:
+        fig.colorbar(scatter, ax=axes, shrink=0.8, label="axial velocity u_p,z (m/s)")
+    fig.suptitle(f"Particles at the profile plane: {title}", fontsize=9)
+    _save(fig, path)
+    return path
 
 
 def single_phase_figure(folder: Path, title: str, runs: list[tuple[str, dict, dict]]) -> Path:

@@ -130,6 +130,23 @@ def test_slab_sampler_matches_the_written_cloud(particles):
         np.testing.assert_allclose(key(slabs[t]["points"]), key(cloud["points"][sel]), atol=1e-9)
 
 
+def test_the_profile_plane_particles_are_the_slab_at_the_window_end(particles):
+    """results/profile_plane_particles.csv (the cross-section pictures): the
+    slab sampler's particles at its last sample in the window (0.2 s), within
+    the slab and inside the pipe, with their velocities and diameters."""
+    from pycase.post.readers import read_columns, slab_samples
+
+    out, _, _ = particles
+    cfg = read_config(out)
+    col = read_columns(out / "results" / "profile_plane_particles.csv")
+    last = slab_samples(out)[0.2]
+    assert set(col["t_s"]) == {0.2} and len(col["x_m"]) == len(last["d"]) > 0
+    assert np.all(np.abs(col["z_m"] - cfg.sampling.z_profile) <= cfg.sampling.slab_half_width + 1e-9)
+    assert np.all(np.hypot(col["x_m"], col["y_m"]) < cfg.mesh.diameter / 2)
+    assert np.allclose(col["d_m"], cfg.dp) and np.all(col["Uz_m_s"] > 0)  # 2 mm beads carried up
+    np.testing.assert_allclose(np.sort(col["Uz_m_s"]), np.sort(last["U"][:, 2]), rtol=1e-5)
+
+
 def test_particles_are_conserved_exactly(particles):
     _, summary, _ = particles
     p = summary["particles"]

@@ -751,6 +751,14 @@ def test_pressure_gradient_study_cli_and_report(tmp_path, fake, capsys):
         png.unlink()
     assert cli.main(["figures", str(published)]) == 0
     assert sorted(p.name for p in (published / "figures").glob("*.png")) == drawn
+    # with the particles at the profile plane (post.results.write_plane_particles), their cross-sections too
+    for name in ("pg-full", "pg-carrier-acceleration"):
+        (published / name / "results" / "profile_plane_particles.csv").write_text(
+            "t_s,x_m,y_m,z_m,Ux_m_s,Uy_m_s,Uz_m_s,d_m\n0.2,0.001,0.002,0.5,0,0,4.4,0.002\n"
+            "0.2,-0.01,0.003,0.501,0,0,4.1,0.002\n")
+    assert cli.main(["figures", str(published)]) == 0
+    section = published / "figures" / "pressure-gradient-study-cross-sections.png"
+    assert section.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and section.stat().st_size > 10_000
     # a study written before the momentum columns existed has no momentum table
     old = out.parent / "old"
     old.mkdir()

@@ -265,6 +265,31 @@ def profile_plane_particles(run_dir: Path, cfg) -> dict | None:
             "present_throughout_window": bool(window) and min(window.values()) > 0}
 
 
+PLANE_PARTICLES_FILE = plots.PLANE_PARTICLES_FILE
+PLANE_PARTICLES_COLUMNS = ("t_s", "x_m", "y_m", "z_m", "Ux_m_s", "Uy_m_s", "Uz_m_s", "d_m")
+
+
+def write_plane_particles(run_dir: Path, cfg, dest: Path) -> Path | None:
+    """dest/results/profile_plane_particles.csv: the particles within the slab
+    round the profile plane (slabSampler) at its last sample in the averaging
+    window, for the cross-section pictures (paper Figs. 3, 7, 11); tens to
+    hundreds of rows, so it is published with the run.  None when no sample
+    lies in the window (or the run has no particles)."""
+    t_lo, t_hi = cfg.timing.average_start, cfg.timing.average_end
+    samples = {t: c for t, c in slab_samples(run_dir).items() if t_lo - 1e-9 <= t <= t_hi + 1e-9}
+    if not samples:
+        return None
+    t, cloud = max(samples.items())
+    buf = io.StringIO()
+    writer = csv.writer(buf)
+    writer.writerow(PLANE_PARTICLES_COLUMNS)
+    for point, velocity, d in zip(cloud["points"], cloud["U"], cloud["d"]):
+        writer.writerow([f"{t:.6g}", *(f"{v:.6g}" for v in (*point, *velocity, d))])
+    path = Path(dest) / "results" / PLANE_PARTICLES_FILE
+    atomic_write(path, buf.getvalue())
+    return path
+
+
 def post_process(run_dir: Path, timings: dict | None = None) -> dict:
     """Write results/summary.json and results/profiles.csv; return the summary."""
     run_dir = Path(run_dir)
@@ -321,6 +346,8 @@ def post_process(run_dir: Path, timings: dict | None = None) -> dict:
         edges = steps.get("impact_speed_edges", np.zeros(0))
         if edges.size:
             _write_impact_speeds(run_dir / "results" / "impact_speeds.csv", collisions, edges)
+    if cfg.cv > 0:
+        write_plane_particles(run_dir, cfg, run_dir)
     atomic_write(run_dir / "results" / "summary.json", json.dumps(_clean(summary), indent=2) + "\n")
     figures(run_dir, cfg, dict(series, **pressure), collisions)
     return summary
@@ -359,6 +386,8 @@ def window_results(run_dir: Path, cfg, dest: Path) -> Path:
                "pressure": pressure,
                "collisions": collision_rates(collision_counts(run_dir), cfg) if cfg.cv > 0 else None,
                "profile_plane_particles": profile_plane_particles(run_dir, cfg) if cfg.cv > 0 else None}
+    if cfg.cv > 0:
+        write_plane_particles(run_dir, cfg, dest)
     atomic_write(Path(dest) / "results" / "summary.json", json.dumps(_clean(summary), indent=2) + "\n")
     return Path(dest)
 
