@@ -35,6 +35,8 @@ nav:
       - Coupling interval, the report: results/coupling-study-quick-2/report.md
       - DEM loops, quick row 1: results/loop-study-quick-1/README.md
       - DEM loops, the report: results/loop-study-quick-1/report.md
+      - Pressure-gradient force, quick row 1: results/pressure-gradient-quick-1/README.md
+      - Pressure-gradient force, the report: results/pressure-gradient-quick-1/report.md
       - Pressure drop against C_v, quick: results/quick-cv-4.5ms/README.md
       - "quick, water alone: the run": results/quick-cv-4.5ms/water/results/report.md
       - "quick, C_v 1 %: the run": results/quick-cv-4.5ms/cv1/results/report.md
