@@ -251,8 +251,8 @@ def cross_sections_figure(path: Path, title: str, runs: list[tuple[str, Path]]) 
         t = f", t = {col['t_s'][0]:g} s" if count else ""
         ax.set(aspect="equal", xlim=(-1.1e3 * radius, 1.1e3 * radius), ylim=(-1.1e3 * radius, 1.1e3 * radius),
                xlabel="x (mm)", ylabel="y (mm)")
-        ax.set_title(f"{label}\n{count} particles within ±{sampling['slab_half_width'] * 1e3:g} mm of "
-                     f"z = {sampling['z_profile']:g} m{t}", fontsize=7)
+        ax.set_title(f"{label}\n{count} particles in the ±{sampling['slab_half_width'] * 1e3:g} mm slab at "
+                     f"the profile plane (z ≈ {sampling['z_profile']:g} m){t}", fontsize=7)
     for ax in list(axes.flat)[n:]:
         ax.axis("off")
     if scatter is not None:

@@ -134,14 +134,17 @@ def test_the_profile_plane_particles_are_the_slab_at_the_window_end(particles):
     """results/profile_plane_particles.csv (the cross-section pictures): the
     slab sampler's particles at its last sample in the window (0.2 s), within
     the slab and inside the pipe, with their velocities and diameters."""
+    from pycase.casegen import case_parameters
     from pycase.post.readers import read_columns, slab_samples
 
     out, _, _ = particles
     cfg = read_config(out)
+    params = case_parameters(cfg)  # the slab: +-slab_half_width round the cell centre nearest the plane
     col = read_columns(out / "results" / "profile_plane_particles.csv")
     last = slab_samples(out)[0.2]
     assert set(col["t_s"]) == {0.2} and len(col["x_m"]) == len(last["d"]) > 0
-    assert np.all(np.abs(col["z_m"] - cfg.sampling.z_profile) <= cfg.sampling.slab_half_width + 1e-9)
+    assert np.all((col["z_m"] >= params["slabZMin"] - 1e-9) & (col["z_m"] <= params["slabZMax"] + 1e-9))
+    assert params["slabZMax"] - params["slabZMin"] == pytest.approx(2 * cfg.sampling.slab_half_width)
     assert np.all(np.hypot(col["x_m"], col["y_m"]) < cfg.mesh.diameter / 2)
     assert np.allclose(col["d_m"], cfg.dp) and np.all(col["Uz_m_s"] > 0)  # 2 mm beads carried up
     np.testing.assert_allclose(np.sort(col["Uz_m_s"]), np.sort(last["U"][:, 2]), rtol=1e-5)
