@@ -213,6 +213,9 @@ def _parser() -> argparse.ArgumentParser:
         study.add_argument("--resume", action="store_true",
                            help="continue the study folder (it must exist); the same command without it "
                                 "resumes too, but would also start a new folder")
+        study.add_argument("--dem-loop", choices=DEM_LOOPS,
+                           help="the DEM loop of every run (default: the preset's, OpenFOAM's); flat runs one "
+                                "process unless --np says otherwise")
         _slurm_options(study)
         if name in ("lift-study", "modulation-study"):
             _case_options(study)
@@ -444,7 +447,8 @@ def cmd_study(args) -> int:
                           f"a folder written by run-case {args.command}")
     if args.command == "table2":
         results, paths = studies.table2(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs,
-                                        end_time=args.end_time, window=args.window, rows=_rows(args.rows))
+                                        end_time=args.end_time, window=args.window, rows=_rows(args.rows),
+                                        dem_loop=args.dem_loop)
     elif args.command == "modulation-study":
         rows = _rows(args.rows)
         if rows and any(v is not None for v in (args.case, args.cv, args.uf, args.dp)):
@@ -452,10 +456,11 @@ def cmd_study(args) -> int:
                               "either --rows or --case/--cv/--uf/--dp")
         results, paths = studies.modulation_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs,
                                                   end_time=args.end_time, window=args.window, rows=rows,
-                                                  **_study_case(args))
+                                                  dem_loop=args.dem_loop, **_study_case(args))
     else:
         results, paths = studies.lift_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs,
-                                            end_time=args.end_time, window=args.window, **_study_case(args))
+                                            end_time=args.end_time, window=args.window, dem_loop=args.dem_loop,
+                                            **_study_case(args))
     unfinished = [r for r in results if not r.ok]
     print(f"run-case: {len(results) - len(unfinished)} of {len(results)} runs finished; wrote "
           + ", ".join(str(p) for p in paths))

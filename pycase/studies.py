@@ -99,17 +99,18 @@ class RunResult:
 
 
 def table2_plan(preset: str, n_procs: int | None = None, end_time: float | None = None,
-                window: float | None = None) -> list[PlannedRun]:
+                window: float | None = None, dem_loop: str | None = None) -> list[PlannedRun]:
     """The nine rows of Table 2 as seven runs: rows with the same C_v, U_f and
     d (2, 6 and 9) are one run.  end_time and window (the averaging window's
-    length, ending at the end time) override the preset's."""
+    length, ending at the end time) and the DEM loop override the preset's."""
     plan: dict[tuple, PlannedRun] = {}
     for row, (cv, uf, dp) in sorted(TABLE2.items()):
         key = (cv, uf, dp)
         if key in plan:
             plan[key].rows += (row,)
             continue
-        cfg = make_config(preset, table2_row=row, n_procs=n_procs, end_time=end_time, window=window)
+        cfg = make_config(preset, table2_row=row, n_procs=n_procs, end_time=end_time, window=window,
+                          dem_loop=dem_loop)
         plan[key] = PlannedRun(f"row{row}", cfg, (row,),
                                f"C_v {cv * 100:g} %, U_f {uf:g} m/s, d {dp * 1e3:g} mm")
     return list(plan.values())
@@ -129,7 +130,7 @@ def lift_plan(preset: str, n_procs: int | None = None, end_time: float | None = 
 
 def modulation_plan(preset: str, n_procs: int | None = None, end_time: float | None = None,
                     window: float | None = None, rows: list[int] | None = None,
-                    **case) -> list[PlannedRun]:
+                    dem_loop: str | None = None, **case) -> list[PlannedRun]:
     """Crowe's turbulence modulation off, on with each Re_p reading
     (MODULATION_STUDY_SETS), and water alone at the same U_f: for one case (a
     Table 2 row or C_v/U_f/d; the preset's unless given), or for each of
@@ -138,14 +139,15 @@ def modulation_plan(preset: str, n_procs: int | None = None, end_time: float | N
     plan, speeds = [], {}
     for prefix, label_prefix, one in cases:
         for name, on, slip, label in MODULATION_STUDY_SETS:
-            cfg = make_config(preset, n_procs=n_procs, end_time=end_time, window=window,
+            cfg = make_config(preset, n_procs=n_procs, end_time=end_time, window=window, dem_loop=dem_loop,
                               turbulence_modulation=on, modulation_slip=slip, **one)
             plan.append(PlannedRun(prefix + name, cfg, (one["table2_row"],) if rows else (), label_prefix + label))
         speeds.setdefault(cfg.uf, cfg.dp)
     for uf, dp in speeds.items():
         name = WATER_RUN if len(speeds) == 1 else f"{WATER_RUN}-uf{uf:g}"
         plan.append(PlannedRun(name, make_config(preset, n_procs=n_procs, end_time=end_time, window=window,
-                                                 cv=0.0, uf=uf, dp=dp), (), f"water alone, U_f {uf:g} m/s"))
+                                                 dem_loop=dem_loop, cv=0.0, uf=uf, dp=dp), (),
+                               f"water alone, U_f {uf:g} m/s"))
     return plan
 
 
@@ -278,7 +280,7 @@ def _as_found(run: PlannedRun, folder: Path) -> RunResult:
 
 def table2(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = False,
            log=print, end_time: float | None = None, window: float | None = None,
-           rows: list[int] | None = None) -> tuple[list[RunResult], list[Path]]:
+           rows: list[int] | None = None, dem_loop: str | None = None) -> tuple[list[RunResult], list[Path]]:
     """Run (or resume) the Table 2 matrix, or only the runs of `rows` (a run
     shared by rows 2, 6 and 9 counts for each); write summary.csv and the
     figure sets of the whole folder (runs finished before included).  Returns
@@ -286,7 +288,7 @@ def table2(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None,
     for row in rows or ():
         if row not in TABLE2:
             raise ConfigError("rows", row, "no such Table 2 row", f"{min(TABLE2)}-{max(TABLE2)}")
-    plan = table2_plan(preset, n_procs, end_time, window)
+    plan = table2_plan(preset, n_procs, end_time, window, dem_loop)
     chosen = [run for run in plan if rows is None or set(run.rows) & set(rows)]
     results = run_plan(chosen, folder, jobs, quiet, log)
     asked = {res.run.name for res in results}
@@ -341,14 +343,15 @@ def _lift_figures(folder: Path, preset: str, results: list[RunResult]) -> list[P
 
 def modulation_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = False,
                      log=print, end_time: float | None = None, window: float | None = None,
-                     rows: list[int] | None = None, **case) -> tuple[list[RunResult], list[Path]]:
+                     rows: list[int] | None = None, dem_loop: str | None = None,
+                     **case) -> tuple[list[RunResult], list[Path]]:
     """Crowe's modulation off, on with each Re_p reading, and water alone, for
     one case or each Table 2 row of `rows`: summary.csv, study.json and one
     figure set per case (its three runs with the water)."""
     for row in rows or ():
         if row not in TABLE2:
             raise ConfigError("rows", row, "no such Table 2 row", f"{min(TABLE2)}-{max(TABLE2)}")
-    plan = modulation_plan(preset, n_procs, end_time, window, rows, **case)
+    plan = modulation_plan(preset, n_procs, end_time, window, rows, dem_loop, **case)
     results = run_plan(plan, folder, jobs, quiet, log)
     paths = [write_summary(folder, results, by_row=False),
              write_study_record(folder, "modulation", preset, plan, rows=list(rows or []))]

@@ -35,6 +35,16 @@ def test_study_timing_overrides_every_run():
                 for r in plan} == {(1.5, 2.0, 2.0)}
 
 
+def test_study_dem_loop_reaches_every_run():
+    """--dem-loop of table2, lift-study and modulation-study (its water runs
+    and its --rows runs too): flat, on one process (config: flat is serial)."""
+    for plan in (studies.table2_plan("quick", dem_loop="flat"),
+                 studies.lift_plan("quick", dem_loop="flat", table2_row=2),
+                 studies.modulation_plan("quick", rows=[1, 2], dem_loop="flat")):
+        assert {(r.cfg.dem_loop, r.cfg.n_procs) for r in plan} == {("flat", 1)}
+    assert {r.cfg.dem_loop for r in studies.modulation_plan("quick", rows=[1])} == {"openfoam"}
+
+
 def test_lift_plan():
     """Lift off, Saffman-Mei + Magnus, and Loth with each slip reading (the
     issue: "Loth runs with both slip readings"); the validation bead unless
