@@ -24,7 +24,6 @@ projected wall time of the paper preset's 4 s.  Cases: 11,000 parcels of 2 mm
 """
 from __future__ import annotations
 
-import dataclasses
 import json
 import math
 import os
@@ -267,7 +266,7 @@ def benchmark(out: Path, small: bool = False, log=print, command: str = "python 
                  "dt_cfd_s": cfg.timing.dt_cfd, "dt_dem_s": cfg.timing.dt_dem}
         if name == "2mm":
             # water alone on the same mesh and steps: the single-phase fluid step
-            water = our_case(work / "water", dataclasses.replace(cfg, cv=0.0), positions[:0], steps)
+            water = our_case(work / "water", cfg.model_copy(update={"cv": 0.0}), positions[:0], steps)
             log(f"bench: {name}: denseParticleFoamLoth, water alone, {steps} steps")
             entry["denseParticleFoamLoth_water"] = run_timed(water, foamenv.SOLVER)
             water_fluid_s = entry["denseParticleFoamLoth_water"]["split_median_s"]["fluid_s"]
@@ -278,7 +277,7 @@ def benchmark(out: Path, small: bool = False, log=print, command: str = "python 
         log(f"bench: {name}: denseParticleFoamLoth, {n} parcels, {steps} steps")
         entry["denseParticleFoamLoth"] = run_timed(ours, foamenv.SOLVER)
         # the same case with the flat DEM loop (docs/models.md, The DEM loop)
-        flat = our_case(work / "flat", dataclasses.replace(cfg, dem_loop="flat"), positions, steps)
+        flat = our_case(work / "flat", cfg.model_copy(update={"dem_loop": "flat"}), positions, steps)
         log(f"bench: {name}: denseParticleFoamLoth --dem-loop flat, {n} parcels, {steps} steps")
         entry["denseParticleFoamLoth_flat"] = run_timed(flat, foamenv.SOLVER)
         entry["flat_speedup_per_step"] = (entry["denseParticleFoamLoth"]["s_per_step_median"]

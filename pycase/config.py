@@ -1,16 +1,28 @@
 """The single source of every input of a run: `CaseConfig`.
 
 Everything is SI inside (`case.json` too); the CLI takes the paper's Table 2
-units (C_v in %, U_f in m/s, d in mm) and converts once, here.  A config is
-validated as a whole before anything is written or run: `validate()` raises a
-`ConfigError` naming the field, the value, the reason and what is allowed.
+units (C_v in %, U_f in m/s, d in mm) and converts once, here.  The schema is
+pydantic's: every field declares its type, its range and, for the error
+message, why a value outside it is refused and what is allowed; unknown keys
+are refused; the rules that tie fields together (step multiples, the window,
+the sampling planes, the inlet packing, the Rayleigh step) are one validator,
+`CaseConfig._rules_across_fields`.  A config is validated as a whole when it
+is made (`from_dict`, `make_config`, `load_config_file`) and again by
+`validate()` after fields were set one by one; either raises a `ConfigError`
+naming the field, the value, the reason and what is allowed.  The JSON
+schema (`CaseConfig.model_json_schema()`) is the config file's reference in
+the docs (docs/cli.md).
 """
 from __future__ import annotations
 
-import dataclasses
 import json
 import math
-from dataclasses import dataclass, field, fields
+import tomllib
+import typing
+from pathlib import Path
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from . import dem
 from .mesh import insertion_radius
@@ -40,316 +52,6 @@ class _SIValue(float):
 
     def __repr__(self) -> str:
         return self.text
-
-
-@dataclass
-class Material:
-    """Particle and wall material (paper Table 1)."""
-
-    rho_p: float = 2450.0  # kg/m^3
-    youngs_modulus: float = 1.0e7  # Pa
-    poissons_ratio: float = 0.3
-    restitution_pp: float = 0.85
-    restitution_pw: float = 0.85
-    friction_pp: float = 0.1
-    friction_pw: float = 0.2
-    rolling_friction_pp: float = 0.0  # off, as in the paper
-    rolling_friction_pw: float = 0.0
-    wall_youngs_modulus: float | None = None  # Pa; None: the particle's
-    wall_poissons_ratio: float | None = None  # None: the particle's
-
-    @property
-    def wall_e(self) -> float:
-        return self.youngs_modulus if self.wall_youngs_modulus is None else self.wall_youngs_modulus
-
-    @property
-    def wall_nu(self) -> float:
-        return self.poissons_ratio if self.wall_poissons_ratio is None else self.wall_poissons_ratio
-
-
-@dataclass
-class Mesh:
-    """O-grid pipe mesh (see pycase.mesh)."""
-
-    diameter: float = 0.0304  # m
-    length: float = 2.5  # m
-    n_core: int = 8  # cells across the core square
-    n_radial: int = 12  # cells from the core square to the wall
-    n_axial: int = 200
-    wall_cell: float = 0.26e-3  # m, first wall-cell thickness
-    core_fraction: float = 0.44  # core square half-width / R
-
-
-@dataclass
-class Timing:
-    dt_cfd: float = 2.0e-4  # s
-    dt_dem: float = 2.0e-5  # s; dt_cfd is a whole multiple of it
-    end_time: float = 4.0  # s
-    write_interval: float = 0.05  # s: fields and sampling
-    average_start: float = 2.0  # s
-    average_end: float = 4.0  # s
-    # Field times kept on disk (OpenFOAM's purgeWrite: older ones are deleted
-    # as new ones are written); 0 keeps every one.  Post-processing needs only
-    # the function-object output and the last time; restarts need the last.
-    keep_times: int = 4
-
-
-@dataclass
-class Sampling:
-    z_profile: float = 2.2  # m
-    z_pressure_low: float = 1.7  # m
-    z_pressure_high: float = 2.2  # m
-    n_bins: int = 10  # equal-area radial bins
-    slab_half_width: float = 0.01  # m, particles within z_profile +- this
-    # Collisions are counted with their contact point in this z window;
-    # None: between the pressure planes (the paper's 1.7-2.2 m)
-    collision_z_min: float | None = None  # m
-    collision_z_max: float | None = None  # m
-
-    @property
-    def collision_window(self) -> tuple[float, float]:
-        low = self.z_pressure_low if self.collision_z_min is None else self.collision_z_min
-        high = self.z_pressure_high if self.collision_z_max is None else self.collision_z_max
-        return low, high
-
-
-@dataclass
-class CaseConfig:
-    cv: float = 0.025  # inlet solids volume fraction
-    uf: float = 4.5  # m/s
-    dp: float = 2.0e-3  # m
-    lift: str = "loth"  # lift set: see LIFT_MODELS
-    pressure_gradient: str = "full"  # pressure-gradient force: see PRESSURE_GRADIENT_FORCES
-    volume_spread: str = "axial-spline"  # how a particle's volume reaches the cells: see VOLUME_SPREADS
-    # Readings the paper leaves open (docs/models.md, Readings of the lift, and
-    # Turbulence modulation): see SLIP_READINGS and LOTH_SPIN_READINGS
-    lift_slip: str = "instantaneous"  # the slip the lift models see
-    loth_spin: str = "absolute"  # the spin of Loth's spin part
-    modulation_slip: str = "instantaneous"  # the slip of Crowe's Re_p and |u - v|^2
-    dem_loop: str = "openfoam"  # how the DEM sub-steps run: see DEM_LOOPS
-    preset: str = "quick"
-    table2_row: int | None = None
-    n_procs: int = 1
-    seed: int = 1  # random draws (injection positions, random walk)
-    turbulence_modulation: bool = True  # Crowe's S_k, S_eps (docs/models.md, Turbulence modulation)
-    wall_function: str = "standard"  # k-epsilon wall treatment: see WALL_FUNCTIONS
-    material: Material = field(default_factory=Material)
-    mesh: Mesh = field(default_factory=Mesh)
-    timing: Timing = field(default_factory=Timing)
-    sampling: Sampling = field(default_factory=Sampling)
-    rho_f: float = WATER_DENSITY
-    mu_f: float = WATER_VISCOSITY
-
-    # ---- derived quantities (one place for each formula) ----
-    @property
-    def pipe_area(self) -> float:
-        return math.pi * self.mesh.diameter**2 / 4.0
-
-    @property
-    def particle_volume(self) -> float:
-        return math.pi * self.dp**3 / 6.0
-
-    @property
-    def injection_rate(self) -> float:
-        """Particles per second, N = C_v U_f A / V_p (docs/models.md, The case)."""
-        return self.cv * self.uf * self.pipe_area / self.particle_volume
-
-    @property
-    def nu_f(self) -> float:
-        return self.mu_f / self.rho_f
-
-    @property
-    def impact_speed(self) -> float:
-        """The normal speed above which a contact start counts as an impact
-        (docs/models.md, Contacts): that of the impact Stokes number
-        St = rho_p v d/(9 mu) = REBOUND_STOKES, below which a sphere striking
-        a wall in a liquid does not rebound (Joseph, Zenit, Hunt &
-        Rosenwinkel 2001, J. Fluid Mech. 433: rebound begins near St 10)."""
-        return 9.0 * REBOUND_STOKES * self.mu_f / (self.material.rho_p * self.dp)
-
-    @property
-    def insertion_area_fraction(self) -> float:
-        """Area of the disc of injected centres over the pipe section."""
-        return math.pi * insertion_radius(self) ** 2 / self.pipe_area
-
-    @property
-    def inlet_packing(self) -> float:
-        """Solids fraction of the layer the injection fills: the whole flux
-        C_v U_f A enters through the injection disc."""
-        return self.cv / self.insertion_area_fraction
-
-    def time_step_check(self) -> dem.TimeStepCheck:
-        """The DEM step against the Rayleigh step and the Hertz contact time at
-        the conveying velocity (pycase.dem)."""
-        mat = self.material
-        return dem.check_time_step(self.timing.dt_dem, self.dp, mat.rho_p, mat.youngs_modulus,
-                                   mat.poissons_ratio, mat.wall_e, mat.wall_nu, impact_speed=self.uf)
-
-    def warnings(self) -> list[str]:
-        """What is allowed but doubtful (shown before a run starts)."""
-        if self.cv <= 0:
-            return []
-        out = self.time_step_check().problems(soft=True)
-        if self.inlet_packing > INLET_PACKING_SOFT:
-            out.append(f"particles fill {self.inlet_packing:.0%} of the layer they are injected into (above "
-                       f"{INLET_PACKING_SOFT:.0%}): injection may have to wait for free places (logged as 'no free place')")
-        return out
-
-    def to_dict(self) -> dict:
-        return dataclasses.asdict(self)
-
-    def to_json(self) -> str:
-        return json.dumps(self.to_dict(), indent=2, sort_keys=True)
-
-    @classmethod
-    def from_dict(cls, data: dict) -> "CaseConfig":
-        data = dict(data)
-        groups = {"material": Material, "mesh": Mesh, "timing": Timing, "sampling": Sampling}
-        kwargs = {}
-        known = {f.name for f in fields(cls)}
-        for key, value in data.items():
-            if key not in known:
-                raise ConfigError(key, value, "unknown key", ", ".join(sorted(known)))
-            if key in groups:
-                if not isinstance(value, dict):
-                    raise ConfigError(key, value, "must be a table of fields",
-                                      ", ".join(sorted(f.name for f in fields(groups[key]))))
-                sub_known = {f.name for f in fields(groups[key])}
-                for sub in value:
-                    if sub not in sub_known:
-                        raise ConfigError(f"{key}.{sub}", value[sub], "unknown key", ", ".join(sorted(sub_known)))
-                kwargs[key] = groups[key](**value)
-            else:
-                kwargs[key] = value
-        return cls(**kwargs)
-
-    # ---- validation ----
-    def validate(self) -> "CaseConfig":
-        def need(ok: bool, name: str, value, reason: str, allowed: str):
-            if not ok:
-                raise ConfigError(name, value, reason, allowed)
-
-        def positive(name: str, value):
-            need(isinstance(value, (int, float)) and math.isfinite(value) and value > 0,
-                 name, value, "must be a positive number", "> 0")
-
-        _check_types(self)
-        need(self.preset in PRESETS, "preset", self.preset, "unknown preset", ", ".join(PRESETS))
-        need(self.lift in LIFT_MODELS, "lift", self.lift, "unknown lift set", ", ".join(LIFT_MODELS))
-        need(self.pressure_gradient in PRESSURE_GRADIENT_FORCES, "pressure_gradient", self.pressure_gradient,
-             "unknown pressure-gradient force", ", ".join(PRESSURE_GRADIENT_FORCES))
-        need(self.volume_spread in VOLUME_SPREADS, "volume_spread", self.volume_spread,
-             "unknown volume spread", ", ".join(VOLUME_SPREADS))
-        need(self.dem_loop in DEM_LOOPS, "dem_loop", self.dem_loop, "unknown DEM loop", ", ".join(DEM_LOOPS))
-        need(self.dem_loop != "flat" or self.n_procs == 1, "n_procs", self.n_procs,
-             "the flat DEM loop runs on one process for now", "1 with dem_loop flat, or dem_loop openfoam")
-        for name, known in (("lift_slip", SLIP_READINGS), ("loth_spin", LOTH_SPIN_READINGS),
-                            ("modulation_slip", SLIP_READINGS)):
-            need(getattr(self, name) in known, name, getattr(self, name), "unknown reading", ", ".join(known))
-        if self.table2_row is not None:
-            need(self.table2_row in TABLE2, "table2_row", self.table2_row, "no such Table 2 row", "1-9")
-        need(isinstance(self.cv, (int, float)) and math.isfinite(self.cv) and 0 <= self.cv < 0.60,
-             "cv", _SIValue(self.cv, self.cv * 100, "%"), "solids volume fraction out of range", "0 <= C_v < 60 %")
-        positive("uf", self.uf)
-        need(isinstance(self.dp, (int, float)) and math.isfinite(self.dp) and self.dp > 0,
-             "dp", _SIValue(self.dp, self.dp * 1e3, "mm"), "must be a positive number", "> 0 mm")
-        need(isinstance(self.n_procs, int) and 1 <= self.n_procs <= 64, "n_procs", self.n_procs,
-             "number of MPI processes out of range", "integer 1-64")
-        m = self.mesh
-        for name in ("diameter", "length", "wall_cell"):
-            positive(f"mesh.{name}", getattr(m, name))
-        for name in ("n_core", "n_radial", "n_axial"):
-            value = getattr(m, name)
-            need(isinstance(value, int) and value >= 2, f"mesh.{name}", value,
-                 "cell count must be an integer of at least 2", "integer >= 2")
-        need(0.2 <= m.core_fraction <= 0.6, "mesh.core_fraction", m.core_fraction,
-             "core square half-width out of range", "0.2-0.6 of R")
-        outer = (1 - m.core_fraction) * m.diameter / 2
-        need(m.wall_cell * m.n_radial < outer, "mesh.wall_cell", m.wall_cell,
-             f"{m.n_radial} wall cells of this thickness do not fit in the {outer * 1e3:.2f} mm outer ring",
-             f"< {outer / m.n_radial * 1e3:.3f} mm")
-        need(self.dp < m.diameter, "dp", _SIValue(self.dp, self.dp * 1e3, "mm"), "particle is wider than the pipe",
-             f"< {m.diameter * 1e3:g} mm (pipe diameter)")
-        for name in ("rho_p", "youngs_modulus"):
-            positive(f"material.{name}", getattr(self.material, name))
-        need(0 <= self.material.poissons_ratio < 0.5, "material.poissons_ratio", self.material.poissons_ratio,
-             "Poisson's ratio out of range", "0 <= nu < 0.5")
-        for name in ("restitution_pp", "restitution_pw"):
-            value = getattr(self.material, name)
-            need(isinstance(value, (int, float)) and 0 < value <= 1, f"material.{name}", value,
-                 "restitution coefficient out of range", "0 < e <= 1")
-        for name in ("friction_pp", "friction_pw", "rolling_friction_pp", "rolling_friction_pw"):
-            value = getattr(self.material, name)
-            need(isinstance(value, (int, float)) and math.isfinite(value) and value >= 0, f"material.{name}",
-                 value, "friction coefficient must be a number >= 0", ">= 0")
-        if self.material.wall_youngs_modulus is not None:
-            positive("material.wall_youngs_modulus", self.material.wall_youngs_modulus)
-        if self.material.wall_poissons_ratio is not None:
-            need(0 <= self.material.wall_poissons_ratio < 0.5, "material.wall_poissons_ratio",
-                 self.material.wall_poissons_ratio, "Poisson's ratio out of range", "0 <= nu < 0.5")
-        need(self.wall_function in WALL_FUNCTIONS, "wall_function", self.wall_function,
-             "unknown wall treatment", ", ".join(WALL_FUNCTIONS))
-        need(isinstance(self.turbulence_modulation, bool), "turbulence_modulation", self.turbulence_modulation,
-             "must be a switch", "true (on) or false (off)")
-        need(isinstance(self.seed, int) and 0 <= self.seed < 2**31, "seed", self.seed,
-             "random seed must be a non-negative integer", "integer 0 - 2^31-1")
-        positive("rho_f", self.rho_f)
-        positive("mu_f", self.mu_f)
-        t = self.timing
-        for name in ("dt_cfd", "end_time", "write_interval"):
-            positive(f"timing.{name}", getattr(t, name))
-        need(t.dt_cfd < t.end_time, "timing.dt_cfd", t.dt_cfd, "CFD step longer than the run", f"< end time {t.end_time} s")
-        positive("timing.dt_dem", t.dt_dem)
-        need(t.dt_dem <= t.dt_cfd, "timing.dt_dem", t.dt_dem, "DEM step longer than the CFD step",
-             f"<= dt_cfd ({t.dt_cfd} s)")
-        sub_steps = t.dt_cfd / t.dt_dem
-        need(abs(sub_steps - round(sub_steps)) < 1e-6 * sub_steps, "timing.dt_dem", t.dt_dem,
-             "the CFD step must be a whole multiple of the DEM step", f"dt_cfd / k, e.g. {t.dt_cfd / 10:g} s")
-        need(isinstance(t.keep_times, int) and t.keep_times >= 0, "timing.keep_times", t.keep_times,
-             "number of field times to keep", "integer >= 0 (0 keeps all)")
-        steps = t.write_interval / t.dt_cfd
-        need(abs(steps - round(steps)) < 1e-6 * steps, "timing.write_interval", t.write_interval,
-             "must be a whole multiple of the CFD step", f"k x {t.dt_cfd} s")
-        writes = t.end_time / t.write_interval
-        need(abs(writes - round(writes)) < 1e-6 * writes, "timing.end_time", t.end_time,
-             "the end time must be a write time (a whole number of write intervals: its fields are written)",
-             f"k x {t.write_interval} s")
-        need(0 <= t.average_start < t.average_end <= t.end_time + 1e-12, "timing.average_start",
-             (t.average_start, t.average_end), "averaging window outside the simulated time",
-             f"0 <= start < end <= end time ({t.end_time} s)")
-        last_write = math.floor(t.average_end / t.write_interval + 1e-9) * t.write_interval
-        need(last_write >= max(t.average_start, t.write_interval) - 1e-12, "timing.average_end", t.average_end,
-             "the averaging window holds no written time (fields are sampled every write interval)",
-             f"a window containing a multiple of {t.write_interval} s")
-        s = self.sampling
-        for name in ("z_profile", "z_pressure_low", "z_pressure_high"):
-            value = getattr(s, name)
-            need(0 < value < m.length, f"sampling.{name}", value, "sampling plane outside the pipe",
-                 f"0 < z < pipe length {m.length} m")
-        need(s.z_pressure_low < s.z_pressure_high, "sampling.z_pressure_low", s.z_pressure_low,
-             "pressure planes in the wrong order", f"< z_pressure_high ({s.z_pressure_high} m)")
-        need(isinstance(s.n_bins, int) and 1 <= s.n_bins <= 100, "sampling.n_bins", s.n_bins,
-             "radial bin count out of range", "integer 1-100")
-        positive("sampling.slab_half_width", s.slab_half_width)
-        low, high = s.collision_window
-        for name, value in (("sampling.collision_z_min", low), ("sampling.collision_z_max", high)):
-            need(isinstance(value, (int, float)) and 0 <= value <= m.length, name, value,
-                 "collision window outside the pipe", f"0 <= z <= pipe length {m.length} m")
-        need(low < high, "sampling.collision_z_min", low, "collision window empty or reversed",
-             f"< collision_z_max ({high} m)")
-        if self.cv > 0:
-            packing = self.inlet_packing
-            need(packing <= INLET_PACKING_HARD, "cv", _SIValue(self.cv, self.cv * 100, "%"),
-                 f"the inlet cannot place this solids flux without overlaps: particles would fill "
-                 f"{packing:.0%} of the volume they enter in (injection disc of {self.insertion_area_fraction:.0%} "
-                 f"of the section), beyond random packing's jamming limit {INLET_PACKING_HARD:.1%}",
-                 f"C_v <= {INLET_PACKING_HARD * self.insertion_area_fraction * 100:.1f} %"
-                 f" for d = {self.dp * 1e3:g} mm in this pipe")
-            hard = self.time_step_check().problems(soft=False)
-            need(not hard, "timing.dt_dem", t.dt_dem, "; ".join(hard) + " (the contacts would not be resolved)",
-                 f"<= {dem.RAYLEIGH_HARD:.0%} of the Rayleigh step and >= {dem.STEPS_HARD:g} steps per contact "
-                 f"(recommended: <= {dem.RAYLEIGH_SOFT:.0%} and >= {dem.STEPS_SOFT:g})")
-        return self
 
 
 # Random sequential addition of equal spheres jams at a volume fraction of
@@ -436,6 +138,348 @@ PRESETS = {
 }
 
 
+def _field(default=None, doc: str = "", reason: str = "", allowed: str = "", shown_in: tuple | None = None,
+           **limits):
+    """A schema field: its default, its meaning (the docs' table), its range
+    as pydantic limits (gt, ge, lt, le) and, for a value outside the range,
+    the reason and the allowed values of the error message.  `shown_in`
+    (unit, factor): the value is shown in the CLI's unit as well."""
+    extra = {key: value for key, value in (("reason", reason), ("allowed", allowed), ("shown_in", shown_in)) if value}
+    return Field(default, description=doc, json_schema_extra=extra or None, **limits)
+
+
+def _positive(default, doc: str, unit: str = "", **kwargs):
+    return _field(default, doc, "must be a positive number", f"> 0{' ' + unit if unit else ''}", gt=0, **kwargs)
+
+
+class _Schema(BaseModel):
+    """Strict types (an integer is a number; a boolean is not), finite
+    numbers, no unknown keys."""
+
+    model_config = ConfigDict(extra="forbid", strict=True, allow_inf_nan=False)
+
+
+class Material(_Schema):
+    """Particle and wall material (paper Table 1)."""
+
+    rho_p: float = _positive(2450.0, "particle density, kg/m^3")
+    youngs_modulus: float = _positive(1.0e7, "particle Young's modulus, Pa")
+    poissons_ratio: float = _field(0.3, "particle Poisson's ratio", "Poisson's ratio out of range", "0 <= nu < 0.5",
+                                   ge=0, lt=0.5)
+    restitution_pp: float = _field(0.85, "restitution coefficient, particle-particle",
+                                   "restitution coefficient out of range", "0 < e <= 1", gt=0, le=1)
+    restitution_pw: float = _field(0.85, "restitution coefficient, particle-wall",
+                                   "restitution coefficient out of range", "0 < e <= 1", gt=0, le=1)
+    friction_pp: float = _field(0.1, "sliding friction coefficient, particle-particle",
+                                "friction coefficient must be a number >= 0", ">= 0", ge=0)
+    friction_pw: float = _field(0.2, "sliding friction coefficient, particle-wall",
+                                "friction coefficient must be a number >= 0", ">= 0", ge=0)
+    rolling_friction_pp: float = _field(0.0, "rolling friction coefficient, particle-particle (0: off, as in the paper)",
+                                        "friction coefficient must be a number >= 0", ">= 0", ge=0)
+    rolling_friction_pw: float = _field(0.0, "rolling friction coefficient, particle-wall (0: off)",
+                                        "friction coefficient must be a number >= 0", ">= 0", ge=0)
+    wall_youngs_modulus: float | None = _positive(None, "wall Young's modulus, Pa (unset: the particle's)")
+    wall_poissons_ratio: float | None = _field(None, "wall Poisson's ratio (unset: the particle's)",
+                                               "Poisson's ratio out of range", "0 <= nu < 0.5", ge=0, lt=0.5)
+
+    @property
+    def wall_e(self) -> float:
+        return self.youngs_modulus if self.wall_youngs_modulus is None else self.wall_youngs_modulus
+
+    @property
+    def wall_nu(self) -> float:
+        return self.poissons_ratio if self.wall_poissons_ratio is None else self.wall_poissons_ratio
+
+
+_CELL_COUNT = dict(reason="cell count must be an integer of at least 2", allowed="integer >= 2", ge=2)
+
+
+class Mesh(_Schema):
+    """O-grid pipe mesh (see pycase.mesh)."""
+
+    diameter: float = _positive(0.0304, "pipe diameter, m")
+    length: float = _positive(2.5, "pipe length, m")
+    n_core: int = _field(8, "cells across the core square", **_CELL_COUNT)
+    n_radial: int = _field(12, "cells from the core square to the wall", **_CELL_COUNT)
+    n_axial: int = _field(200, "cells along the pipe", **_CELL_COUNT)
+    wall_cell: float = _positive(0.26e-3, "first wall-cell thickness, m")
+    core_fraction: float = _field(0.44, "core square half-width / R", "core square half-width out of range",
+                                  "0.2-0.6 of R", ge=0.2, le=0.6)
+
+
+class Timing(_Schema):
+    dt_cfd: float = _positive(2.0e-4, "CFD step, s")
+    dt_dem: float = _positive(2.0e-5, "DEM step, s; the CFD step is a whole multiple of it")
+    end_time: float = _positive(4.0, "simulated time, s (a write time)")
+    write_interval: float = _positive(0.05, "s between written fields and samples (a multiple of the CFD step)")
+    average_start: float = _field(2.0, "start of the averaging window, s")
+    average_end: float = _field(4.0, "end of the averaging window, s")
+    # OpenFOAM's purgeWrite: older times are deleted as new ones are written.
+    # Post-processing needs only the function-object output and the last
+    # time; restarts need the last.
+    keep_times: int = _field(4, "field times kept on disk (0 keeps every one)", "number of field times to keep",
+                             "integer >= 0 (0 keeps all)", ge=0)
+
+
+class Sampling(_Schema):
+    z_profile: float = _field(2.2, "height of the profile plane, m")
+    z_pressure_low: float = _field(1.7, "lower pressure plane, m")
+    z_pressure_high: float = _field(2.2, "upper pressure plane, m")
+    n_bins: int = _field(10, "equal-area radial bins of the profiles", "radial bin count out of range",
+                         "integer 1-100", ge=1, le=100)
+    slab_half_width: float = _positive(0.01, "particles within z_profile +- this are sampled, m")
+    collision_z_min: float | None = _field(None, "collisions are counted with their contact point above this, m "
+                                                 "(unset: the lower pressure plane, the paper's 1.7 m)")
+    collision_z_max: float | None = _field(None, "... and below this, m (unset: the upper pressure plane, 2.2 m)")
+
+    @property
+    def collision_window(self) -> tuple[float, float]:
+        low = self.z_pressure_low if self.collision_z_min is None else self.collision_z_min
+        high = self.z_pressure_high if self.collision_z_max is None else self.collision_z_max
+        return low, high
+
+
+def _choice(default: str, choices, doc: str, reason: str):
+    """A field whose value is one of `choices` (its Literal type): the error
+    lists them."""
+    return _field(default, doc, reason, ", ".join(choices))
+
+
+class CaseConfig(_Schema):
+    cv: float = _field(0.025, "inlet solids volume fraction", "solids volume fraction out of range",
+                       "0 <= C_v < 60 %", shown_in=("%", 100), ge=0, lt=0.60)
+    uf: float = _positive(4.5, "conveying (mean water) velocity, m/s")
+    dp: float = _positive(2.0e-3, "particle diameter, m", "mm", shown_in=("mm", 1e3))
+    lift: Literal[LIFT_MODELS] = _choice("loth", LIFT_MODELS, "lift set", "unknown lift set")
+    pressure_gradient: Literal[PRESSURE_GRADIENT_FORCES] = _choice(
+        "full", PRESSURE_GRADIENT_FORCES, "pressure-gradient force", "unknown pressure-gradient force")
+    volume_spread: Literal[tuple(VOLUME_SPREADS)] = _choice(
+        "axial-spline", VOLUME_SPREADS, "how a particle's volume reaches the cells", "unknown volume spread")
+    # Readings the paper leaves open (docs/models.md, Readings of the lift, and
+    # Turbulence modulation)
+    lift_slip: Literal[SLIP_READINGS] = _choice("instantaneous", SLIP_READINGS, "the slip the lift models see",
+                                                "unknown reading")
+    loth_spin: Literal[LOTH_SPIN_READINGS] = _choice("absolute", LOTH_SPIN_READINGS,
+                                                     "the spin of Loth's spin part", "unknown reading")
+    modulation_slip: Literal[SLIP_READINGS] = _choice("instantaneous", SLIP_READINGS,
+                                                      "the slip of Crowe's Re_p and |u - v|^2", "unknown reading")
+    dem_loop: Literal[DEM_LOOPS] = _choice("openfoam", DEM_LOOPS, "how the DEM sub-steps run", "unknown DEM loop")
+    preset: Literal[tuple(PRESETS)] = _choice("quick", PRESETS, "the preset the other values came from",
+                                              "unknown preset")
+    table2_row: int | None = _field(None, "the paper's Table 2 row of C_v, U_f and d (unset: none)",
+                                    "no such Table 2 row", f"{min(TABLE2)}-{max(TABLE2)}", ge=min(TABLE2),
+                                    le=max(TABLE2))
+    n_procs: int = _field(1, "MPI processes (axial decomposition)", "number of MPI processes out of range",
+                          "integer 1-64", ge=1, le=64)
+    seed: int = _field(1, "seed of the random draws (injection positions, random walk)",
+                       "random seed must be a non-negative integer", "integer 0 - 2^31-1", ge=0, lt=2**31)
+    turbulence_modulation: bool = _field(True, "Crowe's S_k, S_eps (docs/models.md, Turbulence modulation)")
+    wall_function: Literal[tuple(WALL_FUNCTIONS)] = _choice("standard", WALL_FUNCTIONS, "k-epsilon wall treatment",
+                                                            "unknown wall treatment")
+    material: Material = Field(default_factory=Material)
+    mesh: Mesh = Field(default_factory=Mesh)
+    timing: Timing = Field(default_factory=Timing)
+    sampling: Sampling = Field(default_factory=Sampling)
+    rho_f: float = _positive(WATER_DENSITY, "water density, kg/m^3")
+    mu_f: float = _positive(WATER_VISCOSITY, "water viscosity, Pa s")
+
+    # ---- derived quantities (one place for each formula) ----
+    @property
+    def pipe_area(self) -> float:
+        return math.pi * self.mesh.diameter**2 / 4.0
+
+    @property
+    def particle_volume(self) -> float:
+        return math.pi * self.dp**3 / 6.0
+
+    @property
+    def injection_rate(self) -> float:
+        """Particles per second, N = C_v U_f A / V_p (docs/models.md, The case)."""
+        return self.cv * self.uf * self.pipe_area / self.particle_volume
+
+    @property
+    def nu_f(self) -> float:
+        return self.mu_f / self.rho_f
+
+    @property
+    def impact_speed(self) -> float:
+        """The normal speed above which a contact start counts as an impact
+        (docs/models.md, Contacts): that of the impact Stokes number
+        St = rho_p v d/(9 mu) = REBOUND_STOKES, below which a sphere striking
+        a wall in a liquid does not rebound (Joseph, Zenit, Hunt &
+        Rosenwinkel 2001, J. Fluid Mech. 433: rebound begins near St 10)."""
+        return 9.0 * REBOUND_STOKES * self.mu_f / (self.material.rho_p * self.dp)
+
+    @property
+    def insertion_area_fraction(self) -> float:
+        """Area of the disc of injected centres over the pipe section."""
+        return math.pi * insertion_radius(self) ** 2 / self.pipe_area
+
+    @property
+    def inlet_packing(self) -> float:
+        """Solids fraction of the layer the injection fills: the whole flux
+        C_v U_f A enters through the injection disc."""
+        return self.cv / self.insertion_area_fraction
+
+    def time_step_check(self) -> dem.TimeStepCheck:
+        """The DEM step against the Rayleigh step and the Hertz contact time at
+        the conveying velocity (pycase.dem)."""
+        mat = self.material
+        return dem.check_time_step(self.timing.dt_dem, self.dp, mat.rho_p, mat.youngs_modulus,
+                                   mat.poissons_ratio, mat.wall_e, mat.wall_nu, impact_speed=self.uf)
+
+    def warnings(self) -> list[str]:
+        """What is allowed but doubtful (shown before a run starts)."""
+        if self.cv <= 0:
+            return []
+        out = self.time_step_check().problems(soft=True)
+        if self.inlet_packing > INLET_PACKING_SOFT:
+            out.append(f"particles fill {self.inlet_packing:.0%} of the layer they are injected into (above "
+                       f"{INLET_PACKING_SOFT:.0%}): injection may have to wait for free places (logged as 'no free place')")
+        return out
+
+    def to_dict(self) -> dict:
+        return self.model_dump()
+
+    def to_json(self) -> str:
+        return json.dumps(self.to_dict(), indent=2, sort_keys=True)
+
+    @classmethod
+    def from_dict(cls, data: dict) -> "CaseConfig":
+        """A validated config from case.json's (or a config file's) fields."""
+        try:
+            return cls.model_validate(data)
+        except ValidationError as e:
+            raise _config_error(e, cls) from None
+
+    def validate(self) -> "CaseConfig":
+        """Check the config as a whole again (after fields were set one by
+        one, which pydantic does not check); returns it."""
+        type(self).from_dict(self.model_dump(warnings=False))
+        return self
+
+    @model_validator(mode="after")
+    def _rules_across_fields(self) -> "CaseConfig":
+        """What no field can check alone (each field's own type and range
+        were checked before)."""
+        def need(ok: bool, name: str, value, reason: str, allowed: str):
+            if not ok:
+                raise ConfigError(name, value, reason, allowed)
+
+        need(self.dem_loop != "flat" or self.n_procs == 1, "n_procs", self.n_procs,
+             "the flat DEM loop runs on one process for now", "1 with dem_loop flat, or dem_loop openfoam")
+        m = self.mesh
+        outer = (1 - m.core_fraction) * m.diameter / 2
+        need(m.wall_cell * m.n_radial < outer, "mesh.wall_cell", m.wall_cell,
+             f"{m.n_radial} wall cells of this thickness do not fit in the {outer * 1e3:.2f} mm outer ring",
+             f"< {outer / m.n_radial * 1e3:.3f} mm")
+        need(self.dp < m.diameter, "dp", _SIValue(self.dp, self.dp * 1e3, "mm"), "particle is wider than the pipe",
+             f"< {m.diameter * 1e3:g} mm (pipe diameter)")
+        t = self.timing
+        need(t.dt_cfd < t.end_time, "timing.dt_cfd", t.dt_cfd, "CFD step longer than the run", f"< end time {t.end_time} s")
+        need(t.dt_dem <= t.dt_cfd, "timing.dt_dem", t.dt_dem, "DEM step longer than the CFD step",
+             f"<= dt_cfd ({t.dt_cfd} s)")
+        sub_steps = t.dt_cfd / t.dt_dem
+        need(abs(sub_steps - round(sub_steps)) < 1e-6 * sub_steps, "timing.dt_dem", t.dt_dem,
+             "the CFD step must be a whole multiple of the DEM step", f"dt_cfd / k, e.g. {t.dt_cfd / 10:g} s")
+        steps = t.write_interval / t.dt_cfd
+        need(abs(steps - round(steps)) < 1e-6 * steps, "timing.write_interval", t.write_interval,
+             "must be a whole multiple of the CFD step", f"k x {t.dt_cfd} s")
+        writes = t.end_time / t.write_interval
+        need(abs(writes - round(writes)) < 1e-6 * writes, "timing.end_time", t.end_time,
+             "the end time must be a write time (a whole number of write intervals: its fields are written)",
+             f"k x {t.write_interval} s")
+        need(0 <= t.average_start < t.average_end <= t.end_time + 1e-12, "timing.average_start",
+             (t.average_start, t.average_end), "averaging window outside the simulated time",
+             f"0 <= start < end <= end time ({t.end_time} s)")
+        last_write = math.floor(t.average_end / t.write_interval + 1e-9) * t.write_interval
+        need(last_write >= max(t.average_start, t.write_interval) - 1e-12, "timing.average_end", t.average_end,
+             "the averaging window holds no written time (fields are sampled every write interval)",
+             f"a window containing a multiple of {t.write_interval} s")
+        s = self.sampling
+        for name in ("z_profile", "z_pressure_low", "z_pressure_high"):
+            value = getattr(s, name)
+            need(0 < value < m.length, f"sampling.{name}", value, "sampling plane outside the pipe",
+                 f"0 < z < pipe length {m.length} m")
+        need(s.z_pressure_low < s.z_pressure_high, "sampling.z_pressure_low", s.z_pressure_low,
+             "pressure planes in the wrong order", f"< z_pressure_high ({s.z_pressure_high} m)")
+        low, high = s.collision_window
+        for name, value in (("sampling.collision_z_min", low), ("sampling.collision_z_max", high)):
+            need(0 <= value <= m.length, name, value, "collision window outside the pipe",
+                 f"0 <= z <= pipe length {m.length} m")
+        need(low < high, "sampling.collision_z_min", low, "collision window empty or reversed",
+             f"< collision_z_max ({high} m)")
+        if self.cv > 0:
+            packing = self.inlet_packing
+            need(packing <= INLET_PACKING_HARD, "cv", _SIValue(self.cv, self.cv * 100, "%"),
+                 f"the inlet cannot place this solids flux without overlaps: particles would fill "
+                 f"{packing:.0%} of the volume they enter in (injection disc of {self.insertion_area_fraction:.0%} "
+                 f"of the section), beyond random packing's jamming limit {INLET_PACKING_HARD:.1%}",
+                 f"C_v <= {INLET_PACKING_HARD * self.insertion_area_fraction * 100:.1f} %"
+                 f" for d = {self.dp * 1e3:g} mm in this pipe")
+            hard = self.time_step_check().problems(soft=False)
+            need(not hard, "timing.dt_dem", t.dt_dem, "; ".join(hard) + " (the contacts would not be resolved)",
+                 f"<= {dem.RAYLEIGH_HARD:.0%} of the Rayleigh step and >= {dem.STEPS_HARD:g} steps per contact "
+                 f"(recommended: <= {dem.RAYLEIGH_SOFT:.0%} and >= {dem.STEPS_SOFT:g})")
+        return self
+
+
+# pydantic's type errors -> what the value must be
+_TYPE_ERRORS = {"float_type": "a number", "int_type": "an integer", "int_from_float": "an integer",
+                "bool_type": "true or false", "string_type": "a string"}
+_TABLE_ERRORS = ("model_type", "model_attributes_type", "dict_type")
+
+
+def _config_error(error: ValidationError, model: type[BaseModel]) -> ConfigError:
+    """pydantic's first error as a ConfigError: the field's dotted name, the
+    value, and the reason and allowed values its schema field declares."""
+    first = error.errors(include_url=False)[0]
+    kind, loc, value = first["type"], first["loc"], first["input"]
+    cause = (first.get("ctx") or {}).get("error")
+    if isinstance(cause, ConfigError):  # from _rules_across_fields
+        return cause
+    name = ".".join(str(part) for part in loc)
+    owner = model
+    for part in loc[:-1]:  # the model holding the field: CaseConfig or one of its tables
+        owner = owner.model_fields[part].annotation
+    if kind == "extra_forbidden":
+        return ConfigError(name, value, "unknown key", ", ".join(sorted(owner.model_fields)))
+    info = owner.model_fields[loc[-1]]
+    if kind in _TABLE_ERRORS:
+        return ConfigError(name, value, "must be a table of fields", ", ".join(sorted(info.annotation.model_fields)))
+    optional = type(None) in typing.get_args(info.annotation)
+    if kind in _TYPE_ERRORS:
+        text = _TYPE_ERRORS[kind]
+        return ConfigError(name, value, f"must be {text}", text + (" or unset" if optional else ""))
+    extra = info.json_schema_extra or {}
+    if "shown_in" in extra and isinstance(value, (int, float)):
+        unit, factor = extra["shown_in"]
+        value = _SIValue(value, value * factor, unit)
+    return ConfigError(name, value, extra.get("reason", first["msg"]), extra.get("allowed", first["msg"]))
+
+
+def schema_fields() -> list[dict]:
+    """The config file's fields from the JSON schema, in order, for the
+    docs: key (dotted for a table's), type, default, allowed, meaning."""
+    schema = CaseConfig.model_json_schema()
+    rows = []
+
+    def walk(properties: dict, prefix: str) -> None:
+        for key, prop in properties.items():
+            ref = prop.get("$ref") or next((p["$ref"] for p in prop.get("allOf", ()) if "$ref" in p), None)
+            if ref:
+                walk(schema["$defs"][ref.split("/")[-1]]["properties"], f"{prefix}{key}.")
+                continue
+            kinds = [p.get("type") for p in prop.get("anyOf", [prop])]
+            rows.append({"key": prefix + key,
+                         "type": " or ".join("unset" if k == "null" else k or "string" for k in kinds),
+                         "default": "unset" if prop.get("default") is None else json.dumps(prop["default"]),
+                         "allowed": prop.get("allowed", ""), "meaning": prop.get("description", "")})
+
+    walk(schema["properties"], "")
+    return rows
+
+
 def _merge(base: dict, over: dict) -> dict:
     out = dict(base)
     for key, value in over.items():
@@ -481,14 +525,14 @@ def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: flo
             data[name] = value
     if end_time is not None or window is not None:
         _set_timing(data.setdefault("timing", {}), end_time, window)
-    return CaseConfig.from_dict(data).validate()
+    return CaseConfig.from_dict(data)
 
 
 def _set_timing(timing: dict, end_time: float | None, window: float | None) -> None:
     """Set a timing dict's end time and averaging window in place: the window
     ends at the end time; its length is kept unless given (cut at t = 0 for a
     run shorter than the window)."""
-    base = _merge(dataclasses.asdict(Timing()), timing)
+    base = _merge(Timing().model_dump(), timing)
     for name, value in (("end_time", end_time), ("window", window)):
         if value is not None and not (isinstance(value, (int, float)) and not isinstance(value, bool)
                                       and math.isfinite(value) and value > 0):
@@ -508,40 +552,13 @@ def retimed(cfg: CaseConfig, end_time: float | None = None, window: float | None
     ends at the end time), validated: a run continued past its end time."""
     data = cfg.to_dict()
     _set_timing(data["timing"], end_time, window)
-    return CaseConfig.from_dict(data).validate()
-
-
-_TYPES = {"float": ((int, float), "a number"), "int": ((int,), "an integer"), "bool": ((bool,), "true or false"),
-          "str": ((str,), "a string")}
-
-
-def _check_types(obj, prefix: str = "") -> None:
-    """Every field holds its declared type (from a config file anything can
-    come): the error names the field.  Booleans are not numbers here."""
-    for f in fields(obj):
-        value = getattr(obj, f.name)
-        name = f"{prefix}{f.name}"
-        if dataclasses.is_dataclass(value):
-            _check_types(value, f"{name}.")
-            continue
-        declared = [t.strip() for t in str(f.type).split("|")]
-        if value is None and "None" in declared:
-            continue
-        base = next(t for t in declared if t != "None")
-        if base not in _TYPES:
-            continue
-        types, text = _TYPES[base]
-        if not isinstance(value, types) or (base != "bool" and isinstance(value, bool)):
-            raise ConfigError(name, value, f"must be {text}", text + (" or unset" if "None" in declared else ""))
+    return CaseConfig.from_dict(data)
 
 
 def load_config_file(path) -> "CaseConfig":
     """A case from a TOML file with case.json's schema (SI units): the file's
     `preset` (default quick) gives every value the file does not set; unknown
     keys are errors."""
-    import tomllib
-    from pathlib import Path
-
     path = Path(path)
     try:
         data = tomllib.loads(path.read_text())
@@ -550,8 +567,7 @@ def load_config_file(path) -> "CaseConfig":
     except tomllib.TOMLDecodeError as e:
         raise ConfigError("config", str(path), f"not valid TOML ({e})", "TOML, e.g. cv = 0.025") from None
     preset = data.get("preset", "quick")
-    if preset not in PRESETS:
+    if not isinstance(preset, str) or preset not in PRESETS:
         raise ConfigError("preset", preset, "unknown preset", ", ".join(PRESETS))
     base = CaseConfig.from_dict(_merge({"preset": preset}, PRESETS[preset])).to_dict()
-    CaseConfig.from_dict(data)  # unknown keys and malformed tables, named as in the file
-    return CaseConfig.from_dict(_merge(base, data)).validate()
+    return CaseConfig.from_dict(_merge(base, data))

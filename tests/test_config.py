@@ -348,3 +348,39 @@ def test_study_help_gives_examples_and_exit_codes(command, capsys):
     text = capsys.readouterr().out
     assert f"examples:\n  run-case {command} --preset quick" in text
     assert "exit codes: 0 every run finished; 1 a run failed" in text
+
+
+def test_the_schema_declares_types_ranges_and_meanings():
+    """The config's schema is pydantic's (issue 23): each field's range is in
+    the JSON schema the docs print, every key of case.json's config is listed
+    there with a meaning, and a boolean is not a number."""
+    from pycase.config import CaseConfig, load_config_file, schema_fields
+    schema = CaseConfig.model_json_schema()
+    cv = schema["properties"]["cv"]
+    assert (cv["minimum"], cv["exclusiveMaximum"]) == (0, 0.6)   # 0 <= C_v < 60 %
+    assert schema["$defs"]["Material"]["properties"]["restitution_pp"]["maximum"] == 1
+    assert schema["properties"]["lift"]["enum"] == ["loth", "saffman-magnus", "none"]
+    assert schema["additionalProperties"] is False   # unknown keys are refused
+
+    def keys(d, prefix=""):
+        return {k for name, v in d.items()
+                for k in (keys(v, f"{prefix}{name}.") if isinstance(v, dict) else {prefix + name})}
+    listed = {f["key"]: f for f in schema_fields()}
+    assert set(listed) == keys(make_config("smoke").to_dict())
+    assert all(f["meaning"] for f in listed.values())
+    assert listed["material.wall_youngs_modulus"]["type"] == "number or unset"
+    with pytest.raises(ConfigError) as e:
+        CaseConfig.from_dict({"uf": True})
+    assert (e.value.field_name, e.value.reason) == ("uf", "must be a number")
+
+
+def test_fields_set_one_by_one_are_checked_by_validate():
+    """Setting a field does not check it (studies change a copy, then
+    validate); validate() checks the whole config again and returns it."""
+    cfg = make_config("smoke")
+    cfg.mesh.n_axial = 1
+    with pytest.raises(ConfigError) as e:
+        cfg.validate()
+    assert e.value.field_name == "mesh.n_axial" and e.value.allowed == "integer >= 2"
+    cfg.mesh.n_axial = 60
+    assert cfg.validate() is cfg

@@ -49,6 +49,10 @@ def test_cli_page_is_the_parsers_help(site):
     for command, text in help_pages():
         usage = text.splitlines()[0].split("[")[0].strip()  # "usage: run-case run"
         assert usage.replace("usage: ", "") in html, command
+    # The config file's keys: the config's JSON schema
+    from pycase.config import schema_fields
+    for field in schema_fields():
+        assert f"<code>{field['key']}</code>" in html, field["key"]
     # The home page is the README, with its links into docs/ made relative
     home = (site / "index.html").read_text()
     assert "pipeCfdDem" in home and 'href="models/"' in home
