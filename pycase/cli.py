@@ -198,25 +198,38 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--out", type=Path, help="run directory (default runs/<preset>-<case>)")
     run.add_argument("--quiet", action="store_true", help="no progress bar or status lines")
 
+    # Every study command's shared options (argparse's parent parser); a
+    # study's own follow in its loop below
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("--preset", choices=list(PRESETS), help="the mesh and timing preset (default quick)")
+    common.add_argument("--np", type=int, dest="n_procs", help="MPI processes per run (default: the preset's)")
+    common.add_argument("--resume", type=Path, metavar="DIR",
+                        help="continue the study folder DIR (it must exist) with the options it was made with "
+                             "(study.json); options given must be the same. The same command without it "
+                             "resumes its folder too")
+    _slurm_options(common)
+    several = argparse.ArgumentParser(add_help=False)  # the studies of several runs
+    several.add_argument("--jobs", type=int, default=1, metavar="J", help="runs at a time (default 1)")
+    dem_loop = argparse.ArgumentParser(add_help=False)
+    dem_loop.add_argument("--dem-loop", choices=DEM_LOOPS,
+                          help="the DEM loop of every run (default: the preset's, OpenFOAM's); flat runs one "
+                               "process unless --np says otherwise")
+
+    def study_parser(name: str, text: str, *parents) -> argparse.ArgumentParser:
+        parser = sub.add_parser(name, help=text, description=text, epilog=STUDY_EPILOGS.get(name),
+                                formatter_class=argparse.RawDescriptionHelpFormatter, parents=[common, *parents])
+        default = ("runs/single-phase-<preset>-<wall function>" if name == "single-phase"
+                   else f"runs/{name}-<preset>[-<case>][-<end>s][-w<window>s]")
+        parser.add_argument("--out", type=Path, help=f"study folder (default {default})")
+        return parser
+
     for name, text in (("table2", "the paper's Table 2 matrix: nine rows as seven runs, then summary.csv and figures"),
                        ("lift-study", "one case (ceramic spheres d = 2.32 mm unless given) with lift off, "
                                       "Saffman-Mei + Magnus, and Loth with each slip reading"),
                        ("modulation-study", "one case, or Table 2 rows, with Crowe's turbulence modulation off, "
                                             "on with each slip reading, and water alone")):
-        study = sub.add_parser(name, help=text, description=text, epilog=STUDY_EPILOGS[name],
-                               formatter_class=argparse.RawDescriptionHelpFormatter)
-        study.add_argument("--preset", default="quick", choices=list(PRESETS), help="the mesh and timing preset (default quick)")
-        study.add_argument("--jobs", type=int, default=1, metavar="J", help="runs at a time (default 1)")
-        study.add_argument("--np", type=int, dest="n_procs", help="MPI processes per run (default: the preset's)")
-        study.add_argument("--out", type=Path, help=f"study folder (default runs/{name}-<preset>[-<case>][-<end>s][-w<window>s])")
+        study = study_parser(name, text, several, dem_loop)
         _timing_options(study)
-        study.add_argument("--resume", action="store_true",
-                           help="continue the study folder (it must exist); the same command without it "
-                                "resumes too, but would also start a new folder")
-        study.add_argument("--dem-loop", choices=DEM_LOOPS,
-                           help="the DEM loop of every run (default: the preset's, OpenFOAM's); flat runs one "
-                                "process unless --np says otherwise")
-        _slurm_options(study)
         if name in ("lift-study", "modulation-study"):
             _case_options(study)
         if name == "modulation-study":
@@ -228,15 +241,10 @@ def _parser() -> argparse.ArgumentParser:
                                help="only these Table 2 rows (e.g. 4,5,6: the U_f group); the summary and figures "
                                     "still cover every run finished in the folder")
 
-    sp = sub.add_parser("single-phase", help="water alone at 1.5, 3 and 4.5 m/s against Colebrook and the log law")
-    sp.add_argument("--preset", default="quick", choices=list(PRESETS), help="the mesh and timing preset (default quick)")
-    sp.add_argument("--wall-function", choices=list(WALL_FUNCTIONS), default="standard",
+    sp = study_parser("single-phase", "water alone at 1.5, 3 and 4.5 m/s against Colebrook and the log law", several)
+    sp.add_argument("--wall-function", choices=list(WALL_FUNCTIONS),
                     help="k-epsilon wall treatment (default standard)")
     sp.add_argument("--end-time", type=float, metavar="S", help=f"simulated time in s (default {studies.SINGLE_PHASE_END_TIME:g})")
-    sp.add_argument("--jobs", type=int, default=1, metavar="J", help="runs at a time (default 1)")
-    sp.add_argument("--np", type=int, dest="n_procs", help="MPI processes per run (default: the preset's)")
-    sp.add_argument("--out", type=Path, help="study folder (default runs/single-phase-<preset>-<wall function>)")
-    _slurm_options(sp)
 
     # The studies that set each run against the last (studies.AGAINST_THE_LAST), and the time
     # study, which averages one run over several windows (after the mesh study, as in the docs)
@@ -244,20 +252,9 @@ def _parser() -> argparse.ArgumentParser:
     convergence.insert(1, ("time-study", "one case averaged over windows ending at 1, 1.25 and 1.5 x the end time "
                                          "(paper: 4, 5, 6 s)", False, True))
     for name, text, several_runs, dem_loop_option in convergence:
-        conv = sub.add_parser(name, help=text, description=text, epilog=STUDY_EPILOGS[name],
-                              formatter_class=argparse.RawDescriptionHelpFormatter)
-        conv.add_argument("--preset", default="quick", choices=list(PRESETS), help="the mesh and timing preset (default quick)")
+        conv = study_parser(name, text, *([several] if several_runs else []), *([dem_loop] if dem_loop_option else []))
         _case_options(conv)
-        if several_runs:
-            conv.add_argument("--jobs", type=int, default=1, metavar="J", help="runs at a time (default 1)")
-        if dem_loop_option:
-            conv.add_argument("--dem-loop", choices=DEM_LOOPS,
-                              help="the DEM loop of every run (default: the preset's, OpenFOAM's); flat runs one "
-                                   "process unless --np says otherwise")
-        conv.add_argument("--np", type=int, dest="n_procs", help="MPI processes per run (default: the preset's)")
-        conv.add_argument("--out", type=Path, help=f"study folder (default runs/{name}-<preset>[-<case>][-<end>s][-w<window>s])")
         _timing_options(conv, "the first averaging window ends at this time" if name == "time-study" else "")
-        _slurm_options(conv)
 
     bench = sub.add_parser("bench", help="stock DPMFoam against denseParticleFoamLoth on the same pre-filled pipe "
                                          "(make bench): bench/latest.json")
@@ -422,9 +419,23 @@ def _rows(text: str | None) -> list[int] | None:
         raise ConfigError("rows", text, "not a comma-separated list of row numbers", "e.g. 4,5,6") from None
 
 
+# What a study was made with (recorded in its study.json; --resume DIR takes them)
+STUDY_OPTIONS = ("preset", "case", "cv", "uf", "dp", "rows", "end_time", "window", "dem_loop", "n_procs",
+                 "wall_function")
+OPTION_FLAGS = {"n_procs": "--np"}  # an option's flag where it is not its name's
+
+
 def _study_folder(args) -> Path:
-    """The default folder of a study: its name and preset, then its case and
+    """The study's folder: --resume DIR (it must hold a study of this
+    command; its recorded options fill those not given, and those given must
+    agree), --out, or the default: its name and preset, then its case and
     timing when they are not the preset's (runs/mesh-study-paper-row1-2s-w1s)."""
+    if args.resume is not None:
+        _resume_study(args)
+    args.preset = args.preset or "quick"
+    if args.command == "single-phase":
+        args.wall_function = args.wall_function or "standard"
+        return args.resume or args.out or Path("runs") / f"single-phase-{args.preset}-{args.wall_function}"
     case = ""
     if getattr(args, "rows", None) and args.command == "modulation-study":
         case = "-rows" + args.rows.replace(",", "_")
@@ -435,16 +446,49 @@ def _study_folder(args) -> Path:
                               if getattr(args, name, None) is not None)
     timing = "".join(f"-{prefix}{value:g}s" for prefix, value in (("", args.end_time), ("w", args.window))
                      if value is not None)
-    return args.out or Path("runs") / f"{args.command}-{args.preset}{case}{timing}"
+    return args.resume or args.out or Path("runs") / f"{args.command}-{args.preset}{case}{timing}"
 
 
-def cmd_study(args) -> int:
-    folder = _study_folder(args)
-    started = folder.is_dir() and ((folder / "summary.csv").exists()
-                                   or any((run / "case.json").exists() for run in folder.iterdir()))
-    if args.resume and not started:
-        raise ConfigError("resume", str(folder), "no study to continue there (no summary.csv, no run folders)",
+def _resume_study(args) -> None:
+    folder = args.resume
+    if args.out is not None and args.out.resolve() != folder.resolve():
+        raise ConfigError("out", str(args.out), "--resume continues in its own folder", f"{folder} or no --out")
+    started = folder.is_dir() and any((folder / name).exists() for name in ("study.json", "summary.csv",
+                                                                            "convergence.csv", "single_phase.csv"))
+    started = started or (folder.is_dir() and any((run / "case.json").exists() for run in folder.iterdir()))
+    if not started:
+        raise ConfigError("resume", str(folder), "no study to continue there (no study.json, summary or run folders)",
                           f"a folder written by run-case {args.command}")
+    command, options = studies.recorded_options(folder)
+    if command is not None and command != args.command:
+        raise ConfigError("resume", str(folder), f"it holds a {command} study", f"run-case {command} --resume {folder}")
+    for name, recorded in options.items():
+        given = getattr(args, name, None)
+        if given is None:
+            setattr(args, name, recorded)
+        elif given != recorded:
+            flag = OPTION_FLAGS.get(name, "--" + name.replace("_", "-"))
+            made = f"without {flag}" if recorded is None else f"with {flag} {recorded}"
+            raise ConfigError(name, given, f"the study in {folder} was made {made}",
+                              f"{recorded} or no {flag}" if recorded is not None else f"no {flag}")
+
+
+def _study_options(args) -> dict:
+    """The options of STUDY_OPTIONS this command has, as given (or resumed)."""
+    return {name: getattr(args, name) for name in STUDY_OPTIONS if hasattr(args, name)}
+
+
+def _study_command(command):
+    """A study command: its folder (resumed or new) found first, then the
+    command run with the options it was made with recorded (study.json)."""
+    def run(args) -> int:
+        folder = _study_folder(args)
+        with studies.recording_options(args.command, _study_options(args)):
+            return command(args, folder)
+    return run
+
+
+def cmd_study(args, folder: Path) -> int:
     if args.command == "table2":
         results, paths = studies.table2(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs,
                                         end_time=args.end_time, window=args.window, rows=_rows(args.rows),
@@ -470,8 +514,7 @@ def cmd_study(args) -> int:
     return 1 if unfinished else 0
 
 
-def cmd_single_phase(args) -> int:
-    folder = args.out or Path("runs") / f"single-phase-{args.preset}-{args.wall_function}"
+def cmd_single_phase(args, folder: Path) -> int:
     lines, paths = studies.single_phase(args.preset, folder, args.wall_function, args.end_time, jobs=args.jobs,
                                         n_procs=args.n_procs)
     for line in lines:
@@ -485,8 +528,7 @@ def cmd_single_phase(args) -> int:
     return 1 if any(line["status"] not in ("done", "skipped") for line in lines) else 0
 
 
-def cmd_convergence(args) -> int:
-    folder = _study_folder(args)
+def cmd_convergence(args, folder: Path) -> int:
     case = dict(_study_case(args), end_time=args.end_time, window=args.window)
     if hasattr(args, "dem_loop"):  # not the loop study, which runs both loops
         case["dem_loop"] = args.dem_loop
@@ -611,10 +653,12 @@ def main(argv: list[str] | None = None) -> int:
         return int(e.code or 0)
     try:
         with runner.stop_on_signals(), slurm.dispatching(_dispatch(args, sys.argv[1:] if argv is None else argv)):
-            return {"run": cmd_run, "post": cmd_post, "models": cmd_models, "table2": cmd_study,
-                    "lift-study": cmd_study, "modulation-study": cmd_study, "report": cmd_report, "figures": cmd_figures, "publish": cmd_publish,
-                    "status": cmd_status, "single-phase": cmd_single_phase, "time-study": cmd_convergence,
-                    **dict.fromkeys(studies.AGAINST_THE_LAST, cmd_convergence), "bench": cmd_bench}[args.command](args)
+            study, convergence = _study_command(cmd_study), _study_command(cmd_convergence)
+            return {"run": cmd_run, "post": cmd_post, "models": cmd_models, "table2": study, "lift-study": study,
+                    "modulation-study": study, "report": cmd_report, "figures": cmd_figures, "publish": cmd_publish,
+                    "status": cmd_status, "single-phase": _study_command(cmd_single_phase),
+                    "time-study": convergence, **dict.fromkeys(studies.AGAINST_THE_LAST, convergence),
+                    "bench": cmd_bench}[args.command](args)
     except runner.Interrupted as e:
         print(f"run-case: {e}", file=sys.stderr)
         return 130

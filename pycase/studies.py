@@ -9,6 +9,8 @@ others.
 """
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import csv
 import io
 import json
@@ -151,6 +153,40 @@ def modulation_plan(preset: str, n_procs: int | None = None, end_time: float | N
     return plan
 
 
+# The command and options a study was made with, recorded in its study.json
+# when its runs start (the CLI sets them: `run-case <study> --resume DIR` takes
+# them from there)
+_options: contextvars.ContextVar = contextvars.ContextVar("study_options", default=None)
+
+
+@contextlib.contextmanager
+def recording_options(command: str, options: dict):
+    """Within: run_plan records `command` and `options` in the study folder's
+    study.json before it starts a run."""
+    token = _options.set({"command": command, "options": options})
+    try:
+        yield
+    finally:
+        _options.reset(token)
+
+
+def recorded_options(folder: Path) -> tuple[str | None, dict]:
+    """The command and options study.json recorded ((None, {}) for a folder
+    without them, e.g. one written before studies recorded them)."""
+    path = Path(folder) / "study.json"
+    record = json.loads(path.read_text()) if path.exists() else {}
+    return record.get("command"), record.get("options", {})
+
+
+def _update_study_json(folder: Path, **fields) -> Path:
+    """study.json with `fields` set, its other keys kept."""
+    path = Path(folder) / "study.json"
+    record = json.loads(path.read_text()) if path.exists() else {}
+    record.update(fields)
+    atomic_write(path, json.dumps(record, indent=2) + "\n")
+    return path
+
+
 def run_plan(plan: list[PlannedRun], folder: Path, jobs: int = 1, quiet: bool = False,
              log=print) -> list[RunResult]:
     """Run every planned run under `folder`, `jobs` at a time, each
@@ -163,6 +199,8 @@ def run_plan(plan: list[PlannedRun], folder: Path, jobs: int = 1, quiet: bool = 
         log(f"run-case: warning: {jobs} runs x {n_procs} processes on {cores} cores: they will share cores")
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
+    if _options.get() is not None:
+        _update_study_json(folder, **_options.get())
     how = slurm.dispatch()
     if isinstance(how, slurm.Submission):  # run-case <study> --slurm: batch jobs run them (raises Submitted)
         slurm.submit_plan(plan, folder, how, prepare=lambda run, out: Run(out, run.cfg).prepare(),
@@ -313,12 +351,10 @@ def _table2_figures(folder: Path, preset: str, results: list[RunResult]) -> list
 
 def write_study_record(folder: Path, study: str, preset: str, plan: list[PlannedRun], **extra) -> Path:
     """study.json: which study the folder holds (the report reads it), its
-    preset and its runs with their labels."""
-    record = {"study": study, "preset": preset, **extra,
-              "runs": [{"name": r.name, "label": r.label, "rows": list(r.rows)} for r in plan]}
-    path = Path(folder) / "study.json"
-    atomic_write(path, json.dumps(record, indent=2) + "\n")
-    return path
+    preset and its runs with their labels (the command and options run_plan
+    recorded are kept)."""
+    return _update_study_json(folder, study=study, preset=preset, **extra,
+                              runs=[{"name": r.name, "label": r.label, "rows": list(r.rows)} for r in plan])
 
 
 def lift_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = False,

@@ -289,7 +289,7 @@ def test_study_bad_inputs_fail_before_anything_is_written(tmp_path, fake):
     fake()
     assert cli.main(["table2", "--preset", "huge", "--out", str(tmp_path / "a")]) == 2
     assert cli.main(["table2", "--preset", "smoke", "--jobs", "0", "--out", str(tmp_path / "b")]) == 2
-    assert cli.main(["table2", "--preset", "smoke", "--resume", "--out", str(tmp_path / "c")]) == 2
+    assert cli.main(["table2", "--preset", "smoke", "--resume", str(tmp_path / "c")]) == 2
     assert not list(tmp_path.iterdir())
 
 
@@ -301,7 +301,7 @@ def test_study_without_a_summary_resumes_from_its_run_folders(tmp_path, fake):
     studies.lift_study("smoke", folder, log=lambda *_: None)
     (folder / "summary.csv").unlink()
     second = fake()
-    assert cli.main(["lift-study", "--preset", "smoke", "--resume", "--out", str(folder)]) == 0
+    assert cli.main(["lift-study", "--preset", "smoke", "--resume", str(folder)]) == 0
     assert second.calls == ["lift-loth"]
 
 
@@ -817,3 +817,31 @@ def test_coupling_study_cli_and_report(tmp_path, fake, capsys):
     # A case the study cannot run (an end time off the 0.05 s write grid) is refused before anything runs
     assert cli.main(["coupling-study", "--preset", "smoke", "--out", str(tmp_path / "bad"), "--end-time", "0.23"]) == 2
     assert not (tmp_path / "bad").exists()
+
+
+def test_resume_dir_continues_a_study_with_the_options_it_was_made_with(tmp_path, fake, capsys):
+    """--resume DIR means the same on every command: continue DIR.  A study
+    records its command and options in study.json; --resume DIR alone takes
+    them (here the end time, window and case of a modulation study), an
+    option given that differs is refused, naming it, and so is another
+    study's command; nothing is run then."""
+    folder = tmp_path / "modulation"
+    first = fake(fail={"modulation-off"})
+    argv = ["--preset", "smoke", "--case", "1", "--end-time", "0.3", "--window", "0.1"]
+    assert cli.main(["modulation-study", *argv, "--out", str(folder)]) == 1
+    record = json.loads((folder / "study.json").read_text())
+    assert record["command"] == "modulation-study" and record["study"] == "modulation"
+    assert {k: record["options"][k] for k in ("preset", "case", "end_time", "window", "dem_loop")} == \
+        {"preset": "smoke", "case": 1, "end_time": 0.3, "window": 0.1, "dem_loop": None}
+    assert sorted(first.calls) == ["modulation-off", "modulation-on", "modulation-on-mean-slip", "water"]
+    capsys.readouterr()
+    for bad, field in ((["modulation-study", "--end-time", "0.2"], "end_time"),
+                       (["modulation-study", "--np", "2"], "n_procs"),
+                       (["lift-study"], "resume")):
+        refused = fake()
+        assert cli.main([*bad, "--resume", str(folder)]) == 2
+        assert f"{field} = " in capsys.readouterr().err and refused.calls == []
+    second = fake()
+    assert cli.main(["modulation-study", "--resume", str(folder)]) == 0
+    assert second.calls == ["modulation-off"]  # the others finished; read back with the recorded 0.3 s
+    assert casegen.read_config(folder / "modulation-off").timing.end_time == pytest.approx(0.3)
