@@ -43,10 +43,10 @@ def write_particles(path: Path, particles) -> None:
 
 
 def evolve(case: Path, particles, steps: int, every: int = 1, n_procs: int = 1, k: float = 0.0,
-           epsilon: float = 1.0, cells: bool = False) -> list[State]:
+           epsilon: float = 1.0, cells: bool = False, timeout: float | None = None) -> list[State]:
     """Run demEval on `case` (its mesh, decomposed if n_procs > 1) with the
     given particles for `steps` CFD steps, in still water with uniform k and
-    epsilon; return the printed states."""
+    epsilon; return the printed states.  `timeout` (s): a hang guard."""
     case = Path(case)
     particle_file = case / "demParticles"
     write_particles(particle_file, particles)
@@ -56,7 +56,7 @@ def evolve(case: Path, particles, steps: int, every: int = 1, n_procs: int = 1, 
         cmd.append("-cells")
     if n_procs > 1:
         cmd = ["mpirun", "-np", str(n_procs), *cmd, "-parallel"]
-    out = subprocess.run(cmd, capture_output=True, text=True, env=foamenv.environment())
+    out = subprocess.run(cmd, capture_output=True, text=True, env=foamenv.environment(), timeout=timeout)
     (case / "log.demEval").write_text(out.stdout + out.stderr)
     if out.returncode != 0:
         raise RuntimeError(f"demEval failed:\n{out.stdout[-3000:]}\n{out.stderr[-3000:]}")

@@ -399,6 +399,20 @@ def test_flat_loop_head_on_impact_on_the_round_wall(tmp_path, built, v):
     assert "DEM loop: flat arrays" in (case / "log.demEval").read_text()
 
 
+def test_flat_loop_stops_a_bead_that_leaves_through_the_wall(tmp_path, built):
+    """A bead whose motion has blown up leaves the round wall: fired radially
+    at 100 m/s, Hertz's law lets it in by about 3 mm (15 m* v^2/(16 E* R^0.5))^0.4
+    = (1.55/2.78e6)^0.4, beyond the facets 0.98 mm past its contact.  The
+    mesh tracking then reaches a wall face.  The run stops there, naming the
+    bead, instead of tracking into the face forever (a CFD step of 1e-3 s
+    on quick row 1 hung so at t = 1.314 s).  timeout: the hang guard."""
+    case, cfg = dem_case(tmp_path, dem_loop="flat")
+    start = 0.012 * radial(0.3) + np.array([0, 0, Z0])
+    with pytest.raises(RuntimeError, match="through the pipe wall") as e:
+        contacts.evolve(case, [particle(start, 100.0 * radial(0.3))], 200, timeout=300)
+    assert "flat DEM loop moved parcel 0" in str(e.value)
+
+
 def test_flat_loop_oblique_sliding_impact_on_the_round_wall(tmp_path, built):
     """As test_oblique_sliding_wall_impact, on the round wall: v_n = 1 m/s,
     v_t = 3 m/s along the pipe, mu = 0.2, sliding throughout, so

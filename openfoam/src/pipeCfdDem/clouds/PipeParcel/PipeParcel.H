@@ -31,6 +31,7 @@ Description
 #include "Pair.H"
 #include "meshTools.H"
 #include "Time.H"
+#include "wallPolyPatch.H"
 
 namespace Foam
 {
@@ -79,8 +80,13 @@ class PipeParcel
 
     //- The flat loop's tracking: the displacement through the mesh, with
     //  the face and patch interactions of KinematicParcel::move (inlet and
-    //  outlet removal, processor transfer, the wall's backstop rebound)
-    //  but no fluid step, which the loop has done
+    //  outlet removal, processor transfer) but no fluid step, which the
+    //  loop has done.  The loop's wall is the round pipe, inside the
+    //  faceted mesh wall by more than a bead's radius (the facets' inscribed
+    //  circle is within 0.2 % of the pipe's): a track that reaches a wall
+    //  face is a DEM position outside the pipe, which no rebound can mend
+    //  (the displacement is fixed: it would hit the face again, forever), so
+    //  the run stops there, saying which bead and how fast
     template<class TrackCloudType>
     bool trackFlatDisplacement
     (
@@ -106,6 +112,16 @@ class PipeParcel
         {
             const scalar f = 1 - p.stepFraction();
             p.trackToFace(f*s - p.deviationFromMeshCentre(), f);
+            if (p.onBoundaryFace() && isA<wallPolyPatch>(p.mesh().boundaryMesh()[p.patch()]))
+            {
+                FatalErrorInFunction
+                    << "the flat DEM loop moved parcel " << p.origId()
+                    << " by " << s << " m in one CFD step (velocity " << p.U()
+                    << " m/s) through the pipe wall, at " << p.position()
+                    << " (patch " << p.mesh().boundaryMesh()[p.patch()].name()
+                    << "): the particle motion blew up; try a shorter CFD or"
+                    << " DEM step" << exit(FatalError);
+            }
             if (p.onFace())
             {
                 cloud.functions().postFace(p, ttd.keepParticle);
