@@ -31,7 +31,7 @@ from .locks import note_solver, run_lock
 from .logs import latest_parcels, solver_analyzer
 from .progress import StatusLines
 from .timedirs import latest_time, set_aside_incomplete_times, time_dirs
-from .watch import SolverWatch
+from .watch import HangWatch, SolverWatch
 
 # ---- stopping on request (Ctrl-C, SIGTERM) --------------------------------
 # The case's controlDict sets OptimisationSwitches/stopAtWriteNowSignal to
@@ -96,6 +96,20 @@ def _stderr_line(line: str) -> None:
     print(line, file=sys.stderr, flush=True)
 
 
+HANG_POLL_S = 10.0  # how often the hang watch looks at the solver's CPU time
+
+
+def _watch_for_a_hang(proc, hang: HangWatch, lines: list[int], watch: SolverWatch, hung: list[str],
+                      ended: threading.Event) -> None:
+    """Until the solver has ended: kill it when it computes without printing
+    (HangWatch), with the diagnosis put in `hung`."""
+    while not ended.wait(HANG_POLL_S):
+        if proc.poll() is None and (diagnosis := hang.check(lines[0], watch.time)) is not None:
+            hung.append(diagnosis)
+            _kill(proc)
+            return
+
+
 def run_solver(run_dir: Path, cfg, quiet: bool = False, log=None) -> float:
     """Run the solver with a live progress bar, or with StatusLines through
     `log` when one is given or the output is not a terminal (to standard
@@ -130,8 +144,14 @@ def run_solver(run_dir: Path, cfg, quiet: bool = False, log=None) -> float:
         with _running_lock:
             _running.add(proc)
         note_solver(run_dir, proc.pid)
+        lines = [0]  # output lines so far, counted here, read by the hang watch's thread
+        hung, ended = [], threading.Event()
+        hang_thread = threading.Thread(target=_watch_for_a_hang, daemon=True,
+                                       args=(proc, HangWatch(proc.pid), lines, watch, hung, ended))
+        hang_thread.start()
         try:
             for line in proc.stdout:
+                lines[0] += 1
                 out.write(line)
                 analyzer.analyzeLine(line.rstrip("\n"))
                 if diagnosis is None and (diagnosis := watch.line(line)) is not None:
@@ -148,10 +168,14 @@ def run_solver(run_dir: Path, cfg, quiet: bool = False, log=None) -> float:
             raise
         finally:
             code = proc.wait()
+            ended.set()
+            hang_thread.join()
             with _running_lock:
                 _running.discard(proc)
+    watcher = "divergence" if diagnosis is not None else "hang"
+    diagnosis = diagnosis or (hung[0] if hung else None)
     if diagnosis is not None:
-        out_note = f"\nrun-case: stopped by the divergence watch: {diagnosis}\n"
+        out_note = f"\nrun-case: stopped by the {watcher} watch: {diagnosis}\n"
         with open(solver_log, "a") as f:
             f.write(out_note)
         raise Diverged(f"{run_dir}: {diagnosis}; the last good time {latest_time(run_dir):g} s is kept "

@@ -1,8 +1,11 @@
-"""Watching the solver's log for divergence: the diagnosis that stops a
-run whose numbers have blown up, before it writes them."""
+"""Watching the solver: its log for divergence (the diagnosis that stops
+a run whose numbers have blown up, before it writes them), and its CPU time
+for a hang (computing without printing)."""
 from __future__ import annotations
 
 import math
+import os
+from pathlib import Path
 
 from .logs import CONTINUITY, COURANT, KINETIC, MASS, RESIDUAL, TIME
 
@@ -64,3 +67,50 @@ class SolverWatch:
 
     def _cause(self) -> str:
         return f"likely causes: the CFD step {self.dt_cfd:g} s, the mesh, or the loading"
+
+
+def session_cpu_seconds(session: int) -> float:
+    """CPU seconds (user + system) used so far by the living processes of
+    `session`: the solver, or mpirun and its ranks (the solver runs in a
+    session of its own)."""
+    tick = os.sysconf("SC_CLK_TCK")
+    total = 0.0
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            text = stat.read_text()
+        except OSError:
+            continue  # gone meanwhile
+        fields = text[text.rindex(")") + 2:].split()  # from field 3 (state) on; the name may hold spaces
+        if int(fields[3]) == session:  # field 6, the session
+            total += (int(fields[11]) + int(fields[12])) / tick  # fields 14 and 15, utime and stime
+    return total
+
+
+class HangWatch:
+    """Says when the solver computes without printing: HANG_CPU_S seconds of
+    CPU time since its last output line.  A step prints some fifty lines
+    and takes at most a few seconds (3.6 s for the paper's 1 mm case, the
+    dearest), so that is a solver stuck in a loop, e.g. a particle tracked
+    into a face forever.  CPU time, not the clock: a suspended run (SIGSTOP,
+    a Slurm suspend) uses none and is not taken for hung."""
+
+    HANG_CPU_S = 600.0
+
+    def __init__(self, session: int, cpu_seconds=session_cpu_seconds):
+        self.session, self.cpu_seconds = session, cpu_seconds
+        self.lines_seen = -1
+        self.cpu_at_last_line = 0.0
+
+    def check(self, lines: int, time: float) -> str | None:
+        """A diagnosis if the solver has printed nothing new (its output line
+        count is still `lines`) for HANG_CPU_S of CPU time, else None."""
+        cpu = self.cpu_seconds(self.session)
+        if lines != self.lines_seen:
+            self.lines_seen, self.cpu_at_last_line = lines, cpu
+            return None
+        silent = cpu - self.cpu_at_last_line
+        if silent > self.HANG_CPU_S:
+            return (f"the solver has printed nothing for {silent:.0f} s of CPU time after t = {time:g} s: it is "
+                    f"stuck in a loop (e.g. a particle tracked into a face forever; the flat DEM loop's "
+                    f"tracking did so before it stopped at the wall)")
+        return None

@@ -1,6 +1,7 @@
 """Interruption, divergence watch, run locks and half-written times
 (pycase.runner), on synthetic input; the real interrupted runs are in
 test_smoke_run.py."""
+import json
 import os
 import socket
 import subprocess
@@ -50,6 +51,46 @@ def test_divergence_is_diagnosed(bad, words):
     for word in words:
         assert word in diagnosis, (word, diagnosis)
     assert "at t = 0.3 s" in diagnosis
+
+
+def test_the_hang_watch_counts_cpu_time_since_the_last_line():
+    """HANG_CPU_S of CPU time without a new output line is a hang; new lines
+    reset the count, and a stopped solver (no CPU used) is never hung."""
+    from pycase.watch import HangWatch
+    cpu = [100.0]
+    hang = HangWatch(1234, cpu_seconds=lambda session: cpu[0])
+    assert hang.check(50, 1.3) is None           # the first look: the baseline
+    cpu[0] += HangWatch.HANG_CPU_S - 1
+    assert hang.check(50, 1.3) is None           # silent, but not for long enough
+    assert hang.check(60, 1.314) is None          # new lines: a new baseline
+    cpu[0] += HangWatch.HANG_CPU_S + 1
+    assert "printed nothing for 601 s of CPU time after t = 1.314 s" in hang.check(60, 1.314)
+    stopped = HangWatch(1234, cpu_seconds=lambda session: 100.0)
+    assert stopped.check(5, 0.2) is None and stopped.check(5, 0.2) is None
+
+
+def test_a_solver_computing_without_printing_is_stopped(tmp_path, monkeypatch):
+    """A stand-in solver that prints its first step and then only computes:
+    the run is stopped as hung (Diverged: its last written time is kept),
+    the log says so, and the session's CPU time is what was counted."""
+    from pycase import casegen
+    from pycase.config import make_config
+    from pycase.errors import Diverged
+    from pycase.watch import HangWatch, session_cpu_seconds
+    run_dir = tmp_path / "run"
+    (run_dir / "0").mkdir(parents=True)
+    (run_dir / "case.json").write_text(json.dumps(casegen.case_record(make_config("smoke"))))
+    solver = tmp_path / "spinning-solver"
+    solver.write_text("#!/usr/bin/env python3\nprint('Time = 0.0002', flush=True)\nwhile True:\n    pass\n")
+    solver.chmod(0o755)
+    monkeypatch.setattr(runner.foamenv, "SOLVER", solver.name)
+    monkeypatch.setattr(runner.foamenv, "environment", lambda: {**os.environ, "PATH": f"{tmp_path}:{os.environ['PATH']}"})
+    monkeypatch.setattr(runner, "HANG_POLL_S", 0.2)
+    monkeypatch.setattr(HangWatch, "HANG_CPU_S", 1.0)
+    with pytest.raises(Diverged, match="printed nothing for 1 s of CPU time after t = 0.0002 s"):
+        runner.run_solver(run_dir, make_config("smoke"), quiet=True)
+    assert "stopped by the hang watch" in (run_dir / f"log.{solver.name}").read_text()
+    assert session_cpu_seconds(os.getsid(0)) > 0  # this test's own session has used CPU
 
 
 def test_second_run_on_a_directory_is_refused(tmp_path):
