@@ -16,13 +16,7 @@ from .casegen import disk_estimate, git_commit, read_config
 from .config import LIFT_MODELS, LOTH_SPIN_READINGS, PRESETS, SLIP_READINGS, DEM_LOOPS, PRESSURE_GRADIENT_FORCES, TABLE2, VOLUME_SPREADS, WALL_FUNCTIONS, ConfigError, load_config_file, make_config, retimed
 from .models import MODELS
 from .run import Run
-
-
-def _timing_options(parser, end_note: str = "") -> None:
-    parser.add_argument("--end-time", type=float, metavar="S",
-                        help=f"simulated time in s (default: the preset's; {end_note or 'the averaging window ends here'})")
-    parser.add_argument("--window", type=float, metavar="S",
-                        help="length of the averaging window in s (default: the preset's)")
+from .studies.base import timing_options
 
 
 def _slurm_options(parser) -> None:
@@ -43,74 +37,6 @@ def _slurm_options(parser) -> None:
                        help="run nothing: the summary, figures and report of the runs finished (what the "
                             "report job of --slurm does)")
 
-
-def _case_options(parser) -> None:
-    """The one case of a mesh, time or modulation study."""
-    parser.add_argument("--case", type=int, metavar="N", help="paper Table 2 row (default: the preset's case)")
-    parser.add_argument("--cv", type=float, metavar="PERCENT", help="inlet solids fraction in %%")
-    parser.add_argument("--uf", type=float, metavar="M_S", help="inlet water velocity in m/s")
-    parser.add_argument("--dp", type=float, metavar="MM", help="particle diameter in mm")
-
-
-def _study_case(args) -> dict:
-    """A study's case from --case or --cv/--uf/--dp, in SI."""
-    if args.case is not None and any(v is not None for v in (args.cv, args.uf, args.dp)):
-        raise ConfigError("case", args.case, "a Table 2 row sets C_v, U_f and d itself",
-                          "either --case N or --cv/--uf/--dp")
-    return dict(table2_row=args.case, cv=None if args.cv is None else args.cv / 100.0, uf=args.uf,
-                dp=None if args.dp is None else args.dp / 1000.0)
-
-
-# The study commands' examples; their exit codes are the top level's
-STUDY_EXIT_CODES = """exit codes: 0 every run finished; 1 a run failed (the others still ran; see
-summary.csv); 2 bad input (nothing was written or run); 130 stopped on
-request (the same command continues where it stopped)."""
-CONVERGENCE_EXIT_CODES = STUDY_EXIT_CODES.replace("summary.csv", "convergence.csv")
-STUDY_EPILOGS = {
-    "table2": """examples:
-  run-case table2 --preset quick --np 2                 the nine rows as seven runs
-  run-case table2 --preset quick --rows 4,5,6 --end-time 3 --window 1
-  run-case report runs/table2-quick
-
-""" + STUDY_EXIT_CODES,
-    "lift-study": """examples:
-  run-case lift-study --preset quick                    the 2.32 mm validation bead
-  run-case lift-study --preset quick --case 2           Table 2 row 2's beads
-  run-case report runs/lift-study-quick-row2
-
-""" + STUDY_EXIT_CODES,
-    "modulation-study": """examples:
-  run-case modulation-study --preset quick --case 3     one case: off, on (two slips), water
-  run-case modulation-study --preset quick --rows 1,2,3 u_RMS against C_v for each reading
-  run-case report runs/modulation-study-quick-rows1_2_3
-
-""" + STUDY_EXIT_CODES,
-    "mesh-study": """examples:
-  run-case mesh-study --preset paper --case 1 --end-time 4 --window 2 --jobs 2 --np 1
-  run-case report runs/mesh-study-paper-row1-4s-w2s
-
-""" + CONVERGENCE_EXIT_CODES,
-    "time-study": """examples:
-  run-case time-study --preset paper --case 1           one run to 6 s, averaged 2-4, 3-5, 4-6 s
-  run-case report runs/time-study-paper-row1
-
-""" + CONVERGENCE_EXIT_CODES,
-    "coupling-study": """examples:
-  run-case coupling-study --preset quick --case 2 --end-time 3 --window 1 --jobs 2 --np 1
-  run-case report runs/coupling-study-quick-row2-3s-w1s
-
-""" + CONVERGENCE_EXIT_CODES,
-    "loop-study": """examples:
-  run-case loop-study --preset quick --case 1 --end-time 1 --window 0.4 --jobs 2 --np 1
-  run-case report runs/loop-study-quick-row1-1s-w0.4s
-
-""" + CONVERGENCE_EXIT_CODES,
-    "pressure-gradient-study": """examples:
-  run-case pressure-gradient-study --preset quick --case 1 --end-time 3 --window 1 --jobs 2 --dem-loop flat
-  run-case report runs/pressure-gradient-study-quick-row1-3s-w1s
-
-""" + CONVERGENCE_EXIT_CODES,
-}
 
 EPILOG = """examples:
   run-case run --case 3 --preset quick          Table 2 row 3 on the quick mesh (runs/quick-row3)
@@ -180,7 +106,7 @@ def _parser() -> argparse.ArgumentParser:
                           "the axial neighbours by a quadratic B-spline (default); divided, each part in the cell "
                           "holding it (the paper's)")
     run.add_argument("--np", type=int, dest="n_procs", help="MPI processes, axial decomposition (default: the preset's)")
-    _timing_options(run)
+    timing_options(run)
     run.add_argument("--dt-dem", type=float, metavar="S",
                      help="DEM step in s (default 2e-5; the 2e-4 s CFD step must be a whole multiple)")
     run.add_argument("--seed", type=int, help="seed of the random draws (injection positions, random walk; default 1)")
@@ -215,46 +141,14 @@ def _parser() -> argparse.ArgumentParser:
                           help="the DEM loop of every run (default: the preset's, OpenFOAM's); flat runs one "
                                "process unless --np says otherwise")
 
-    def study_parser(name: str, text: str, *parents) -> argparse.ArgumentParser:
-        parser = sub.add_parser(name, help=text, description=text, epilog=STUDY_EPILOGS.get(name),
-                                formatter_class=argparse.RawDescriptionHelpFormatter, parents=[common, *parents])
-        default = ("runs/single-phase-<preset>-<wall function>" if name == "single-phase"
-                   else f"runs/{name}-<preset>[-<case>][-<end>s][-w<window>s]")
+    for study in studies.STUDIES.values():
+        parents = [common] + ([several] if study.several_runs else []) + ([dem_loop] if study.dem_loop_option else [])
+        parser = sub.add_parser(study.command, help=study.help, description=study.help, epilog=study.epilog,
+                                formatter_class=argparse.RawDescriptionHelpFormatter, parents=parents)
+        default = ("runs/single-phase-<preset>-<wall function>" if study.command == "single-phase"
+                   else f"runs/{study.command}-<preset>[-<case>][-<end>s][-w<window>s]")
         parser.add_argument("--out", type=Path, help=f"study folder (default {default})")
-        return parser
-
-    for name, text in (("table2", "the paper's Table 2 matrix: nine rows as seven runs, then summary.csv and figures"),
-                       ("lift-study", "one case (ceramic spheres d = 2.32 mm unless given) with lift off, "
-                                      "Saffman-Mei + Magnus, and Loth with each slip reading"),
-                       ("modulation-study", "one case, or Table 2 rows, with Crowe's turbulence modulation off, "
-                                            "on with each slip reading, and water alone")):
-        study = study_parser(name, text, several, dem_loop)
-        _timing_options(study)
-        if name in ("lift-study", "modulation-study"):
-            _case_options(study)
-        if name == "modulation-study":
-            study.add_argument("--rows", metavar="N,N,...",
-                               help="each of these Table 2 rows (e.g. 1,2,3: u_RMS against C_v for each reading), "
-                                    "instead of one case")
-        if name == "table2":
-            study.add_argument("--rows", metavar="N,N,...",
-                               help="only these Table 2 rows (e.g. 4,5,6: the U_f group); the summary and figures "
-                                    "still cover every run finished in the folder")
-
-    sp = study_parser("single-phase", "water alone at 1.5, 3 and 4.5 m/s against Colebrook and the log law", several)
-    sp.add_argument("--wall-function", choices=list(WALL_FUNCTIONS),
-                    help="k-epsilon wall treatment (default standard)")
-    sp.add_argument("--end-time", type=float, metavar="S", help=f"simulated time in s (default {studies.SINGLE_PHASE_END_TIME:g})")
-
-    # The studies that set each run against the last (studies.AGAINST_THE_LAST), and the time
-    # study, which averages one run over several windows (after the mesh study, as in the docs)
-    convergence = [(s.command, s.help, True, s.dem_loop_option) for s in studies.AGAINST_THE_LAST.values()]
-    convergence.insert(1, ("time-study", "one case averaged over windows ending at 1, 1.25 and 1.5 x the end time "
-                                         "(paper: 4, 5, 6 s)", False, True))
-    for name, text, several_runs, dem_loop_option in convergence:
-        conv = study_parser(name, text, *([several] if several_runs else []), *([dem_loop] if dem_loop_option else []))
-        _case_options(conv)
-        _timing_options(conv, "the first averaging window ends at this time" if name == "time-study" else "")
+        study.add_options(parser)
 
     bench = sub.add_parser("bench", help="stock DPMFoam against denseParticleFoamLoth on the same pre-filled pipe "
                                          "(make bench): bench/latest.json")
@@ -409,16 +303,6 @@ def cmd_run(args) -> int:
     return 0
 
 
-def _rows(text: str | None) -> list[int] | None:
-    """--rows 4,5,6 as a list of row numbers."""
-    if text is None:
-        return None
-    try:
-        return [int(word) for word in text.split(",")]
-    except ValueError:
-        raise ConfigError("rows", text, "not a comma-separated list of row numbers", "e.g. 4,5,6") from None
-
-
 # What a study was made with (recorded in its study.json; --resume DIR takes them)
 STUDY_OPTIONS = ("preset", "case", "cv", "uf", "dp", "rows", "end_time", "window", "dem_loop", "n_procs",
                  "wall_function")
@@ -486,74 +370,6 @@ def _study_command(command):
         with studies.recording_options(args.command, _study_options(args)):
             return command(args, folder)
     return run
-
-
-def cmd_study(args, folder: Path) -> int:
-    if args.command == "table2":
-        results, paths = studies.table2(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs,
-                                        end_time=args.end_time, window=args.window, rows=_rows(args.rows),
-                                        dem_loop=args.dem_loop)
-    elif args.command == "modulation-study":
-        rows = _rows(args.rows)
-        if rows and any(v is not None for v in (args.case, args.cv, args.uf, args.dp)):
-            raise ConfigError("rows", args.rows, "Table 2 rows set C_v, U_f and d themselves",
-                              "either --rows or --case/--cv/--uf/--dp")
-        results, paths = studies.modulation_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs,
-                                                  end_time=args.end_time, window=args.window, rows=rows,
-                                                  dem_loop=args.dem_loop, **_study_case(args))
-    else:
-        results, paths = studies.lift_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs,
-                                            end_time=args.end_time, window=args.window, dem_loop=args.dem_loop,
-                                            **_study_case(args))
-    unfinished = [r for r in results if not r.ok]
-    print(f"run-case: {len(results) - len(unfinished)} of {len(results)} runs finished; wrote "
-          + ", ".join(str(p) for p in paths))
-    if any(r.status == "interrupted" for r in results):
-        print("run-case: interrupted; the same command continues where it stopped")
-        return 130
-    return 1 if unfinished else 0
-
-
-def cmd_single_phase(args, folder: Path) -> int:
-    lines, paths = studies.single_phase(args.preset, folder, args.wall_function, args.end_time, jobs=args.jobs,
-                                        n_procs=args.n_procs)
-    for line in lines:
-        if line["status"] not in ("done", "skipped"):
-            print(f"run-case: {line['run']}: {line['status']}: {line['reason']}")
-        else:
-            print(f"run-case: U_f {line['uf_m_s']:g} m/s, Re {line['Re']:.0f}: frictional gradient "
-                  f"{line['frictional_gradient_Pa_m']:.0f} Pa/m, Colebrook {line['colebrook_gradient_Pa_m']:.0f} "
-                  f"({line['error_vs_colebrook'] * 100:+.1f} %), first cell y+ {line['y_plus_first_cell']:.1f}")
-    print("run-case: wrote " + ", ".join(str(p) for p in paths))
-    return 1 if any(line["status"] not in ("done", "skipped") for line in lines) else 0
-
-
-def cmd_convergence(args, folder: Path) -> int:
-    case = dict(_study_case(args), end_time=args.end_time, window=args.window)
-    if hasattr(args, "dem_loop"):  # not the loop study, which runs both loops
-        case["dem_loop"] = args.dem_loop
-    if args.command in studies.AGAINST_THE_LAST:
-        lines, paths = studies.against_the_last(args.command, args.preset, folder, jobs=args.jobs,
-                                                n_procs=args.n_procs, **case)
-    else:
-        lines, paths = studies.time_study(args.preset, folder, n_procs=args.n_procs, **case)
-    for line in lines:
-        if line["status"] in ("done", "skipped"):
-            text = (f"run-case: {line['run']} ({line['n_cells']} cells, to {line['end_time_s']} s, averaged over "
-                    f"{line['averaging_window_s']} s): I_total {float(line['I_total']):.4f} "
-                    f"+- {float(line['I_total_stderr']):.4f}")
-            if line["d_I_total"]:
-                # blank where a difference could not be formed (e.g. no error over a window too short)
-                pct = {k: (f"{float(line[f'd_{k}']):.1%} +- {float(line[f'd_{k}_stderr'] or 'nan'):.1%}"
-                           if line[f"d_{k}"] else "n/a")
-                       for k in ("alpha_p", "alpha_p_mean", "Uz_fluid_m_s", "I_total")}
-                text += (f"; from the reference: alpha_p {pct['alpha_p']} (largest ring), {pct['alpha_p_mean']} "
-                         f"(area mean), water U_z {pct['Uz_fluid_m_s']}, I_total {pct['I_total']}")
-            print(f"{text}; {line['verdict']}")
-        else:
-            print(f"run-case: {line['run']}: {line['status']}: {line['reason']}")
-    print("run-case: wrote " + ", ".join(str(p) for p in paths))
-    return 0 if all(line["status"] in ("done", "skipped") for line in lines) else 1
 
 
 def cmd_post(args) -> int:
@@ -653,12 +469,9 @@ def main(argv: list[str] | None = None) -> int:
         return int(e.code or 0)
     try:
         with runner.stop_on_signals(), slurm.dispatching(_dispatch(args, sys.argv[1:] if argv is None else argv)):
-            study, convergence = _study_command(cmd_study), _study_command(cmd_convergence)
-            return {"run": cmd_run, "post": cmd_post, "models": cmd_models, "table2": study, "lift-study": study,
-                    "modulation-study": study, "report": cmd_report, "figures": cmd_figures, "publish": cmd_publish,
-                    "status": cmd_status, "single-phase": _study_command(cmd_single_phase),
-                    "time-study": convergence, **dict.fromkeys(studies.AGAINST_THE_LAST, convergence),
-                    "bench": cmd_bench}[args.command](args)
+            return {"run": cmd_run, "post": cmd_post, "models": cmd_models, "report": cmd_report,
+                    "figures": cmd_figures, "publish": cmd_publish, "status": cmd_status, "bench": cmd_bench,
+                    **{name: _study_command(study.run) for name, study in studies.STUDIES.items()}}[args.command](args)
     except runner.Interrupted as e:
         print(f"run-case: {e}", file=sys.stderr)
         return 130

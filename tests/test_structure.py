@@ -22,7 +22,11 @@ LAYERS = [
     {"plots"},
     {"post.results", "post"},
     {"run", "bench", "slurm"},
-    {"studies"},
+    {"studies.base"},
+    {"studies.convergence"},
+    {"studies.table2", "studies.lift", "studies.modulation", "studies.single_phase", "studies.mesh",
+     "studies.time_study", "studies.coupling", "studies.loop", "studies.pressure_gradient"},
+    {"studies"},  # the registry
     {"report"},
     {"publish"},
     {"cli"},

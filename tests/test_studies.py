@@ -845,3 +845,30 @@ def test_resume_dir_continues_a_study_with_the_options_it_was_made_with(tmp_path
     assert cli.main(["modulation-study", "--resume", str(folder)]) == 0
     assert second.calls == ["modulation-off"]  # the others finished; read back with the recorded 0.3 s
     assert casegen.read_config(folder / "modulation-off").timing.end_time == pytest.approx(0.3)
+
+
+def test_a_study_is_one_registration(tmp_path, monkeypatch, capsys):
+    """The CLI's study commands are the registry's (studies.STUDIES): a study
+    added there is a subcommand with the shared options, its own, its
+    examples and exit codes in --help, and its run called with the folder."""
+    from pycase.studies.base import Study, case_options, timing_options
+    assert [a for a in cli._parser()._subparsers._group_actions[0].choices if a in studies.STUDIES] == \
+        list(studies.STUDIES)
+    called = []
+
+    def add_options(parser):
+        case_options(parser)
+        timing_options(parser)
+
+    def run(args, folder):
+        called.append((folder, args.case, args.preset, args.jobs, args.dem_loop))
+        return 0
+
+    toy = Study("toy-study", "toy", "a study of nothing", "  run-case toy-study --case 1\n", add_options, run)
+    monkeypatch.setitem(studies.STUDIES, "toy-study", toy)
+    assert cli.main(["toy-study", "--help"]) == 0
+    text = capsys.readouterr().out
+    assert "a study of nothing" in text and "examples:\n  run-case toy-study --case 1" in text
+    assert "--resume DIR" in text and "--dem-loop" in text and "exit codes: 0 every run finished" in text
+    assert cli.main(["toy-study", "--case", "2", "--out", str(tmp_path / "toy")]) == 0
+    assert called == [(tmp_path / "toy", 2, "quick", 1, None)]

@@ -1,0 +1,77 @@
+"""The lift study (paper Fig. 2): one case, ceramic spheres of 2.32 mm
+unless given, with lift off, Saffman-Mei + Magnus, and Loth with each slip
+reading (docs/models.md, Readings of the lift)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from .. import plots
+from ..config import make_config
+from .base import PlannedRun, RunResult, Study, case_of, case_options, finished, run_plan, timing_options, \
+    write_study_record, write_summary
+
+
+# Ceramic spheres of the lift validation (paper Fig. 2; docs/models.md, The case)
+LIFT_STUDY_DP = 2.32e-3
+# The lift study's sets (docs/models.md, Readings of the lift): run name,
+# lift model, the slip it is fed, label.  Loth runs with both slip readings:
+# the lift map puts the sign of its net lift on that reading.
+LIFT_STUDY_SETS = (
+    ("lift-none", "none", "instantaneous", "lift off"),
+    ("lift-saffman-magnus", "saffman-magnus", "instantaneous", "Saffman-Mei + Magnus"),
+    ("lift-loth", "loth", "instantaneous", "Loth, instantaneous slip"),
+    ("lift-loth-mean-slip", "loth", "mean", "Loth, mean slip"),
+)
+# The modulation study's sets (docs/models.md, Turbulence modulation): name,
+# Crowe's sources on, the slip of their Re_p and |u - v|^2, label; water
+
+
+def lift_plan(preset: str, n_procs: int | None = None, end_time: float | None = None,
+              window: float | None = None, **case) -> list[PlannedRun]:
+    """One case with each lift set of LIFT_STUDY_SETS: ceramic spheres of
+    d = 2.32 mm at the preset's C_v and U_f unless the case (a Table 2 row or
+    C_v/U_f/d) says otherwise."""
+    if case.get("table2_row") is None and case.get("dp") is None:
+        case = dict(case, dp=LIFT_STUDY_DP)
+    return [PlannedRun(name, make_config(preset, n_procs=n_procs, end_time=end_time, window=window,
+                                         lift=lift, lift_slip=slip, **case), (), label)
+            for name, lift, slip, label in LIFT_STUDY_SETS]
+
+
+def lift_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = False,
+               log=print, end_time: float | None = None, window: float | None = None,
+               **case) -> tuple[list[RunResult], list[Path]]:
+    """One case (2.32 mm ceramic spheres unless given) with each lift set of
+    LIFT_STUDY_SETS: summary.csv, study.json and figures."""
+    plan = lift_plan(preset, n_procs, end_time, window, **case)
+    results = run_plan(plan, folder, jobs, quiet, log)
+    paths = [write_summary(folder, results, by_row=False), write_study_record(folder, "lift", preset, plan)]
+    return results, paths + lift_figures(folder, preset, results)
+
+
+def lift_figures(folder: Path, preset: str, results: list[RunResult]) -> list[Path]:
+    runs = [r for r in results if r.ok]
+    if not runs:
+        return []
+    cfg = runs[0].run.cfg
+    title = f"Lift models, d {cfg.dp * 1e3:g} mm, C_v {cfg.cv * 100:g} %, U_f {cfg.uf:g} m/s (preset {preset})"
+    return plots.compare_runs(Path(folder) / "figures", "lift-study", title, [(r.run.label, r.directory) for r in runs])
+
+
+def _add_options(parser) -> None:
+    timing_options(parser)
+    case_options(parser)
+
+
+def _run(args, folder: Path) -> int:
+    return finished(*lift_study(args.preset, folder, jobs=args.jobs, n_procs=args.n_procs, end_time=args.end_time,
+                                window=args.window, dem_loop=args.dem_loop, **case_of(args)))
+
+
+STUDY = Study(
+    "lift-study", "lift", "one case (ceramic spheres d = 2.32 mm unless given) with lift off, "
+                          "Saffman-Mei + Magnus, and Loth with each slip reading",
+    """  run-case lift-study --preset quick                    the 2.32 mm validation bead
+  run-case lift-study --preset quick --case 2           Table 2 row 2's beads
+  run-case report runs/lift-study-quick-row2
+""", _add_options, _run, lambda folder, record, results: lift_figures(folder, record["preset"], results))

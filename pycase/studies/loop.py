@@ -1,0 +1,30 @@
+"""The DEM-loop study: one case with the flat DEM loop (one process, the
+round wall) and with OpenFOAM's loop, the reference."""
+from __future__ import annotations
+
+from ..config import CaseConfig
+from .base import PlannedRun, case_config
+from .convergence import AgainstTheLast, against_study
+
+
+def loop_plan(preset: str, **case) -> list[PlannedRun]:
+    """One case with the flat DEM loop (one process) and OpenFOAM's loop (the
+    reference, last; the case's processes)."""
+    base = case_config(preset, **case)
+    plan = []
+    for loop, label in (("flat", "flat DEM loop, round wall, 1 process"), ("openfoam", "OpenFOAM's DEM loop")):
+        cfg = CaseConfig.from_dict(base.to_dict())
+        cfg.dem_loop = loop
+        if loop == "flat":
+            cfg.n_procs = 1  # the flat loop runs serial (docs/models.md, The DEM loop)
+        plan.append(PlannedRun(f"dem-{loop}", cfg.validate(), (), label))
+    return plan
+
+
+AGAINST = AgainstTheLast(
+    "loop-study", "loop", "one case with the flat DEM loop (one process, round wall) and OpenFOAM's loop: the "
+    "flat against OpenFOAM's", "DEM-loop", "OpenFOAM's DEM loop", loop_plan, dem_loop_option=False,
+    examples="""  run-case loop-study --preset quick --case 1 --end-time 1 --window 0.4 --jobs 2 --np 1
+  run-case report runs/loop-study-quick-row1-1s-w0.4s
+""")
+STUDY = against_study(AGAINST)
