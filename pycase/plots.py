@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from .atomic import atomic_path
+from .casegen import read_config
 from .post.readers import read_columns
 from .validation import colebrook_friction_factor, log_law
 
@@ -218,14 +219,12 @@ def cross_sections_figure(path: Path, title: str, runs: list[tuple[str, Path]]) 
     """The particles in the slab round the profile plane, one pipe section a
     run (paper Figs. 3, 7, 11 type), drawn to scale and coloured by their
     axial velocity on one scale for all."""
-    import json
-
     plt = _pyplot()
     data = []
     for label, run_dir in runs:
         col = read_columns(run_dir / "results" / PLANE_PARTICLES_FILE)
-        cfg = json.loads((run_dir / "case.json").read_text())["config"]
-        data.append((label, col, cfg["mesh"]["diameter"] / 2, cfg["sampling"]))
+        cfg = read_config(run_dir)
+        data.append((label, col, cfg.mesh.diameter / 2, cfg.sampling))
     speeds = np.concatenate([col["Uz_m_s"] for _, col, _, _ in data if col and len(col["Uz_m_s"])] or [np.zeros(1)])
     vmin, vmax = float(np.min(speeds)), float(np.max(speeds))
     n = len(data)
@@ -251,8 +250,8 @@ def cross_sections_figure(path: Path, title: str, runs: list[tuple[str, Path]]) 
         t = f", t = {col['t_s'][0]:g} s" if count else ""
         ax.set(aspect="equal", xlim=(-1.1e3 * radius, 1.1e3 * radius), ylim=(-1.1e3 * radius, 1.1e3 * radius),
                xlabel="x (mm)", ylabel="y (mm)")
-        ax.set_title(f"{label}\n{count} particles in the ±{sampling['slab_half_width'] * 1e3:g} mm slab at "
-                     f"the profile plane (z ≈ {sampling['z_profile']:g} m){t}", fontsize=7)
+        ax.set_title(f"{label}\n{count} particles in the ±{sampling.slab_half_width * 1e3:g} mm slab at "
+                     f"the profile plane (z ≈ {sampling.z_profile:g} m){t}", fontsize=7)
     for ax in list(axes.flat)[n:]:
         ax.axis("off")
     if scatter is not None:
