@@ -274,6 +274,26 @@ def test_pair_across_processor_boundary_counted_once(tmp_path, built):
     np.testing.assert_allclose(parallel[-1][1][:, VEL], serial[-1][1][:, VEL], atol=1e-9)
 
 
+@pytest.mark.parametrize("loop", ["openfoam", "flat"])
+@pytest.mark.parametrize("dt_cfd", [PAPER_CFD, 1e-3])
+def test_injected_particles_never_meet_at_the_inlet(tmp_path, built, dt_cfd, loop):
+    """No fluid forces: every injected bead must keep U0 = 4.5 m/s exactly,
+    at every step, and none comes within d of another.  A new bead waits at
+    its insertion place until its injection time within the step, then
+    moves; a clearance checked at the step's end alone let beads enter on
+    top of waiting ones: at 1e-3 s steps (longer than d/U0 = 0.44 ms) they
+    flew apart at 13-30 m/s, and at the paper's 2e-4 s with C_v 5 % at up to
+    8.6 m/s (a waiting bead under one of the step before, < U0 dt above it)."""
+    case, cfg = dem_case(tmp_path, dt_cfd=dt_cfd, dt_dem=PAPER_DEM, cv=0.05, uf=4.5, injection=True, dem_loop=loop)
+    from scipy.spatial import cKDTree
+    states = contacts.evolve(case, [], steps=int(round(6e-3 / dt_cfd)), every=1, timeout=300)
+    for t, rows, *_ in states[1:]:
+        assert np.abs(rows[:, VEL] - np.array([0.0, 0.0, 4.5])).max() < 1e-9, t
+        nearest, _ = cKDTree(rows[:, POS]).query(rows[:, POS], k=2)
+        assert nearest[:, 1].min() >= D * (1 - 1e-3), t
+    assert len(states[-1][1]) == math.floor(cfg.injection_rate * 6e-3 + 1e-9)
+
+
 @pytest.mark.parametrize("cv,uf", [(0.05, 1.5), (0.05, 4.5)])
 def test_injection_exact_rate_without_overlaps(tmp_path, built, cv, uf):
     """At C_v = 5 % the inlet injection inserts floor(N t) particles by time t,

@@ -12,12 +12,18 @@ Description
     Each particle is placed at a uniformly random point of the disc of
     radius insertionRadius (pycase: the wall polygon's inscribed radius
     minus d/2, so it does not touch the wall) on the plane d/2 (1 + gap)
-    inside the inlet, and rejected if it comes closer than
-    (d + d_j)/2 (1 + gap) to any particle j near the inlet, those of
-    previous steps (gathered from all processors) and those of this step.
-    OpenFOAM's InjectionModel moves a new particle on by U0 (t - t_inj) from
-    its pseudo injection time t_inj within the step before the cloud moves;
-    the clearance is checked at that position.
+    inside the inlet, and rejected if at any time of the step it would come
+    closer than (d + d_j)/2 (1 + gap) to any particle j near the inlet,
+    those of previous steps (gathered from all processors) and those of
+    this step.  A new particle waits at its insertion place until its
+    pseudo injection time t_inj within the step (PipeParcel::move: the
+    contact search sees it there), then moves at U0; a particle of an
+    earlier step moves at its velocity of the step's start.  Each pair's
+    separation is then piecewise linear in time, with kinks at the two
+    entry times, and its minimum over the step is the test.  Checking the
+    step's end alone let a particle enter on top of one waiting at the inlet
+    with a CFD step longer than d/U0 (0.44 ms for 2 mm at 4.5 m/s): at 1e-3
+    s the pair flew apart at 13-30 m/s.
     A particle that finds no free place in maxAttempts draws waits for the
     next step: the count is kept against floor(N t), so the rate is exact
     over time and the deficit is carried, reported in the log.
@@ -84,8 +90,13 @@ class PipeInletInjection
 
     Random rnd_;
 
-    //- Particles near the inlet this step (centre, diameter), all processors
+    //- Particles near the inlet this step, all processors, as paths over
+    //  the step: at c until the entry time, then moving at w (for those of
+    //  earlier steps: c at the step's start, entering then, w their
+    //  velocity; for this step's: their insertion place, t_inj and U0)
     DynamicList<point> nearCentres_;
+    DynamicList<scalar> nearEntries_;
+    DynamicList<vector> nearVelocities_;
     DynamicList<scalar> nearDiameters_;
 
     //- Particles that found no place this step
@@ -115,11 +126,15 @@ class PipeInletInjection
         e2_ = normal_ ^ e1_;
     }
 
-    //- Gather the particles within reach of the insertion plane
+    //- Gather the particles within reach of the insertion plane and of the
+    //  paths the new ones take over the step (up to 2 |U0| dt beyond it)
     void gatherNearInlet()
     {
-        const scalar reach = 2*diameter_*(1 + gap_);
+        const Time& time = this->owner().db().time();
+        const scalar reach =
+            2*diameter_*(1 + gap_) + 2*mag(U0_)*time.deltaTValue();
         DynamicList<point> centres;
+        DynamicList<vector> velocities;
         DynamicList<scalar> diameters;
         for (const typename CloudType::parcelType& p : this->owner())
         {
@@ -127,33 +142,94 @@ class PipeInletInjection
             if (((x - centre_) & normal_) < reach + p.d())
             {
                 centres.append(x);
+                velocities.append(p.U());
                 diameters.append(p.d());
             }
         }
         List<List<point>> allCentres(Pstream::nProcs());
+        List<List<vector>> allVelocities(Pstream::nProcs());
         List<List<scalar>> allDiameters(Pstream::nProcs());
         allCentres[Pstream::myProcNo()] = centres;
+        allVelocities[Pstream::myProcNo()] = velocities;
         allDiameters[Pstream::myProcNo()] = diameters;
         Pstream::gatherList(allCentres);
         Pstream::scatterList(allCentres);
+        Pstream::gatherList(allVelocities);
+        Pstream::scatterList(allVelocities);
         Pstream::gatherList(allDiameters);
         Pstream::scatterList(allDiameters);
         nearCentres_.clear();
+        nearEntries_.clear();
+        nearVelocities_.clear();
         nearDiameters_.clear();
+        const scalar stepStart = time.value() - time.deltaTValue();
         forAll(allCentres, proci)
         {
             nearCentres_.append(allCentres[proci]);
+            nearVelocities_.append(allVelocities[proci]);
             nearDiameters_.append(allDiameters[proci]);
+            nearEntries_.append(List<scalar>(allCentres[proci].size(), stepStart));
         }
     }
 
-    bool overlapsAny(const point& x) const
+    //- The smallest squared separation over [t0, t1] of two paths, each at
+    //  its point c until its entry time and moving at w after it: linear
+    //  between the kinks, its minimum on each piece at the clipped
+    //  stationary point of |a + b s|^2, s = -a.b/|b|^2
+    static scalar closestSqr
+    (
+        const point& cA, const scalar eA, const vector& wA,
+        const point& cB, const scalar eB, const vector& wB,
+        const scalar t0, const scalar t1
+    )
     {
+        auto at = [](const point& c, const scalar e, const vector& w, const scalar t)
+        {
+            return c + w*max(t - e, scalar(0));
+        };
+        scalar kinks[4] =
+        {
+            t0, min(max(min(eA, eB), t0), t1), min(max(max(eA, eB), t0), t1), t1
+        };
+        scalar smallest = GREAT;
+        for (label k = 0; k < 3; ++k)
+        {
+            const scalar span = kinks[k + 1] - kinks[k];
+            const vector a(at(cA, eA, wA, kinks[k]) - at(cB, eB, wB, kinks[k]));
+            if (span <= 0)
+            {
+                smallest = min(smallest, magSqr(a));
+                continue;
+            }
+            const scalar mid = kinks[k] + 0.5*span;
+            const vector b((mid > eA ? wA : Zero) - (mid > eB ? wB : Zero));
+            const scalar bb = magSqr(b);
+            const scalar s = bb > 0 ? min(max(-(a & b)/bb, scalar(0)), span) : 0;
+            smallest = min(smallest, magSqr(a + s*b));
+        }
+        return smallest;
+    }
+
+    //- Whether a particle inserted at x, entering at timeInj, comes closer
+    //  to a near particle than the clearance at any time of the step
+    bool overlapsAny(const point& x, const scalar timeInj) const
+    {
+        const Time& time = this->owner().db().time();
+        const scalar t1 = time.value();
+        const scalar t0 = t1 - time.deltaTValue();
         forAll(nearCentres_, j)
         {
             const scalar minDistance =
                 0.5*(diameter_ + nearDiameters_[j])*(1 + gap_);
-            if (magSqr(x - nearCentres_[j]) < sqr(minDistance))
+            if
+            (
+                closestSqr
+                (
+                    x, timeInj, U0_,
+                    nearCentres_[j], nearEntries_[j], nearVelocities_[j],
+                    t0, t1
+                ) < sqr(minDistance)
+            )
             {
                 return true;
             }
@@ -287,13 +363,6 @@ public:
             (
                 centre_ + 0.5*diameter_*(1 + gap_)*normal_
             );
-            // InjectionModel::inject moves the new particle on from its
-            // pseudo injection time to the end of the step before the cloud
-            // moves them all: the clearance is checked where it will then be.
-            const vector onward
-            (
-                U0_*max(this->owner().db().time().value() - timeInj, scalar(0))
-            );
             bool placed = false;
             for (label attempt = 0; attempt < maxAttempts_ && !placed; ++attempt)
             {
@@ -304,7 +373,7 @@ public:
                 (
                     plane + r*(Foam::cos(theta)*e1_ + Foam::sin(theta)*e2_)
                 );
-                if (!overlapsAny(x + onward))
+                if (!overlapsAny(x, timeInj))
                 {
                     position = x;
                     placed = true;
@@ -312,7 +381,9 @@ public:
             }
             if (placed)
             {
-                nearCentres_.append(position + onward);
+                nearCentres_.append(position);
+                nearEntries_.append(timeInj);
+                nearVelocities_.append(U0_);
                 nearDiameters_.append(diameter_);
                 this->findCellAtPosition(cellOwner, tetFacei, tetPti, position, false);
                 if (cellOwner >= 0)
