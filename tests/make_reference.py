@@ -14,8 +14,10 @@ from reference_runs import REFERENCE, RUNS, make_run, reference_record  # noqa: 
 
 def main() -> int:
     commit = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
-    dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], capture_output=True,
-                           text=True).stdout.strip()
+    # changes to anything but the reference files themselves (a second
+    # `make reference` over the first's output is still clean)
+    dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", ".",
+                            ":!tests/reference"], capture_output=True, text=True).stdout.strip()
     REFERENCE.mkdir(exist_ok=True)
     with tempfile.TemporaryDirectory() as tmp:
         for name in RUNS:
