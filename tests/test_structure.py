@@ -21,6 +21,7 @@ LAYERS = [
     {"validation", "contacts", "render", "liftmap"},
     {"plots"},
     {"post.results", "post"},
+    {"verdicts"},
     {"run", "bench", "slurm"},
     {"studies.base"},
     {"studies.convergence"},

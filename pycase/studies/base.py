@@ -243,6 +243,24 @@ request (the same command continues where it stopped)."""
 
 
 @dataclass(frozen=True)
+class Verdicts:
+    """How the report judges a study with a summary.csv: its title, the
+    heading and columns of its checks, the checks (the study folder -> rows
+    of (what, these results, verdict)), and whether the per-run table of
+    where the solids sit (verdicts.shape_table) is shown."""
+
+    title: str
+    heading: str
+    columns: tuple[str, str, str]
+    checks: Callable[[Path], list[tuple[str, str, str]]]
+    shapes: bool = False
+
+
+# The heading of the studies' checks of the paper's conclusions
+PAPER_CONCLUSIONS = "The paper's conclusions (docs/models.md, What the paper concludes)"
+
+
+@dataclass(frozen=True)
 class Study:
     """One study command, as its module registers it: the CLI's subcommand
     (its name, help, examples, the shared options it takes and its own) and
@@ -260,6 +278,7 @@ class Study:
     several_runs: bool = True  # takes --jobs
     dem_loop_option: bool = True  # takes --dem-loop for all its runs
     table: str = "summary.csv"  # its table, named in the exit codes
+    verdicts: Verdicts | None = None  # how the report judges its summary.csv (studies that have one)
 
     @property
     def epilog(self) -> str:

@@ -17,17 +17,12 @@ from .. import plots
 from ..config import CaseConfig
 from ..mesh import ogrid
 from ..post.results import area_mean
+from ..verdicts import P_SIGMAS, SIGMAS
 from .base import PlannedRun, RunResult, Study, case_of, case_options, case_title, results_of, run_plan, \
     timing_options, write_csv, write_study_record
 
 
 PAPER_DIFFERENCE = 0.03  # the paper: profiles and I differ by less than 3 % between meshes
-SIGMAS = 2.0  # a difference counts when it exceeds this many combined standard errors
-# A profile's differences count when noise alone would give ones as large
-# less often than this: the chance of a normal error beyond SIGMAS (4.55 %).
-# The largest of n rings' differences is not tested against SIGMAS: noise
-# alone puts one of 10 rings beyond 2 sigma in 37 % of cases (1 - 0.9545^10)
-P_SIGMAS = math.erfc(SIGMAS / math.sqrt(2))
 PROFILES = ("alpha_p", "Uz_fluid_m_s", "Uz_particle_m_s", "u_rms_m_s")
 # How often particles collide, in the pressure window (summary.json collisions)
 COLLISION_RATES = ("pp_window_per_s", "pw_window_per_s")

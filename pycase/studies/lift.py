@@ -7,8 +7,9 @@ from pathlib import Path
 
 from .. import plots
 from ..config import make_config
-from .base import PlannedRun, RunResult, Study, case_of, case_options, finished, run_plan, timing_options, \
-    write_study_record, write_summary
+from ..verdicts import finished_runs, greater, labelled, not_at_the_plane, profile_q, profiles_of, summary_of
+from .base import PAPER_CONCLUSIONS, PlannedRun, RunResult, Study, Verdicts, case_of, case_options, finished, \
+    run_plan, timing_options, write_study_record, write_summary
 
 
 # Ceramic spheres of the lift validation (paper Fig. 2; docs/models.md, The case)
@@ -58,6 +59,45 @@ def lift_figures(folder: Path, preset: str, results: list[RunResult]) -> list[Pa
     return plots.compare_runs(Path(folder) / "figures", "lift-study", title, [(r.run.label, r.directory) for r in runs])
 
 
+# The lift study's run names (studies.LIFT_STUDY_SETS); Loth's mean-slip run
+# is judged where it ran (folders from before it was planned have none)
+LOTH_RUNS = {"lift-loth": "Loth (instantaneous slip)", "lift-loth-mean-slip": "Loth (mean slip)"}
+
+
+def lift_checks(folder: Path) -> list[tuple[str, str, str]]:
+    """docs/models.md, What the paper concludes, item 1, for each Loth reading."""
+    lines = finished_runs(folder)
+    if not {"lift-none", "lift-saffman-magnus", "lift-loth"} <= set(lines):
+        return [("lift comparison", "runs missing or failed", "inconclusive")]
+    prof = {name: profiles_of(folder / name) for name in lines}
+    absent = not_at_the_plane({f"run {name}": summary_of(folder / name) for name in lines})
+    if absent:
+        return [("lift comparison", absent, "inconclusive")]
+
+    def centre(name):
+        return profile_q(prof[name], "alpha_p", 0)
+
+    def wall(name):
+        return profile_q(prof[name], "alpha_p", -1)
+
+    checks = []
+    for name, loth in LOTH_RUNS.items():
+        if name not in lines:
+            continue
+        checks += [
+            (f"{loth}: solids fraction peaks at the centre (centre > wall ring)",
+             labelled(("centre", centre(name)), ("wall", wall(name))), greater(centre(name), wall(name))),
+            (f"{loth} gives a more central peak than Saffman + Magnus (centre ring)",
+             labelled(("Loth", centre(name)), ("Saffman-Magnus", centre("lift-saffman-magnus"))),
+             greater(centre(name), centre("lift-saffman-magnus"))),
+            (f"Without lift the centre peak is missing (centre lower than with {loth})",
+             labelled(("none", centre("lift-none")), ("Loth", centre(name))), greater(centre(name), centre("lift-none"))),
+            (f"Without lift the wall value is too high (higher than with {loth})",
+             labelled(("none", wall("lift-none")), ("Loth", wall(name))), greater(wall("lift-none"), wall(name))),
+        ]
+    return checks
+
+
 def _add_options(parser) -> None:
     timing_options(parser)
     case_options(parser)
@@ -74,4 +114,6 @@ STUDY = Study(
     """  run-case lift-study --preset quick                    the 2.32 mm validation bead
   run-case lift-study --preset quick --case 2           Table 2 row 2's beads
   run-case report runs/lift-study-quick-row2
-""", _add_options, _run, lambda folder, record, results: lift_figures(folder, record["preset"], results))
+""", _add_options, _run, lambda folder, record, results: lift_figures(folder, record["preset"], results),
+    verdicts=Verdicts("Lift study", PAPER_CONCLUSIONS, ("conclusion", "these results", "verdict"), lift_checks,
+                      shapes=True))

@@ -7,7 +7,9 @@ from pathlib import Path
 
 from .. import plots
 from ..config import TABLE2, ConfigError, make_config
-from .base import PlannedRun, RunResult, Study, case_of, case_options, finished, rows_of, run_plan, \
+from ..verdicts import (U_RMS_RINGS, area_mean_q, change, collision_q, finished_runs, greater, not_at_the_plane, pm_of,
+                        pressure_q, profile_q, profiles_of, study_record, summary_of, trend, water_of)
+from .base import PlannedRun, RunResult, Study, Verdicts, case_of, case_options, finished, rows_of, run_plan, \
     timing_options, write_study_record, write_summary
 
 
@@ -78,6 +80,77 @@ def modulation_figures(folder: Path, preset: str, results: list[RunResult], rows
     return paths
 
 
+MODULATION_SETS = ("modulation-on", "modulation-on-mean-slip")
+
+
+def _modulation_cases(folder: Path) -> list[tuple[str, str]]:
+    """(prefix of the case's run names, its title): "" for a one-case study,
+    rowN- for each row of a study over Table 2 rows (study.json)."""
+    record = study_record(folder)
+    rows = record.get("rows") or []
+    return [(f"row{row}-", f"row {row}: ") for row in rows] or [("", "")]
+
+
+def modulation_checks(folder: Path) -> list[tuple[str, str, str]]:
+    """What Crowe's modulation (docs/models.md, Turbulence modulation) changes,
+    for each case and each Re_p reading: each quantity on against off, and
+    u_RMS against water alone, with whether the difference exceeds SIGMAS
+    combined standard errors.  Over Table 2 rows 1-3, whether u_RMS falls
+    with C_v for each reading: the paper's conclusion 2 (docs/models.md, What
+    the paper concludes) needs it to."""
+    lines = finished_runs(folder)
+    checks = []
+    data = {name: (summary_of(folder / name), profiles_of(folder / name)) for name in lines}
+    absent = not_at_the_plane({f"run {name}": s for name, (s, _) in data.items() if not name.startswith("water")})
+    if absent:
+        return [("modulation comparison", absent, "inconclusive")]
+
+    def compare(what, a_name, b_name, get, unit="", words=("higher", "lower")):
+        a, b = get(*data[a_name]), get(*data[b_name])
+        verdict = {"shown": words[0], "contradicted": words[1]}.get(greater(a, b), "same within the noise")
+        return (what, f"{pm_of(a, unit)} against {pm_of(b, unit)} "
+                      f"({change(a, b)})", verdict)
+
+    for prefix, title in _modulation_cases(folder):
+        off = prefix + "modulation-off"
+        ons = [prefix + name for name in MODULATION_SETS if prefix + name in lines]
+        if off not in lines or not ons:
+            checks.append((f"{title}modulation on against off", "runs missing or failed", "inconclusive"))
+            continue
+        water = water_of(lines, float(lines[off]["uf_m_s"]))
+        for name in [off] + ons:
+            label = name[len(prefix):]
+            for ring, get in U_RMS_RINGS:
+                if water:
+                    checks.append(compare(f"{title}u_RMS ({ring}), {label} against water alone", name, water,
+                                          lambda s, p, get=get: get(p), " m/s"))
+        for on in ons:
+            label = on[len(prefix):]
+            for what, get, unit in (
+                    ("u_RMS (area mean)", lambda s, p: area_mean_q(p, "u_rms_m_s"), " m/s"),
+                    ("solids fraction at the centre ring", lambda s, p: profile_q(p, "alpha_p", 0), ""),
+                    ("water axial velocity at the centre ring", lambda s, p: profile_q(p, "Uz_fluid_m_s", 0), " m/s"),
+                    ("particle axial velocity (area mean)", lambda s, p: area_mean_q(p, "Uz_particle_m_s"), " m/s"),
+                    ("I_total", lambda s, p: pressure_q(s, "I_total"), ""),
+                    ("particle-particle collisions", lambda s, p: collision_q(s, "pp_window"), " /s"),
+                    ("particle-wall collisions", lambda s, p: collision_q(s, "pw_window"), " /s")):
+                checks.append(compare(f"{title}{what}, {label} against off", on, off, get, unit,
+                                      ("higher with modulation", "lower with modulation")))
+    cases = _modulation_cases(folder)
+    if len(cases) > 1:
+        for name in ("modulation-off",) + MODULATION_SETS:
+            runs = [prefix + name for prefix, _ in cases]
+            what = f"u_RMS (area mean) falls with C_v, {name} (" + " → ".join(
+                f"C_v {float(lines[r]['cv']) * 100:g} %" if r in lines else r for r in runs) + ")"
+            if not all(r in lines for r in runs):
+                checks.append((what, "runs missing or failed", "inconclusive"))
+                continue
+            values = [area_mean_q(data[r][1], "u_rms_m_s") for r in runs]
+            checks.append((what, " → ".join(pm_of(q) for q in values) + " m/s",
+                           trend(values, rising=False)))
+    return checks
+
+
 def _add_options(parser) -> None:
     timing_options(parser)
     case_options(parser)
@@ -103,4 +176,7 @@ STUDY = Study(
   run-case modulation-study --preset quick --rows 1,2,3 u_RMS against C_v for each reading
   run-case report runs/modulation-study-quick-rows1_2_3
 """, _add_options, _run,
-    lambda folder, record, results: modulation_figures(folder, record["preset"], results, record.get("rows") or None))
+    lambda folder, record, results: modulation_figures(folder, record["preset"], results, record.get("rows") or None),
+    verdicts=Verdicts("Turbulence modulation study",
+                      "What the modulation changes (each reading against off, and against water)",
+                      ("quantity", "these results", "difference"), modulation_checks, shapes=True))

@@ -3,12 +3,15 @@ one case), summary.csv and one figure set per group of rows (paper Figs.
 4-14)."""
 from __future__ import annotations
 
+import csv
 from pathlib import Path
 
 from .. import plots
 from ..config import TABLE2, ConfigError, make_config
-from .base import PlannedRun, RunResult, Study, as_found, finished, rows_of, run_plan, timing_options, \
-    write_study_record, write_summary
+from ..verdicts import (Quantity, area_mean_q, collision_q, greater, not_at_the_plane, pm_of, pressure_q, profile_q,
+                        profiles_of, summary_of, trend)
+from .base import PAPER_CONCLUSIONS, PlannedRun, RunResult, Study, Verdicts, as_found, finished, rows_of, run_plan, \
+    timing_options, write_study_record, write_summary
 
 
 # The Table 2 groups: which rows vary which parameter (paper Figs. 4-14)
@@ -70,6 +73,81 @@ def table2_figures(folder: Path, preset: str, results: list[RunResult]) -> list[
     return paths
 
 
+def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
+    """(conclusion, evidence, verdict) for docs/models.md, What the paper concludes, items 2-4."""
+    with open(folder / "summary.csv") as f:
+        lines = {int(line["row"]): line for line in csv.DictReader(f)}
+    # only runs with results (failed, interrupted or not started ones have none)
+    runs = {row: folder / line["run"] for row, line in lines.items() if line["status"] in ("done", "skipped")}
+    checks = []
+
+    def group(name):
+        rows = TABLE2_GROUPS[name][0]
+        if not all(row in runs for row in rows):
+            return None
+        return [(summary_of(runs[row]), profiles_of(runs[row])) for row in rows]
+
+    def evidence(values: list[Quantity], unit="") -> str:
+        return " → ".join(pm_of(q, unit) for q in values)
+
+    judged = {}  # the groups whose runs all have results with particles at the plane
+    for name, what in (("cv", "C_v 1 → 2.5 → 5 %"), ("uf", "U_f 1.5 → 3 → 4.5 m/s"), ("dp", "d 1 → 1.5 → 2 mm")):
+        data = group(name)
+        if data is None:
+            checks.append((f"{what}: trends", "runs missing or failed", "inconclusive"))
+            continue
+        absent = not_at_the_plane({f"row {row}": s for row, (s, _) in zip(TABLE2_GROUPS[name][0], data)})
+        if absent:
+            checks.append((f"{what}: trends", absent, "inconclusive"))
+            continue
+        judged[name] = data
+        i_total = [pressure_q(s, "I_total") for s, _ in data]
+        centre = [profile_q(p, "alpha_p", 0) for _, p in data]
+        pp = [collision_q(s, "pp_window") for s, _ in data]
+        pw = [collision_q(s, "pw_window") for s, _ in data]
+        if name == "cv":
+            checks += [
+                (f"{what}: I rises", evidence(i_total), trend(i_total)),
+                (f"{what}: solids fraction at the centre rises", evidence(centre), trend(centre)),
+                (f"{what}: u_RMS falls (area mean)", evidence([area_mean_q(p, "u_rms_m_s") for _, p in data], " m/s"),
+                 trend([area_mean_q(p, "u_rms_m_s") for _, p in data], rising=False)),
+                (f"{what}: particle-particle collisions rise", evidence(pp, " /s"), trend(pp)),
+            ]
+        elif name == "uf":
+            near_wall = [profile_q(p, "u_rms_m_s", -1) for _, p in data]
+            checks += [
+                (f"{what}: I rises", evidence(i_total), trend(i_total)),
+                (f"{what}: u_RMS near the wall rises", evidence(near_wall, " m/s"), trend(near_wall)),
+                (f"{what}: solids fraction at the centre rises", evidence(centre), trend(centre)),
+                (f"{what}: particle-particle collisions rise", evidence(pp, " /s"), trend(pp)),
+            ]
+        else:
+            up = [area_mean_q(p, "Uz_particle_m_s") for _, p in data]
+            checks += [
+                (f"{what}: particle-particle collisions fall", evidence(pp, " /s"), trend(pp, rising=False)),
+                (f"{what}: particle axial velocity falls (area mean)", evidence(up, " m/s"), trend(up, rising=False)),
+                (f"{what}: higher centre peak of the solids fraction", evidence(centre), trend(centre)),
+            ]
+        checks.append((f"{what}: wall collisions ≪ particle-particle (largest case)",
+                       f"pw {pm_of(pw[-1], ' /s')}, pp {pm_of(pp[-1], ' /s')}",
+                       greater(pp[-1], pw[-1])))
+    ranges = {}
+    for name, data in judged.items():
+        values = [pressure_q(s, "I_total") for s, _ in data]
+        high = max(values, key=lambda q: q.value)
+        low = min(values, key=lambda q: q.value)
+        ranges[name] = high.minus(low)
+    what = "I changes most with U_f, least with d (range of I over each group)"
+    if len(ranges) == 3:
+        order = [ranges["dp"], ranges["cv"], ranges["uf"]]
+        checks.append((what, ", ".join(f"{k}: {pm_of(q)}" for k, q in ranges.items()),
+                       trend(order)))
+    else:
+        checks.append((what, "a group has runs missing, failed or without particles at the profile plane",
+                       "inconclusive"))
+    return checks
+
+
 def _add_options(parser) -> None:
     timing_options(parser)
     parser.add_argument("--rows", metavar="N,N,...",
@@ -87,4 +165,5 @@ STUDY = Study(
     """  run-case table2 --preset quick --np 2                 the nine rows as seven runs
   run-case table2 --preset quick --rows 4,5,6 --end-time 3 --window 1
   run-case report runs/table2-quick
-""", _add_options, _run, lambda folder, record, results: table2_figures(folder, record["preset"], results))
+""", _add_options, _run, lambda folder, record, results: table2_figures(folder, record["preset"], results),
+    verdicts=Verdicts("Table 2 matrix", PAPER_CONCLUSIONS, ("conclusion", "these results", "verdict"), table2_checks))

@@ -1,0 +1,201 @@
+"""Judging numbers with their errors, for the reports: a value with its
+standard error (`Quantity`) written to the digits its error allows, whether
+a trend or an inequality is shown, contradicted or inconclusive (each step
+against SIGMAS combined standard errors), a finished run's quantities as
+Quantities, and the per-run table of where the solids sit.  The studies'
+checks (pycase/studies/) and the report (pycase/report.py) are built on it.
+"""
+from __future__ import annotations
+
+import csv
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .post.readers import read_columns
+from .post.results import MID_RADIUS, area_mean, ring_nearest
+
+SIGMAS = 2.0  # a difference counts when it exceeds this many combined standard errors
+# A profile's differences count when noise alone would give ones as large
+# less often than this: the chance of a normal error beyond SIGMAS (4.55 %).
+# The largest of n rings' differences is not tested against SIGMAS: noise
+# alone puts one of 10 rings beyond 2 sigma in 37 % of cases (1 - 0.9545^10)
+P_SIGMAS = math.erfc(SIGMAS / math.sqrt(2))
+
+
+@dataclass
+class Quantity:
+    value: float
+    error: float
+
+    def minus(self, other: "Quantity") -> "Quantity":
+        return Quantity(self.value - other.value, math.hypot(self.error, other.error))
+
+
+def pm(value: float, error: float, unit: str = "") -> str:
+    """value ± error as a reader takes it: the error to two significant
+    digits and the value to the same decimal place (33490 ± 910, not
+    33490.0 ± 909.0379530030635); without an error, four significant digits."""
+    if value is None or not math.isfinite(value):
+        return "n/a"
+    if error is None or not math.isfinite(error) or error <= 0:
+        return f"{value:.4g}{unit}"
+    decimals = 1 - math.floor(math.log10(error))
+    if decimals <= 0:
+        step = 10.0 ** -decimals
+        return f"{round(value / step) * step:.0f} ± {round(error / step) * step:.0f}{unit}"
+    return f"{value:.{decimals}f} ± {error:.{decimals}f}{unit}"
+
+
+def pm_of(q: "Quantity", unit: str = "") -> str:
+    return pm(q.value, q.error, unit)
+
+
+def quantity(value, error) -> Quantity:
+    v = float(value) if value not in (None, "") else math.nan
+    e = float(error) if error not in (None, "") else math.nan
+    return Quantity(v, e if math.isfinite(e) else 0.0)
+
+
+def trend(values: list[Quantity], rising: bool = True) -> str:
+    """'shown', 'contradicted' or 'inconclusive' for a monotonic trend."""
+    steps = [b.minus(a) for a, b in zip(values[:-1], values[1:])]
+    if any(not math.isfinite(s.value) for s in steps):
+        return "inconclusive (missing values)"
+    sign = 1 if rising else -1
+    if all(sign * s.value > SIGMAS * s.error for s in steps):
+        return "shown"
+    if any(-sign * s.value > SIGMAS * s.error for s in steps):
+        return "contradicted"
+    return "inconclusive"
+
+
+def greater(a: Quantity, b: Quantity) -> str:
+    """a > b?"""
+    return trend([b, a], rising=True)
+
+
+def change(a: Quantity, b: Quantity) -> str:
+    """(a - b)/b in %, with its error."""
+    if not (math.isfinite(a.value) and math.isfinite(b.value)) or b.value == 0:
+        return "n/a"
+    d = a.minus(b)
+    text = pm(d.value / b.value * 100, d.error / abs(b.value) * 100, " %")
+    return text if text.startswith("-") else "+" + text
+
+
+def profiles_of(run_dir: Path) -> dict[str, np.ndarray]:
+    return read_columns(run_dir / "results" / "profiles.csv")
+
+
+def summary_of(run_dir: Path) -> dict:
+    return json.loads((run_dir / "results" / "summary.json").read_text())
+
+
+def profile_q(prof, name, i) -> Quantity:
+    return quantity(prof[name][i], prof[f"{name}_stderr"][i])
+
+
+def area_mean_q(prof, name) -> Quantity:
+    return Quantity(*area_mean(prof[name], prof[f"{name}_stderr"]))
+
+
+def pressure_q(summary, key) -> Quantity:
+    p = summary["pressure"]
+    return quantity(p.get(key), p.get(f"{key}_stderr"))
+
+
+def collision_q(summary, key) -> Quantity:
+    c = summary.get("collisions") or {}
+    return quantity(c.get(f"{key}_per_s"), c.get(f"{key}_per_s_stderr"))
+
+
+def not_at_the_plane(runs: dict[str, dict]) -> str | None:
+    """Which runs ({label: summary}) had no particles at the profile plane for
+    part of the averaging window (so their profiles and collision rates
+    describe the particle front or the water alone); None when all had.  A
+    summary without the record (post-processed before it existed) counts as
+    having them."""
+    missing = []
+    for label, summary in runs.items():
+        record = summary.get("profile_plane_particles")
+        if record and not record["present_throughout_window"]:
+            first = record["first_sample_with_particles_s"]
+            missing.append(f"{label} (first at {first:g} s)" if first is not None else f"{label} (none by the end)")
+    if not missing:
+        return None
+    return "no particles at the profile plane for the whole averaging window: " + ", ".join(missing)
+
+
+def finished_runs(folder: Path) -> dict[str, dict]:
+    """summary.csv's lines of the runs with results, by run name (failed,
+    interrupted or not started ones have none)."""
+    with open(folder / "summary.csv") as f:
+        return {line["run"]: line for line in csv.DictReader(f) if line["status"] in ("done", "skipped")}
+
+
+def study_record(folder: Path) -> dict:
+    path = Path(folder) / "study.json"
+    return json.loads(path.read_text()) if path.exists() else {}
+
+
+def labelled(*pairs, unit="") -> str:
+    return ", ".join(f"{label} {pm_of(q, unit)}" for label, q in pairs)
+
+
+# u_RMS rings of the modulation study's comparisons: (what, how to get it)
+U_RMS_RINGS = (
+    ("area mean", lambda p: area_mean_q(p, "u_rms_m_s")),
+    ("centre ring", lambda p: profile_q(p, "u_rms_m_s", 0)),
+    ("mid-radius ring", lambda p: profile_q(p, "u_rms_m_s", ring_nearest(p["r_over_R"], MID_RADIUS))),
+    ("wall ring", lambda p: profile_q(p, "u_rms_m_s", -1)),
+)
+
+
+def water_of(lines: dict, uf: float) -> str | None:
+    """The water run at the case's U_f, if it ran."""
+    for name in lines:
+        if name.startswith("water") and float(lines[name]["uf_m_s"]) == uf:
+            return name
+    return None
+
+
+def _shape_row(line: dict, water: dict[str, np.ndarray] | None, profiles: dict[str, np.ndarray]) -> list[str]:
+    """One run's line of the shape table: alpha_p centre/wall and its peak
+    radius, pw/pp (summary.csv), and u_RMS against water alone."""
+    def column(key):
+        v = line.get(key)
+        return "" if v in (None, "") else pm_of(quantity(v, line.get(f"{key}_stderr")))
+
+    row = [line["run"], column("alpha_p_centre_to_wall"), column("alpha_p_peak_r_over_R"), column("pw_over_pp")]
+    for _, get in U_RMS_RINGS:
+        q = get(profiles)
+        text = pm_of(q)
+        if water is not None and line["run"] != "water" and not line["run"].startswith("water-"):
+            text += f" ({change(q, get(water))})"
+        row.append(text)
+    return row
+
+
+def shape_table(folder: Path) -> list[str]:
+    """The per-run table of a lift or modulation study (issue: the studies'
+    reports): where the solids sit, the collision ratio and u_RMS, each with
+    its error; u_RMS also against water alone where the study has it."""
+    lines = finished_runs(folder)
+    water_names = [n for n in lines if n.startswith("water")]
+    header = ["run", "α_p centre / wall ring", "α_p peak ring r/R", "pw / pp"] + \
+        [f"u_RMS {ring} (m/s)" + (" (against water)" if water_names else "") for ring, _ in U_RMS_RINGS]
+    rows = []
+    for name, line in lines.items():
+        water = water_of(lines, float(line["uf_m_s"])) if water_names else None
+        rows.append(_shape_row(line, profiles_of(folder / water) if water else None, profiles_of(folder / name)))
+    return markdown_table(header, rows)
+
+
+def markdown_table(header: list[str], rows: list[list]) -> list[str]:
+    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    out += ["| " + " | ".join(str(v) for v in row) + " |" for row in rows]
+    return out
