@@ -199,8 +199,32 @@ def report(path: Path) -> Path:
         lines += ["The full numbers are in convergence.csv.", ""]
         lines += _figures(path / "figures", path)
         out = path / "report.md"
+    elif (path / "single_phase.csv").exists():
+        with open(path / "single_phase.csv") as f:
+            table = list(csv.DictReader(f))
+        lines += [f"# Single-phase check: {path.name}", "",
+                  "Water alone against Colebrook's friction factor (the frictional gradient with its batch-means "
+                  "error), the log law (the first cell's y+, the rms deviation of u+ from it) and Nikuradse's "
+                  "bulk-to-centre velocity ratio.", ""]
+
+        def cell(line, key, fmt):
+            return format(float(line[key]), fmt) if line.get(key) not in (None, "") else ""
+
+        rows = [[line["run"], line["status"], cell(line, "uf_m_s", "g"), cell(line, "Re", ".0f"),
+                 pm_of(quantity(line.get("frictional_gradient_Pa_m"), line.get("frictional_gradient_Pa_m_stderr"))),
+                 cell(line, "colebrook_gradient_Pa_m", ".0f"),
+                 f"{float(line['error_vs_colebrook']) * 100:+.1f} %" if line.get("error_vs_colebrook") else "",
+                 cell(line, "y_plus_first_cell", ".1f"), cell(line, "log_law_rms_u_plus", ".2f"),
+                 cell(line, "bulk_over_centre", ".3f"), cell(line, "bulk_over_centre_nikuradse", ".3f")]
+                for line in table]
+        lines += markdown_table(["run", "status", "U_f (m/s)", "Re (–)", "frictional gradient (Pa/m)",
+                                 "Colebrook (Pa/m)", "against Colebrook", "first cell y+", "rms of u+ − log law",
+                                 "bulk / centre", "Nikuradse's"], rows) + [""]
+        lines += ["The full numbers are in single_phase.csv.", ""]
+        lines += _figures(path / "figures", path)
+        out = path / "report.md"
     else:
         raise FileNotFoundError(f"{path} is neither a run directory (case.json) nor a study folder "
-                                f"(summary.csv or convergence.csv)")
+                                f"(summary.csv, convergence.csv or single_phase.csv)")
     atomic_write(out, "\n".join(lines) + "\n")
     return out

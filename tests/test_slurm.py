@@ -193,6 +193,40 @@ def test_a_study_runs_as_slurm_jobs_stopped_at_their_limit_and_requeued(slurm_cl
     assert_same_statistics(read_run(folder / "dem-openfoam"), read_reference("smoke"))
 
 
+def test_runs_on_two_processes_run_as_slurm_tasks_of_two(slurm_cluster, tmp_path, monkeypatch, capsys, built):
+    """MPI under Slurm: the smoke single-phase study (water alone at three
+    speeds, 0.05 s each) on 2 processes is one job array of --ntasks=2
+    tasks; each task's run-case starts mpirun inside its allocation, the
+    solver runs on two ranks, the run is reconstructed and post-processed;
+    the report job follows with the study's report."""
+    for name, value in slurm_cluster.items():
+        monkeypatch.setenv(name, value)
+    monkeypatch.chdir(tmp_path)
+    env = dict(os.environ)
+    folder = tmp_path / "water"
+    assert cli.main(["single-phase", "--preset", "smoke", "--end-time", "0.05", "--np", "2", "--slurm",
+                     "--time-limit", "5", "--out", str(folder)]) == 0
+    capsys.readouterr()
+    script = (folder / "slurm" / "runs-np2.sbatch").read_text()
+    assert "#SBATCH --ntasks=2" in script and "#SBATCH --array=0-2" in script
+    report_job = json.loads((folder / "slurm" / "report.json").read_text())["job_id"]
+    deadline = time.time() + 15 * 60
+    while time.time() < deadline and (slurm.job_fields(report_job) or {}).get("JobState") in (
+            "PENDING", "RUNNING", "CONFIGURING", "COMPLETING", None):
+        _released(env)
+        time.sleep(3)
+    runs = [folder / f"uf{uf:g}" for uf in (1.5, 3, 4.5)]
+    logs = {run.name: Path(slurm.job_record(run)["log"]).read_text() for run in runs}
+    assert slurm.job_fields(report_job)["JobState"] == "COMPLETED", logs
+    for run in runs:
+        assert Run(run).finished, logs[run.name]
+        solver_log = (run / "log.denseParticleFoamLoth").read_text()
+        assert "nProcs : 2" in solver_log, solver_log[:2000]
+        assert (run / "processor1").is_dir() and (run / "log.reconstructPar").exists()
+        assert (run / "results" / "summary.json").exists()
+    assert "| uf4.5 | skipped |" in (folder / "report.md").read_text()  # the report job collects finished runs
+
+
 @pytest.mark.parametrize("case", ["finishes", "stopped", "finishes-as-signalled", "fails"])
 def test_a_task_script_decides_by_the_runs_files(case, tmp_path, monkeypatch):
     """A task's script, run here with stand-ins for run-case and scontrol:
