@@ -33,7 +33,7 @@ run: build
 
 # Regenerate the CI's reference data (tests/reference/): deliberate, review the diff
 reference: build
-	@$(PY) tests/make_reference.py
+	@$(PY) tools/make_reference.py
 
 # Stock DPMFoam against denseParticleFoamLoth on the same pre-filled pipe:
 # bench/latest.json (issue 8; about 10 minutes)

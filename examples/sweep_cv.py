@@ -5,7 +5,7 @@
 
 Each C_v is one run directory under --out; running the script again resumes
 or skips what is there (Run.run resumes the same case).  The test suite runs
-it on short runs (tests/test_examples.py).
+it on short runs (tests/cases/test_examples.py).
 """
 from __future__ import annotations
 

@@ -23,7 +23,7 @@ BULGE_OF_CORNER = 0.82
 # grading over the block.  The grading is set for the ring thickness
 # R - (w corner + (1 - w) bulge) with w calibrated on blockMesh's output so
 # that the wall cell, averaged round the pipe, has the requested thickness
-# (measured: mean within 1 %, spread about -11 % / +8 %; tests/test_mesh.py).
+# (measured: mean within 1 %, spread about -11 % / +8 %; tests/models/test_mesh.py).
 RING_CORNER_WEIGHT = 0.38
 
 

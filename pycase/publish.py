@@ -2,7 +2,7 @@
 reader can see and recompute (docs/results/): the tables, the records and
 the figures, never fields, clouds or logs.  The report is then written anew
 from the published files alone (report.report), so what is committed is what
-the published numbers give; tests/test_published.py recomputes every report
+the published numbers give; tests/unit/test_published.py recomputes every report
 under docs/results/ and fails when one no longer agrees with its files.
 """
 from __future__ import annotations

@@ -26,7 +26,7 @@ Description
     volume, Crowe's dynamic S_k [W/m^3] and S_eps [kg/(m s^4)] of the step).
     Works in parallel (-parallel on a decomposed case): each processor adds
     the particles it holds, the master prints them all.
-    tests/test_contacts.py drives it.
+    tests/models/test_contacts.py drives it.
 
 Usage
     demEval -case DIR [-particles FILE] -steps N [-every K] [-parallel]

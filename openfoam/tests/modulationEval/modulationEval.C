@@ -18,7 +18,7 @@ Description
     cells holding the particle's parts with their volumes and weights and a
     reference cell (-reference), and per cell k and epsilon before and after
     the step and the sources S_k, S_eps the model was given.
-    tests/test_coupling.py compares them with the implicit Euler step
+    tests/models/test_coupling.py compares them with the implicit Euler step
     written by hand, with the modulation on and off.
 
 Usage

@@ -18,7 +18,7 @@ Description
     coefficient Sp (F = Su + Sp (U_c - U_p)), and its non-coupled part
     (gravity is one: it does not act on the carrier).  With -steps N it then
     applies the cloud functions' per-step action N times (fluidTorque: the
-    spin under the fluid torque) and prints the spin history.  tests/test_forces.py compares
+    spin under the fluid torque) and prints the spin history.  tests/models/test_forces.py compares
     them with hand formulas, in magnitude and direction.  With -states FILE
     it prints, instead, one line of forces for each carrier and particle
     state of the file (the lift map, pycase.liftmap).

@@ -29,7 +29,7 @@ Description
     at e = 0.85 (0.8546; the force is clipped at 0 before the bodies part),
     independent of the impact speed; the contact time is 1.7 % longer than
     Hertz's elastic T_h = 2.87 (m*^2/(R* E*^2 v))^(1/5) (ODE integration of
-    the normal law, see tests/test_contacts.py).
+    the normal law, see tests/models/test_contacts.py).
 \*---------------------------------------------------------------------------*/
 
 #ifndef pipeCfdDem_hertzMindlinLaw_H

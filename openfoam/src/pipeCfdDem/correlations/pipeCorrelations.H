@@ -7,7 +7,7 @@ Namespace
 Description
     The project's coefficient correlations, each once, as pure functions of
     dimensionless numbers (no mesh, no cloud), so that they can be tested
-    alone (openfoam/tests/correlationsEval, tests/test_correlations.py) and
+    alone (openfoam/tests/correlationsEval, tests/models/test_correlations.py) and
     called by the force, torque, turbulence and contact classes.
 
     Each function's comment gives its equation and source (with the

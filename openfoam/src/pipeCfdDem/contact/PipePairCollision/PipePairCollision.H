@@ -7,7 +7,7 @@ Class
 Description
     OpenFOAM's pairCollision with the same interaction lists, pair and wall
     models and loop order, so the same contacts, forces and collision counts
-    (tests/test_contacts.py compares the two bit for bit), made cheaper where
+    (tests/models/test_contacts.py compares the two bit for bit), made cheaper where
     the profile of `make bench` put its cost (issue 8):
 
       - every parcel's position is computed once per DEM sub-step and kept

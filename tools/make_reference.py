@@ -8,7 +8,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).parent))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))  # the tests' reference runs
 from reference_runs import REFERENCE, RUNS, make_run, reference_record  # noqa: E402
 
 
@@ -27,14 +27,14 @@ def main() -> int:
             print(f"make reference: {name}: I_total {summary['pressure']['I_total']:.4f} +- "
                   f"{summary['pressure']['I_total_stderr']:.4f}")
     lines = ["# Reference data of the CI's smoke runs", "",
-             f"Produced by `make reference` (`tests/make_reference.py`) at commit `{commit}`"
+             f"Produced by `make reference` (`tools/make_reference.py`) at commit `{commit}`"
              + (" with uncommitted changes" if dirty else "") + ".", "",
              "| files | run | command |", "|---|---|---|"]
     for name, argv in RUNS.items():
         lines.append(f"| `{name}.json`, `{name}_profiles.csv` | {name} | "
                      f"`{' '.join(['run-case run --preset smoke', *argv])}` |")
     lines += ["", "`<name>_profiles.csv` is the run's `results/profiles.csv`; `<name>.json` holds its",
-              "`summary.json` pressure and particle figures. `tests/test_smoke_run.py` runs the same",
+              "`summary.json` pressure and particle figures. `tests/cases/test_smoke_run.py` runs the same",
               "cases (`tests/reference_runs.py`) and fails when a profile value or I_total moves by more",
               "than 4 combined standard errors (batch means of the run and of the reference) plus a",
               "floor per quantity (`FLOORS`). On the machine kind that made them (`machine` in",

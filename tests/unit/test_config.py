@@ -338,7 +338,7 @@ def test_version(capsys):
 
     assert cli.main(["--version"]) == 0
     commit = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
-    number = tomllib.loads((Path(__file__).parents[1] / "pyproject.toml").read_text())["project"]["version"]
+    number = tomllib.loads((Path(__file__).resolve().parents[2] / "pyproject.toml").read_text())["project"]["version"]
     assert capsys.readouterr().out.strip() == f"run-case {number} (commit {commit[:12]})"
 
 

@@ -7,7 +7,7 @@ line.  Imports under `if TYPE_CHECKING:` (annotations only) are exempt."""
 import ast
 from pathlib import Path
 
-PACKAGE = Path(__file__).resolve().parents[1] / "pycase"
+PACKAGE = Path(__file__).resolve().parents[2] / "pycase"
 
 LAYERS = [
     {"atomic", "dem", "errors", "foamenv", "timedirs"},

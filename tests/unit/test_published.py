@@ -10,7 +10,7 @@ import pytest
 
 from pycase import report
 
-RESULTS = Path(__file__).resolve().parents[1] / "docs" / "results"
+RESULTS = Path(__file__).resolve().parents[2] / "docs" / "results"
 # Study folders (their report.md beside summary.csv or convergence.csv) and
 # runs (case.json, their report in results/), at any depth
 PUBLISHED = sorted({p.parent for p in RESULTS.rglob("report.md")

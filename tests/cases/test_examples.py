@@ -8,7 +8,7 @@ from pycase.config import WATER_DENSITY, WATER_VISCOSITY
 from pycase.validation import colebrook_friction_factor
 
 pytestmark = pytest.mark.solver
-EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 
 def test_sweep_example(tmp_path, built, capsys):

@@ -1,6 +1,6 @@
 """Measure the contact models' restitution, energy and contact times (the
 numbers in docs/models.md, Contacts).  Not a test: run it by hand,
-    .venv/bin/python tests/measure_contacts.py
+    .venv/bin/python tools/measure_contacts.py
 (needs `make build`; a few seconds).  Uses the helpers of test_contacts.py."""
 import pathlib
 import sys
@@ -8,7 +8,7 @@ import tempfile
 
 import numpy as np
 
-sys.path.insert(0, str(pathlib.Path(__file__).parent))
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "tests" / "models"))
 import test_contacts as T  # noqa: E402
 
 

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-SCRIPT = Path(__file__).resolve().parents[1] / "openfoam" / "debian_source_line.py"
+SCRIPT = Path(__file__).resolve().parents[2] / "openfoam" / "debian_source_line.py"
 spec = importlib.util.spec_from_file_location("debian_source_line", SCRIPT)
 dsl = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(dsl)
