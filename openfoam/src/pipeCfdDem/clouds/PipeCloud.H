@@ -37,8 +37,8 @@ Description
     sub-steps and deposited once, by the parts (docs/models.md, The fluid
     fraction; the parts are fixed over a CFD step in either loop).  At the
     end the parcels take the arrays back and are tracked through the mesh
-    by their displacement (inlet and outlet removal, the wall's backstop
-    rebound), once.  The contact histories are kept in the parcels'
+    by their displacement (inlet and outlet removal), once; a track that
+    reaches the mesh wall stops the run (PipeParcel::trackFlatDisplacement).  The contact histories are kept in the parcels'
     collision records between CFD steps, so a run restarts and may switch
     loops.  Injected parcels wait at their insertion place until their
     entry time, as PipeParcel::move has them wait.
