@@ -17,10 +17,7 @@ from pathlib import Path
 from .atomic import atomic_write
 from .post.results import MID_RADIUS
 from .studies import AGAINST_THE_LAST, STUDIES
-from .verdicts import (P_SIGMAS, SIGMAS, Quantity, markdown_table, pm, pm_of, quantity, shape_table,
-                       study_record, summary_of, trend)
-
-__all__ = ["Quantity", "pm", "report", "trend"]  # what scripts and tests take from here
+from .verdicts import P_SIGMAS, SIGMAS, markdown_table, pm, pm_of, quantity, shape_table, study_record, summary_of
 
 # A convergence study's heading and the reference its runs are set against
 # (the plan's last run), by its study.json's kind: the studies of

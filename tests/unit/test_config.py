@@ -354,7 +354,7 @@ def test_the_schema_declares_types_ranges_and_meanings():
     """The config's schema is pydantic's (issue 23): each field's range is in
     the JSON schema the docs print, every key of case.json's config is listed
     there with a meaning, and a boolean is not a number."""
-    from pycase.config import CaseConfig, load_config_file, schema_fields
+    from pycase.config import CaseConfig, schema_fields
     schema = CaseConfig.model_json_schema()
     cv = schema["properties"]["cv"]
     assert (cv["minimum"], cv["exclusiveMaximum"]) == (0, 0.6)   # 0 <= C_v < 60 %

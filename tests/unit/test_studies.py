@@ -307,7 +307,7 @@ def test_study_without_a_summary_resumes_from_its_run_folders(tmp_path, fake):
 
 def test_reports_round_each_value_to_its_error():
     """Two significant digits of the error, the value to the same place."""
-    from pycase.report import pm
+    from pycase.verdicts import pm
     assert pm(33490.0, 909.0379530030635) == "33490 ± 910"
     assert pm(24150.0, 332.04) == "24150 ± 330"
     assert pm(1.5761, 0.0007) == "1.57610 ± 0.00070"
@@ -318,7 +318,7 @@ def test_reports_round_each_value_to_its_error():
 
 
 def test_trend_verdicts_use_the_standard_errors():
-    from pycase.report import Quantity, trend
+    from pycase.verdicts import Quantity, trend
     q = lambda v, e=0.1: Quantity(v, e)  # noqa: E731
     assert trend([q(1.0), q(1.5), q(2.0)]) == "shown"            # each step 0.5 > 2 x 0.14
     assert trend([q(1.0), q(1.1), q(2.0)]) == "inconclusive"     # first step within the noise
