@@ -312,16 +312,22 @@ OPTION_FLAGS = {"n_procs": "--np"}  # an option's flag where it is not its name'
 def _study_folder(args) -> Path:
     """The study's folder: --resume DIR (it must hold a study of this
     command; its recorded options fill those not given, and those given must
-    agree), --out, or the default: its name and preset, then its case and
-    timing when they are not the preset's (runs/mesh-study-paper-row1-2s-w1s)."""
+    agree), --out, or the default: the study's own name (Study.folder_name)
+    or its command and preset, then its case and timing when they are not
+    the preset's (runs/mesh-study-paper-row1-2s-w1s)."""
     if args.resume is not None:
         _resume_study(args)
     args.preset = args.preset or "quick"
-    if args.command == "single-phase":
-        args.wall_function = args.wall_function or "standard"
-        return args.resume or args.out or Path("runs") / f"single-phase-{args.preset}-{args.wall_function}"
+    study = studies.STUDIES[args.command]
+    for name, value in study.option_defaults.items():
+        if getattr(args, name, None) is None:
+            setattr(args, name, value)
+    if args.resume or args.out:
+        return args.resume or args.out
+    if study.folder_name is not None:
+        return Path("runs") / study.folder_name(args)
     case = ""
-    if getattr(args, "rows", None) and args.command == "modulation-study":
+    if study.named_by_rows and getattr(args, "rows", None):
         case = "-rows" + args.rows.replace(",", "_")
     elif getattr(args, "case", None) is not None:
         case = f"-row{args.case}"
@@ -330,7 +336,7 @@ def _study_folder(args) -> Path:
                               if getattr(args, name, None) is not None)
     timing = "".join(f"-{prefix}{value:g}s" for prefix, value in (("", args.end_time), ("w", args.window))
                      if value is not None)
-    return args.resume or args.out or Path("runs") / f"{args.command}-{args.preset}{case}{timing}"
+    return Path("runs") / f"{args.command}-{args.preset}{case}{timing}"
 
 
 def _resume_study(args) -> None:

@@ -17,7 +17,7 @@ from pathlib import Path
 from .atomic import atomic_write
 from .post.results import MID_RADIUS
 from .studies import AGAINST_THE_LAST, STUDIES
-from .verdicts import P_SIGMAS, SIGMAS, markdown_table, pm, pm_of, quantity, shape_table, study_record, summary_of
+from .verdicts import P_SIGMAS, SIGMAS, figure_links, markdown_table, pm, pm_of, quantity, shape_table, study_record, summary_of
 
 # A convergence study's heading and the reference its runs are set against
 # (the plan's last run), by its study.json's kind: the studies of
@@ -52,10 +52,6 @@ def _summary_table(table: list[dict]) -> tuple[list[str], list[list[str]]]:
 
     return ([head for head, _, _ in SUMMARY_TABLE],
             [[cell(line, key, how) for _, key, how in SUMMARY_TABLE] for line in table])
-
-
-def _figures(folder: Path, base: Path) -> list[str]:
-    return [f"![{p.stem}]({p.relative_to(base).as_posix()})" for p in sorted(folder.glob("*.png"))]
 
 
 def _convergence_row(line: dict) -> list[str]:
@@ -134,7 +130,7 @@ def report(path: Path) -> Path:
                          [f"particle-wall impacts above {speed}", value(c, "pw_window_impacts_per_s", " 1/s")]]
         lines += markdown_table(["quantity", "value ± standard error"], rows) + [""]
         # report.md lies in results/, beside figures/: the links start there
-        lines += _figures(path / "results" / "figures", path / "results")
+        lines += figure_links(path / "results" / "figures", path / "results")
         out = path / "results" / "report.md"
     elif (path / "summary.csv").exists():
         with open(path / "summary.csv") as f:
@@ -158,7 +154,7 @@ def report(path: Path) -> Path:
             lines += shape_table(path) + [""]
         lines += [f"## {heading}", ""]
         lines += markdown_table(columns, [list(c) for c in checks]) + [""]
-        lines += _figures(path / "figures", path)
+        lines += figure_links(path / "figures", path)
         out = path / "report.md"
     elif (path / "convergence.csv").exists():
         with open(path / "convergence.csv") as f:
@@ -194,34 +190,15 @@ def report(path: Path) -> Path:
             lines += markdown_table(["run", "frictional gradient (Pa/m)", "τ_w (Pa)", "residual / pressure force",
                              "in-situ α_p", "mean slip (m/s)"], [_momentum_row(line) for line in table]) + [""]
         lines += ["The full numbers are in convergence.csv.", ""]
-        lines += _figures(path / "figures", path)
+        lines += figure_links(path / "figures", path)
         out = path / "report.md"
-    elif (path / "single_phase.csv").exists():
-        with open(path / "single_phase.csv") as f:
-            table = list(csv.DictReader(f))
-        lines += [f"# Single-phase check: {path.name}", "",
-                  "Water alone against Colebrook's friction factor (the frictional gradient with its batch-means "
-                  "error), the log law (the first cell's y+, the rms deviation of u+ from it) and Nikuradse's "
-                  "bulk-to-centre velocity ratio.", ""]
-
-        def cell(line, key, fmt):
-            return format(float(line[key]), fmt) if line.get(key) not in (None, "") else ""
-
-        rows = [[line["run"], line["status"], cell(line, "uf_m_s", "g"), cell(line, "Re", ".0f"),
-                 pm_of(quantity(line.get("frictional_gradient_Pa_m"), line.get("frictional_gradient_Pa_m_stderr"))),
-                 cell(line, "colebrook_gradient_Pa_m", ".0f"),
-                 f"{float(line['error_vs_colebrook']) * 100:+.1f} %" if line.get("error_vs_colebrook") else "",
-                 cell(line, "y_plus_first_cell", ".1f"), cell(line, "log_law_rms_u_plus", ".2f"),
-                 cell(line, "bulk_over_centre", ".3f"), cell(line, "bulk_over_centre_nikuradse", ".3f")]
-                for line in table]
-        lines += markdown_table(["run", "status", "U_f (m/s)", "Re (–)", "frictional gradient (Pa/m)",
-                                 "Colebrook (Pa/m)", "against Colebrook", "first cell y+", "rms of u+ − log law",
-                                 "bulk / centre", "Nikuradse's"], rows) + [""]
-        lines += ["The full numbers are in single_phase.csv.", ""]
-        lines += _figures(path / "figures", path)
+    elif (own := next((s for s in STUDIES.values() if s.report is not None and (path / s.table).exists()),
+                      None)) is not None:
+        lines += own.report(path)
         out = path / "report.md"
     else:
-        raise FileNotFoundError(f"{path} is neither a run directory (case.json) nor a study folder "
-                                f"(summary.csv, convergence.csv or single_phase.csv)")
+        tables = ", ".join(dict.fromkeys(["summary.csv", "convergence.csv"]
+                                         + [s.table for s in STUDIES.values() if s.report is not None]))
+        raise FileNotFoundError(f"{path} is neither a run directory (case.json) nor a study folder ({tables})")
     atomic_write(out, "\n".join(lines) + "\n")
     return out

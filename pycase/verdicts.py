@@ -195,6 +195,11 @@ def shape_table(folder: Path) -> list[str]:
     return markdown_table(header, rows)
 
 
+def figure_links(folder: Path, base: Path) -> list[str]:
+    """Markdown links to the PNG figures in `folder`, relative to `base` (where report.md lies)."""
+    return [f"![{p.stem}]({p.relative_to(base).as_posix()})" for p in sorted(folder.glob("*.png"))]
+
+
 def markdown_table(header: list[str], rows: list[list]) -> list[str]:
     out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     out += ["| " + " | ".join(str(v) for v in row) + " |" for row in rows]

@@ -279,6 +279,16 @@ class Study:
     dem_loop_option: bool = True  # takes --dem-loop for all its runs
     table: str = "summary.csv"  # its table, named in the exit codes
     verdicts: Verdicts | None = None  # how the report judges its summary.csv (studies that have one)
+    # Its own report (folder -> report.md's lines), for a table the shared
+    # report does not read (None: the summary's verdicts or the convergence table)
+    report: Callable[[Path], list[str]] | None = None
+    # Values of its options when neither given nor resumed (the shared
+    # defaults are the presets')
+    option_defaults: dict = field(default_factory=dict)
+    # Its default folder's name under runs/ (None: the shared naming: the
+    # command, preset, case and timing)
+    folder_name: Callable[[argparse.Namespace], str] | None = None
+    named_by_rows: bool = False  # the shared naming takes its --rows (a set of rows is its case)
 
     @property
     def epilog(self) -> str:

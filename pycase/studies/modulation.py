@@ -177,6 +177,7 @@ STUDY = Study(
   run-case report runs/modulation-study-quick-rows1_2_3
 """, _add_options, _run,
     lambda folder, record, results: modulation_figures(folder, record["preset"], results, record.get("rows") or None),
+    named_by_rows=True,
     verdicts=Verdicts("Turbulence modulation study",
                       "What the modulation changes (each reading against off, and against water)",
                       ("quantity", "these results", "difference"), modulation_checks, shapes=True))

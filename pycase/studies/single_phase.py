@@ -3,11 +3,13 @@ velocities against Colebrook's friction, the log law and Nikuradse's
 profiles (pycase.validation): single_phase.csv and its figure."""
 from __future__ import annotations
 
+import csv
 from pathlib import Path
 
 from .. import plots, validation
 from ..config import WALL_FUNCTIONS, make_config
 from ..mesh import ogrid
+from ..verdicts import figure_links, markdown_table, pm_of, quantity
 from .base import PlannedRun, Study, run_plan, write_csv
 
 
@@ -73,6 +75,33 @@ def single_phase(preset: str, folder: Path, wall_function: str = "standard", end
     return lines, paths
 
 
+def single_phase_report(folder: Path) -> list[str]:
+    """report.md's lines for a single-phase folder: single_phase.csv's
+    comparisons as a table, and the figure."""
+    with open(Path(folder) / "single_phase.csv") as f:
+        table = list(csv.DictReader(f))
+
+    def cell(line, key, fmt):
+        return format(float(line[key]), fmt) if line.get(key) not in (None, "") else ""
+
+    rows = [[line["run"], line["status"], cell(line, "uf_m_s", "g"), cell(line, "Re", ".0f"),
+             pm_of(quantity(line.get("frictional_gradient_Pa_m"), line.get("frictional_gradient_Pa_m_stderr"))),
+             cell(line, "colebrook_gradient_Pa_m", ".0f"),
+             f"{float(line['error_vs_colebrook']) * 100:+.1f} %" if line.get("error_vs_colebrook") else "",
+             cell(line, "y_plus_first_cell", ".1f"), cell(line, "log_law_rms_u_plus", ".2f"),
+             cell(line, "bulk_over_centre", ".3f"), cell(line, "bulk_over_centre_nikuradse", ".3f")]
+            for line in table]
+    return ([f"# Single-phase check: {Path(folder).name}", "",
+             "Water alone against Colebrook's friction factor (the frictional gradient with its batch-means "
+             "error), the log law (the first cell's y+, the rms deviation of u+ from it) and Nikuradse's "
+             "bulk-to-centre velocity ratio.", ""]
+            + markdown_table(["run", "status", "U_f (m/s)", "Re (–)", "frictional gradient (Pa/m)",
+                              "Colebrook (Pa/m)", "against Colebrook", "first cell y+", "rms of u+ − log law",
+                              "bulk / centre", "Nikuradse's"], rows)
+            + ["", "The full numbers are in single_phase.csv.", ""]
+            + figure_links(Path(folder) / "figures", Path(folder)))
+
+
 def _add_options(parser) -> None:
     parser.add_argument("--wall-function", choices=list(WALL_FUNCTIONS),
                         help="k-epsilon wall treatment (default standard)")
@@ -98,4 +127,6 @@ STUDY = Study(
     "single-phase", "single-phase", "water alone at 1.5, 3 and 4.5 m/s against Colebrook and the log law",
     """  run-case single-phase --preset paper --jobs 2 --np 1
   run-case single-phase --preset quick --wall-function spalding
-""", _add_options, _run, dem_loop_option=False, table="single_phase.csv")
+""", _add_options, _run, dem_loop_option=False, table="single_phase.csv", report=single_phase_report,
+    option_defaults={"wall_function": "standard"},
+    folder_name=lambda args: f"single-phase-{args.preset}-{args.wall_function}")

@@ -786,10 +786,35 @@ def test_pressure_gradient_study_cli_and_report(tmp_path, fake, capsys):
     (["lift-study", "--cv", "5", "--uf", "3"], "runs/lift-study-quick-cv5_uf3"),
     (["mesh-study", "--preset", "paper", "--case", "1", "--end-time", "2"], "runs/mesh-study-paper-row1-2s"),
     (["modulation-study", "--dp", "1.5"], "runs/modulation-study-quick-dp1.5"),
+    (["modulation-study", "--rows", "1,2,3", "--end-time", "3"], "runs/modulation-study-quick-rows1_2_3-3s"),
+    (["table2", "--rows", "1,2,3"], "runs/table2-quick"),  # a matrix folder takes any of its rows
     (["time-study", "--out", "elsewhere"], "elsewhere"),
+    (["single-phase", "--preset", "paper"], "runs/single-phase-paper-standard"),
+    (["single-phase", "--wall-function", "spalding"], "runs/single-phase-quick-spalding"),
 ])
 def test_a_study_folder_names_its_case_and_timing(argv, folder):
     assert cli._study_folder(cli._parser().parse_args(argv)) == Path(folder)
+
+
+def test_single_phase_wall_function_default_and_its_report(tmp_path, capsys):
+    """The single-phase study's own registrations: its wall function when not
+    given (recorded as such), and its report from single_phase.csv."""
+    args = cli._parser().parse_args(["single-phase", "--out", str(tmp_path)])
+    assert cli._study_folder(args) == tmp_path and args.wall_function == "standard"
+    line = {"run": "uf4.5", "status": "done", "uf_m_s": 4.5, "Re": 136000, "frictional_gradient_Pa_m": 5442.0,
+            "frictional_gradient_Pa_m_stderr": 3.0, "colebrook_gradient_Pa_m": 5170.0, "error_vs_colebrook": 0.0526,
+            "y_plus_first_cell": 181.2, "log_law_rms_u_plus": 0.41, "bulk_over_centre": 0.853,
+            "bulk_over_centre_nikuradse": 0.845}
+    studies.write_csv(tmp_path / "single_phase.csv", list(line), [line, {"run": "uf1.5", "status": "failed"}])
+    assert cli.main(["report", str(tmp_path)]) == 0
+    text = (tmp_path / "report.md").read_text()
+    assert text.startswith(f"# Single-phase check: {tmp_path.name}")
+    assert "| uf4.5 | done | 4.5 | 136000 | 5442.0 ± 3.0 | 5170 | +5.3 % | 181.2 | 0.41 | 0.853 | 0.845 |" in text
+    assert "| uf1.5 | failed |" in text
+    (tmp_path / "single_phase.csv").unlink()
+    capsys.readouterr()
+    assert cli.main(["report", str(tmp_path)]) != 0
+    assert "summary.csv, convergence.csv, single_phase.csv" in capsys.readouterr().err
 
 
 def test_coupling_study_cli_and_report(tmp_path, fake, capsys):
