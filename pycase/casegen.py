@@ -43,6 +43,7 @@ def case_parameters(cfg: CaseConfig) -> dict:
         "manualInjectionUz": 0.0,  # m/s, the manual injection's particle velocity
         "collisionModel": "pipePairCollision",
         "demLoop": cfg.dem_loop,
+        "flatWall": cfg.flat_wall,
         "pipeRadius": m.diameter / 2,
         "dispersionModel": "paperRandomWalk",
         "turbulenceModulation": cfg.turbulence_modulation,

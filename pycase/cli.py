@@ -13,7 +13,7 @@ from pathlib import Path
 
 from . import bench, foamenv, liftmap, models, publish, report, runner, slurm, studies
 from .casegen import disk_estimate, git_commit, read_config
-from .config import LIFT_MODELS, LOTH_SPIN_READINGS, PRESETS, SLIP_READINGS, DEM_LOOPS, PRESSURE_GRADIENT_FORCES, TABLE2, VOLUME_SPREADS, WALL_FUNCTIONS, ConfigError, load_config_file, make_config, retimed
+from .config import LIFT_MODELS, LOTH_SPIN_READINGS, PRESETS, SLIP_READINGS, DEM_LOOPS, FLAT_WALLS, PRESSURE_GRADIENT_FORCES, TABLE2, VOLUME_SPREADS, WALL_FUNCTIONS, ConfigError, load_config_file, make_config, retimed
 from .models import MODELS
 from .run import Run
 from .studies.base import timing_options
@@ -119,6 +119,9 @@ def _parser() -> argparse.ArgumentParser:
                      help="how the DEM sub-steps run: openfoam, OpenFOAM's leapfrog through the mesh with the "
                           "faceted wall (default); flat, the same over flat arrays with the mesh tracked once per "
                           "CFD step and the round pipe as the wall (one process: --np defaults to 1 with it)")
+    run.add_argument("--flat-wall", choices=FLAT_WALLS,
+                     help="the flat DEM loop's wall: cylinder, the exact round pipe (default), or mesh, the "
+                          "mesh's facets as OpenFOAM's loop sees them")
     run.add_argument("--wall-function", choices=list(WALL_FUNCTIONS),
                      help="k-epsilon wall treatment: standard log law (default) or Spalding's law (any y+)")
     run.add_argument("--out", type=Path, help="run directory (default runs/<preset>-<case>)")
@@ -220,7 +223,8 @@ def help_pages(width: int = 100) -> list[tuple[str, str]]:
 
 # Options that describe the case (not allowed with --config or --resume)
 CASE_OPTIONS = ("case", "cv", "uf", "dp", "preset", "lift", "pressure_gradient", "volume_spread", "n_procs", "end_time", "window", "dt_dem", "seed",
-                "turbulence_modulation", "wall_function", "lift_slip", "loth_spin", "modulation_slip", "dem_loop")
+                "turbulence_modulation", "wall_function", "lift_slip", "loth_spin", "modulation_slip", "dem_loop",
+                "flat_wall")
 
 
 # Case options a resumed run takes: it continues to another end time (or window)
@@ -262,7 +266,7 @@ def _config_from_args(args):
         turbulence_modulation=None if args.turbulence_modulation is None else args.turbulence_modulation == "on",
         wall_function=args.wall_function, pressure_gradient=args.pressure_gradient,
         volume_spread=args.volume_spread, lift_slip=args.lift_slip, loth_spin=args.loth_spin,
-        modulation_slip=args.modulation_slip, dem_loop=args.dem_loop)
+        modulation_slip=args.modulation_slip, dem_loop=args.dem_loop, flat_wall=args.flat_wall)
 
 
 def _default_out(cfg) -> Path:
@@ -272,7 +276,8 @@ def _default_out(cfg) -> Path:
     wall = "" if cfg.wall_function == "standard" else f"_wall-{cfg.wall_function}"
     pressure = "" if cfg.pressure_gradient == "full" else f"_pg-{cfg.pressure_gradient}"
     spread = "" if cfg.volume_spread == "axial-spline" else f"_spread-{cfg.volume_spread}"
-    loop = "" if cfg.dem_loop == "openfoam" else f"_dem-{cfg.dem_loop}"
+    loop = "" if cfg.dem_loop == "openfoam" else f"_dem-{cfg.dem_loop}" + (
+        "" if cfg.flat_wall == "cylinder" else f"-{cfg.flat_wall}-wall")
     return Path("runs") / f"{cfg.preset}-{name}{lift}{pressure}{spread}{modulation}{wall}{loop}"
 
 

@@ -98,6 +98,8 @@ VOLUME_SPREADS = {"axial-spline": "axialSpline", "divided": "divided"}
 # the faceted mesh wall; "flat", the same leapfrog over flat arrays with the
 # mesh tracked once per CFD step and the exact cylinder as the wall (serial).
 DEM_LOOPS = ("openfoam", "flat")
+# The flat DEM loop's wall: the exact round pipe, or the mesh's facets (the openfoam loop's)
+FLAT_WALLS = ("cylinder", "mesh")
 
 # Paper Table 2: row -> (C_v, U_f m/s, d m).  Rows 2, 6 and 9 are the same case.
 TABLE2 = {
@@ -264,6 +266,9 @@ class CaseConfig(_Schema):
     modulation_slip: Literal[SLIP_READINGS] = _choice("instantaneous", SLIP_READINGS,
                                                       "the slip of Crowe's Re_p and |u - v|^2", "unknown reading")
     dem_loop: Literal[DEM_LOOPS] = _choice("openfoam", DEM_LOOPS, "how the DEM sub-steps run", "unknown DEM loop")
+    flat_wall: Literal[FLAT_WALLS] = _choice("cylinder", FLAT_WALLS, "the flat DEM loop's wall: the exact round pipe "
+                                             "or the mesh's facets (the openfoam loop's wall is the facets)",
+                                             "unknown wall")
     preset: Literal[tuple(PRESETS)] = _choice("quick", PRESETS, "the preset the other values came from",
                                               "unknown preset")
     table2_row: int | None = _field(None, "the paper's Table 2 row of C_v, U_f and d (unset: none)",
@@ -494,7 +499,8 @@ def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: flo
                 seed: int | None = None, turbulence_modulation: bool | None = None,
                 wall_function: str | None = None, pressure_gradient: str | None = None,
                 volume_spread: str | None = None, lift_slip: str | None = None, loth_spin: str | None = None,
-                modulation_slip: str | None = None, dem_loop: str | None = None) -> CaseConfig:
+                modulation_slip: str | None = None, dem_loop: str | None = None,
+                flat_wall: str | None = None) -> CaseConfig:
     """A validated config from a preset, optionally a Table 2 row, and overrides (SI)."""
     if preset not in PRESETS:
         raise ConfigError("preset", preset, "unknown preset", ", ".join(PRESETS))
@@ -520,7 +526,7 @@ def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: flo
         data["table2_row"] = table2_row
     for name, value in (("cv", cv), ("uf", uf), ("dp", dp), ("lift", lift), ("pressure_gradient", pressure_gradient),
                         ("volume_spread", volume_spread), ("lift_slip", lift_slip), ("loth_spin", loth_spin),
-                        ("modulation_slip", modulation_slip), ("dem_loop", dem_loop)):
+                        ("modulation_slip", modulation_slip), ("dem_loop", dem_loop), ("flat_wall", flat_wall)):
         if value is not None:
             data[name] = value
     if end_time is not None or window is not None:

@@ -134,7 +134,7 @@ def _released(env: dict) -> None:
 
 def test_a_study_runs_as_slurm_jobs_stopped_at_their_limit_and_requeued(slurm_cluster, tmp_path, monkeypatch,
                                                                           capsys, built):
-    """The smoke loop study (two runs) as a Slurm job array whose 2-minute limit,
+    """The smoke pressure-gradient study (two runs) as a Slurm job array whose 2-minute limit,
     with the runs asked to stop 50 s before it, is shorter than a run (about
     110 s each on one core, measured): each
     run is stopped by its limit at least once, requeued and resumed, and
@@ -148,20 +148,20 @@ def test_a_study_runs_as_slurm_jobs_stopped_at_their_limit_and_requeued(slurm_cl
     folder = tmp_path / "loops"
     extra = tmp_path / "extra.sbatch"
     extra.write_text("# the site's own lines, copied into every script\n#SBATCH --comment=pycase-test\n")
-    assert cli.main(["loop-study", "--preset", "smoke", "--slurm", "--time-limit", "2", "--stop-before", "50",
+    assert cli.main(["pressure-gradient-study", "--preset", "smoke", "--slurm", "--time-limit", "2", "--stop-before", "50",
                      "--sbatch-file", str(extra), "--out", str(folder)]) == 0
     printed = capsys.readouterr().out
-    runs = ("dem-flat", "dem-openfoam")
+    runs = ("pg-full", "pg-carrier-acceleration")
     records = {name: slurm.job_record(folder / name) for name in runs}
     jobs = {name: record["job_id"] for name, record in records.items()}
     report_job = json.loads((folder / "slurm" / "report.json").read_text())["job_id"]
-    array = jobs["dem-flat"].split("_")[0]
+    array = jobs["pg-full"].split("_")[0]
     assert [jobs[name] for name in runs] == [f"{array}_0", f"{array}_1"]  # the study is one job array
-    assert f"submitted as Slurm job {jobs['dem-flat']}" in printed and "after the runs" in printed
+    assert f"submitted as Slurm job {jobs['pg-full']}" in printed and "after the runs" in printed
     script = (folder / "slurm" / "runs-np1.sbatch").read_text()
     assert "#SBATCH --signal=B:TERM@50" in script and "#SBATCH --comment=pycase-test" in script
     assert "#SBATCH --ntasks=1" in script and "#SBATCH --array=0-1" in script
-    assert f"{folder / 'dem-openfoam'}  # task 1" in script
+    assert f"{folder / 'pg-carrier-acceleration'}  # task 1" in script
 
     seen = []
     deadline = time.time() + 40 * 60
@@ -183,14 +183,14 @@ def test_a_study_runs_as_slurm_jobs_stopped_at_their_limit_and_requeued(slurm_cl
         assert int(fields[name]["Restarts"]) >= 1 and "requeued" in logs[name], logs[name]  # stopped by its limit
         assert fields[name]["EndTime"] <= report_fields["StartTime"]  # ISO times: the report after the runs
     assert (folder / "report.md").exists() and (folder / "convergence.csv").exists()
-    assert "# DEM-loop study" in (folder / "report.md").read_text()
+    assert "# Pressure-gradient study" in (folder / "report.md").read_text()
     # what status told on the way: a run's job pending or running, then requeued; the report job waiting
-    run_lines = [line for line in seen if "/dem-" in line]
-    assert any(f"Slurm job {jobs['dem-openfoam']}: running" in line for line in run_lines)
+    run_lines = [line for line in seen if "/pg-" in line]
+    assert any(f"Slurm job {jobs['pg-carrier-acceleration']}: running" in line for line in run_lines)
     assert any("requeued" in line for line in run_lines)
     assert any(f"summary and report: Slurm job {report_job}: pending (Dependency)" in line for line in seen)
-    # OpenFOAM's loop on one process is the smoke reference's case: stopped and resumed, the same statistics
-    assert_same_statistics(read_run(folder / "dem-openfoam"), read_reference("smoke"))
+    # The paper's F_p on one process is the smoke reference's case: stopped and resumed, the same statistics
+    assert_same_statistics(read_run(folder / "pg-full"), read_reference("smoke"))
 
 
 def test_runs_on_two_processes_run_as_slurm_tasks_of_two(slurm_cluster, tmp_path, monkeypatch, capsys, built):

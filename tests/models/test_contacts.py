@@ -36,11 +36,13 @@ def hertz_time(m_star, r_star, v):
 
 
 def dem_case(tmp, *, dt_cfd=FINE, dt_dem=FINE, e=0.85, mu_pp=0.1, mu_pw=0.2, mu_roll=0.0, gravity=None, cv=0.01,
-             uf=4.5, injection=False, n_procs=1, volume_spread=None, dem_loop="openfoam"):
+             uf=4.5, injection=False, n_procs=1, volume_spread=None, dem_loop="openfoam", flat_wall=None):
     """The smoke case's mesh and cloud with only the contact models (no fluid
     forces, no dispersion, no fluid torque), optionally gravity and injection,
-    with either DEM loop (the flat loop's wall is the round pipe)."""
-    cfg = make_config("smoke", cv=cv, uf=uf, n_procs=n_procs, volume_spread=volume_spread, dem_loop=dem_loop)
+    with either DEM loop (the flat loop's wall is the round pipe unless
+    flat_wall says "mesh")."""
+    cfg = make_config("smoke", cv=cv, uf=uf, n_procs=n_procs, volume_spread=volume_spread, dem_loop=dem_loop,
+                      flat_wall=flat_wall)
     cfg.timing.dt_cfd, cfg.timing.dt_dem = dt_cfd, dt_dem
     cfg.material.restitution_pp = cfg.material.restitution_pw = e
     cfg.material.friction_pp, cfg.material.friction_pw = mu_pp, mu_pw
@@ -483,6 +485,71 @@ def test_flat_loop_pairs_match_openfoams_loop(tmp_path, built):
         np.testing.assert_allclose(b[:, SPIN], a[:, SPIN], rtol=0, atol=1e-6)
     assert contacts.collision_totals(flat_case) == contacts.collision_totals(ref_case)
     assert contacts.collision_totals(flat_case)["pp_all"] == 1
+
+
+def facet_vertex(k=0):
+    """Unit vector to wall point k of the smoke mesh's 32-gon (at k 11.25 deg):
+    a bead fired there lands in the corner between two facets."""
+    phi = k * math.pi / 16
+    return np.array([math.cos(phi), math.sin(phi), 0.0])
+
+
+# Beads fired at the facets with the paper's steps (10 sub-steps a CFD step):
+# (direction from the axis, velocity (into the wall, sideways, along the
+# pipe), spin, start height from Z0).  Their centres start 14 mm from the
+# axis: 0.13 mm from a facet (inscribed radius 15.127 mm), 0.19 mm from the
+# two facets of a corner.  Z0 = 0.3 m is the edge between two rows of wall
+# faces (the smoke mesh's 10 mm cells).
+_R_START = 0.0140
+MESH_WALL_SHOTS = {
+    # head on at a facet's middle, on the edge between two rows of faces:
+    # both faces see the same nearest point, one contact
+    "facet": (facet_normal(0), (1.0, 0.0, 0.0), (0, 0, 0), 0.0),
+    # sliding along the pipe: in contact from 0.3 mm below the rows' edge to
+    # 0.4 mm above it
+    "across-rows": (facet_normal(3), (1.0, 0.0, 3.0), (0, 0, 0), -0.7e-3),
+    # into the corner between two facets, spinning: two contacts at once
+    "corner": (facet_vertex(5), (1.0, 0.4, 0.5), (0, 300.0, 0), -0.2e-3),
+}
+
+
+def mesh_wall_states(tmp, loop, shot):
+    direction, (v_n, v_side, v_z), spin, dz = MESH_WALL_SHOTS[shot]
+    case, cfg = dem_case(tmp / loop, dt_cfd=PAPER_CFD, dt_dem=PAPER_DEM, dem_loop=loop, flat_wall="mesh",
+                         e=0.85, mu_pw=0.2)
+    side = np.cross([0.0, 0.0, 1.0], direction)
+    start = _R_START * direction + np.array([0, 0, Z0 + dz])
+    velocity = v_n * direction + v_side * side + np.array([0, 0, v_z])
+    return case, cfg, contacts.evolve(case, [particle(start, velocity, spin)], steps=12)
+
+
+@pytest.mark.parametrize("shot", list(MESH_WALL_SHOTS))
+def test_flat_loop_mesh_wall_matches_openfoams_loop(tmp_path, built, shot):
+    """flatDemCoeffs wall mesh: the flat loop against the mesh's facets gives
+    OpenFOAM's loop's bead to rounding (the same sites, contact law, histories
+    and counts; 1e-12 m as the pair test), head on, sliding across the edge
+    between two rows of faces, and in a corner, where it touches two facets
+    at once, each contact with its own tangential history: the bead leaves
+    the corner along neither facet's normal, and it is one wall collision."""
+    ref_case, cfg, ref = mesh_wall_states(tmp_path, "openfoam", shot)
+    flat_case, _, flat = mesh_wall_states(tmp_path, "flat", shot)
+    assert "DEM loop: flat arrays, mesh wall of" in (flat_case / "log.demEval").read_text()
+    assert len(flat) == len(ref) == 13
+    direction = MESH_WALL_SHOTS[shot][0]
+    # it has hit the wall and left it: the normal velocity reversed
+    assert ref[-1][1][0, VEL] @ direction < -0.5
+    for (_, a, *_), (_, b, *_) in zip(ref, flat):
+        np.testing.assert_allclose(b[:, POS], a[:, POS], rtol=0, atol=1e-12)
+        np.testing.assert_allclose(b[:, VEL], a[:, VEL], rtol=0, atol=1e-9)
+        np.testing.assert_allclose(b[:, SPIN], a[:, SPIN], rtol=0, atol=1e-6)
+    assert contacts.collision_totals(flat_case) == contacts.collision_totals(ref_case) == \
+        {"pp_window": 0, "pw_window": 1, "pp_all": 0, "pw_all": 1}
+    after = flat[-1][1][0]
+    if shot == "corner":
+        # both facets pushed: the rebound is back towards the axis, between
+        # the two normals, with the tangential impulses of both contacts
+        normals = [facet_normal(4), facet_normal(5)]
+        assert all(after[VEL] @ n < -0.3 for n in normals)
 
 
 def test_flat_loop_injects_as_openfoams_loop(tmp_path, built):

@@ -173,6 +173,7 @@ BAD_CONFIGS = [
     (lambda c: setattr(c, "lift_slip", "average"), "lift_slip"),
     (lambda c: setattr(c, "loth_spin", "free"), "loth_spin"),
     (lambda c: setattr(c, "modulation_slip", "mean-square"), "modulation_slip"),
+    (lambda c: setattr(c, "flat_wall", "round"), "flat_wall"),
 ]
 
 

@@ -8,6 +8,7 @@ import math
 from pathlib import Path
 
 import pytest
+from foamlib import FoamFile
 
 import pycase.run
 from pycase import casegen, cli, runner, studies
@@ -704,7 +705,7 @@ def test_modulation_study_over_rows_judges_u_rms_against_c_v_for_each_reading(tm
 
 def test_loop_study_cli_and_report(tmp_path, fake, capsys):
     """run-case loop-study: the case with the flat DEM loop on one process
-    and with OpenFOAM's loop (the reference, last) on the case's processes,
+    (round wall, then the facets) and with OpenFOAM's loop (the reference, last) on the case's processes,
     each run's own case.json saying so, compared like the meshes of the
     mesh study, figures (no I-against-parameter figure: the loop is a
     choice, not a number) and a report."""
@@ -713,10 +714,13 @@ def test_loop_study_cli_and_report(tmp_path, fake, capsys):
     assert cli.main(["loop-study", "--preset", "smoke", "--np", "2", "--out", str(out)]) == 0
     with open(out / "convergence.csv") as f:
         lines = list(csv.DictReader(f))
-    assert [line["run"] for line in lines] == ["dem-flat", "dem-openfoam"]
+    assert [line["run"] for line in lines] == ["dem-flat", "dem-flat-mesh", "dem-openfoam"]
     configs = [casegen.read_config(out / line["run"]) for line in lines]
-    assert [(c.dem_loop, c.n_procs) for c in configs] == [("flat", 1), ("openfoam", 2)]
-    assert all(c.cv == 0.005 and c.timing.dt_cfd == 2e-4 for c in configs)  # the preset's case, both
+    assert [(c.dem_loop, c.flat_wall, c.n_procs) for c in configs] == \
+        [("flat", "cylinder", 1), ("flat", "mesh", 1), ("openfoam", "cylinder", 2)]
+    parameters = FoamFile(out / "dem-flat-mesh" / "system" / "caseParameters")
+    assert (parameters["demLoop"], parameters["flatWall"]) == ("flat", "mesh")
+    assert all(c.cv == 0.005 and c.timing.dt_cfd == 2e-4 for c in configs)  # the preset's case, all
     assert lines[-1]["verdict"] == "reference" and lines[0]["verdict"] != "reference" and lines[0]["d_I_total"]
     for stem in ("profiles", "collisions"):
         assert (out / "figures" / f"loop-study-{stem}.png").exists()

@@ -43,9 +43,18 @@ Description
     loops.  Injected parcels wait at their insertion place until their
     entry time, as PipeParcel::move has them wait.
 
-    The wall of the flat loop is the exact cylinder (flatDemCoeffs: wall
-    cylinder; origin, axis, radius): the round pipe the paper's EDEM
-    geometry stands for.  The faceted mesh wall is the openfoam loop's.
+    The wall of the flat loop is a choice (flatDemCoeffs: wall):
+      - cylinder: the exact cylinder (origin, axis, radius), the round
+        pipe the paper's EDEM geometry stands for;
+      - mesh: the mesh's wall patches, faceted, as the openfoam loop sees
+        them: the same contact sites (wallContactSites, pairCollision's
+        sorting), found from a uniform grid of bins that each list the wall
+        faces within a contact radius of it, built once (and again if a
+        larger parcel arrives).  A bead in a corner touches two facets:
+        each contact keeps its own tangential history, matched from one
+        sub-step to the next by its direction from the centre as OpenFOAM's
+        WallCollisionRecord matches it.
+    The wall is at rest in both.
 
     Serial only for now: a parallel run stops with a message.
 
@@ -53,7 +62,7 @@ Description
         demLoop         flat;       // openfoam (default) or flat
         flatDemCoeffs
         {
-            wall        cylinder;
+            wall        cylinder;   // or mesh (then no origin, axis, radius)
             origin      (0 0 0);
             axis        (0 0 1);
             radius      0.025;      // m
@@ -70,6 +79,8 @@ Description
 #include "findCloudFunction.H"
 #include "dividedCoupling.H"
 #include "readChoice.H"
+#include "wallContactSites.H"
+#include "wallPolyPatch.H"
 #include "boundBox.H"
 #include "HashTable.H"
 #include "labelPair.H"
@@ -95,6 +106,20 @@ public:
 
 private:
 
+    //- One wall contact's history: where the contact point lies from the
+    //  centre (how it is recognised the next sub-step) and the tangential
+    //  displacement
+    struct wallContactState
+    {
+        vector pRel;
+        vector xi;
+    };
+
+    //- Wall contacts a parcel can hold at once (a bead touches two facets
+    //  in a corner of the pipe's polygon, one on the cylinder)
+    static constexpr label maxWallContacts = 4;
+    typedef FixedList<wallContactState, maxWallContacts> wallContactSlots;
+
     //- One pair contact's history: A's tangential displacement and the
     //  sub-step it was last touching in
     struct pairContactState
@@ -106,6 +131,7 @@ private:
     bool flatLoop_ = false;
     bool flatTracking_ = false;
 
+    bool meshWall_ = false;
     point wallOrigin_ = Zero;
     vector wallAxis_ = vector(0, 0, 1);
     scalar wallRadius_ = 0;
@@ -122,8 +148,22 @@ private:
     List<vector> halfOmega_;
     List<vector> dUTrans_;
     List<scalar> Spu_, kEnergy_, epsEnergy_;
-    List<vector> wallXi_;
-    List<bool> wallTouching_;
+    List<wallContactSlots> wallContacts_;
+    labelList nWallContacts_;
+
+    // The mesh wall: its faces, their centres and bounding-sphere radii,
+    // and the bins (CSR: the faces of bin b from wallBinStart_[b]) that
+    // hold each face within wallReach_ of them
+    labelList wallFaces_;
+    pointField wallCentres_;
+    scalarField wallFaceRadii_;
+    boundBox wallBins_;
+    Vector<label> nWallBins_ = Vector<label>(1, 1, 1);
+    scalar wallBinSize_ = 0;
+    scalar wallReach_ = -1;
+    labelList wallBinStart_;
+    labelList wallBinFaces_;
+    pipeCfdDem::wallContactSites sites_;
 
     // The Verlet list (CSR: the neighbours j > i of i from start_[i]) and
     // the positions it was built at
@@ -154,17 +194,33 @@ private:
         }
 
         const dictionary& coeffs = sub.subDict("flatDemCoeffs");
-        pipeCfdDem::readChoice(coeffs, "wall", {"cylinder"}, "cylinder");
-        wallOrigin_ = coeffs.get<point>("origin");
-        wallAxis_ = normalised(coeffs.get<vector>("axis"));
-        wallRadius_ = coeffs.getScalar("radius");
+        meshWall_ =
+            pipeCfdDem::readChoice
+            (
+                coeffs, "wall", {"cylinder", "mesh"}, "cylinder"
+            ) == "mesh";
         skinFraction_ = coeffs.getOrDefault<scalar>("skin", 0.5);
-        if (wallRadius_ <= 0 || skinFraction_ <= 0)
+        if (skinFraction_ <= 0)
         {
             FatalIOErrorInFunction(coeffs)
-                << "flatDemCoeffs: radius " << wallRadius_ << " m and skin "
-                << skinFraction_ << ": expected both > 0"
+                << "flatDemCoeffs: skin " << skinFraction_ << ": expected > 0"
                 << exit(FatalIOError);
+        }
+        if (meshWall_)
+        {
+            readMeshWall();
+        }
+        else
+        {
+            wallOrigin_ = coeffs.get<point>("origin");
+            wallAxis_ = normalised(coeffs.get<vector>("axis"));
+            wallRadius_ = coeffs.getScalar("radius");
+            if (wallRadius_ <= 0)
+            {
+                FatalIOErrorInFunction(coeffs)
+                    << "flatDemCoeffs: radius " << wallRadius_
+                    << " m: expected > 0" << exit(FatalIOError);
+            }
         }
 
         if (!pipeCfdDem::dividedCoupling::readFluidForcesPerCfdStep(this->solution().dict()))
@@ -206,8 +262,110 @@ private:
                 wallCoeffs.getScalar("poissonsRatio")
             )
         );
-        Info<< "DEM loop: flat arrays, exact cylinder wall of radius "
-            << wallRadius_ << " m" << endl;
+        if (meshWall_)
+        {
+            Info<< "DEM loop: flat arrays, mesh wall of " << wallFaces_.size()
+                << " faces" << endl;
+        }
+        else
+        {
+            Info<< "DEM loop: flat arrays, exact cylinder wall of radius "
+                << wallRadius_ << " m" << endl;
+        }
+    }
+
+    //- The wall patches' faces, with the centres and bounding-sphere radii
+    //  of the exact test's cheap rejection (as pipePairCollision's)
+    void readMeshWall()
+    {
+        const polyMesh& mesh = this->mesh();
+        DynamicList<label> faces;
+        for (const polyPatch& patch : mesh.boundaryMesh())
+        {
+            if (isA<wallPolyPatch>(patch))
+            {
+                forAll(patch, k)
+                {
+                    faces.append(patch.start() + k);
+                }
+            }
+        }
+        wallFaces_.transfer(faces);
+        if (wallFaces_.empty())
+        {
+            FatalErrorInFunction
+                << "flatDemCoeffs: wall mesh, but the mesh has no wall patch"
+                << exit(FatalError);
+        }
+        wallCentres_.setSize(wallFaces_.size());
+        wallFaceRadii_.setSize(wallFaces_.size());
+        forAll(wallFaces_, k)
+        {
+            const point& c = mesh.faceCentres()[wallFaces_[k]];
+            wallCentres_[k] = c;
+            wallFaceRadii_[k] = 0;
+            for (const label pointi : mesh.faces()[wallFaces_[k]])
+            {
+                wallFaceRadii_[k] = max(wallFaceRadii_[k], mag(mesh.points()[pointi] - c));
+            }
+        }
+    }
+
+    label wallBinOf(const point& x, const direction c) const
+    {
+        return min
+        (
+            max(label((x[c] - wallBins_.min()[c])/wallBinSize_), label(0)),
+            nWallBins_[c] - 1
+        );
+    }
+
+    //- Bin the wall faces: each goes into every bin within reach of its
+    //  bounding sphere, so a bin lists every face that has a point within
+    //  reach of any point in it (or beyond the bins, of the nearest bin)
+    void binWallFaces(const scalar reach)
+    {
+        wallReach_ = reach;
+        const boundBox bb(wallCentres_, false);
+        wallBins_ = bb;
+        wallBinSize_ = max(4*reach, SMALL);
+        for (direction c = 0; c < 3; ++c)
+        {
+            nWallBins_[c] = max(label((bb.max()[c] - bb.min()[c])/wallBinSize_) + 1, 1);
+        }
+        const label nBins = nWallBins_.x()*nWallBins_.y()*nWallBins_.z();
+        wallBinStart_.setSize(nBins + 1);
+        wallBinStart_ = 0;
+        List<DynamicList<label>> binned(nBins);
+        forAll(wallFaces_, k)
+        {
+            const scalar extent = wallFaceRadii_[k] + reach;
+            const vector e(extent, extent, extent);
+            Vector<label> lo, hi;
+            for (direction c = 0; c < 3; ++c)
+            {
+                lo[c] = wallBinOf(wallCentres_[k] - e, c);
+                hi[c] = wallBinOf(wallCentres_[k] + e, c);
+            }
+            for (label iz = lo.z(); iz <= hi.z(); ++iz)
+            {
+                for (label iy = lo.y(); iy <= hi.y(); ++iy)
+                {
+                    for (label ix = lo.x(); ix <= hi.x(); ++ix)
+                    {
+                        binned[(iz*nWallBins_.y() + iy)*nWallBins_.x() + ix].append(k);
+                    }
+                }
+            }
+        }
+        DynamicList<label> faces;
+        forAll(binned, b)
+        {
+            wallBinStart_[b] = faces.size();
+            faces.append(binned[b]);
+        }
+        wallBinStart_[nBins] = faces.size();
+        wallBinFaces_.transfer(faces);
     }
 
     //- Copy the parcels into the arrays and hold their fluid forces
@@ -222,7 +380,7 @@ private:
     )
     {
         const label n = this->size();
-        for (auto* l : {&x_, &x0_, &U_, &L_, &f_, &torque_, &halfOmega_, &dUTrans_, &wallXi_})
+        for (auto* l : {&x_, &x0_, &U_, &L_, &f_, &torque_, &halfOmega_, &dUTrans_})
         {
             l->setSize(n);
         }
@@ -232,7 +390,8 @@ private:
         }
         parcels_.setSize(n);
         held_.setSize(n);
-        wallTouching_.setSize(n);
+        wallContacts_.setSize(n);
+        nWallContacts_.setSize(n);
 
         HashTable<label, labelPair, labelPair::Hash<>> index(2*n);
         label i = 0;
@@ -257,8 +416,19 @@ private:
             Spu_[i] = kEnergy_[i] = epsEnergy_[i] = 0;
 
             const auto& walls = p.collisionRecords().wallRecords();
-            wallTouching_[i] = !walls.empty();
-            wallXi_[i] = walls.empty() ? Zero : walls[0].collisionData();
+            if (walls.size() > maxWallContacts)
+            {
+                FatalErrorInFunction
+                    << "parcel " << i << " at " << x_[i] << " holds "
+                    << walls.size() << " wall contacts; the flat DEM loop"
+                    << " keeps at most " << maxWallContacts << exit(FatalError);
+            }
+            nWallContacts_[i] = walls.size();
+            forAll(walls, k)
+            {
+                wallContacts_[i][k] =
+                    wallContactState{walls[k].pRel(), walls[k].collisionData()};
+            }
 
             index.insert(labelPair(p.origProc(), p.origId()), i);
             ++i;
@@ -444,35 +614,147 @@ private:
             it = (it->second.stamp == stamp) ? std::next(it) : contacts_.erase(it);
         }
 
-        // The wall: the exact cylinder
         for (label i = 0; i < n; ++i)
         {
-            const vector fromAxis(x_[i] - wallOrigin_);
-            const vector radial(fromAxis - (fromAxis & wallAxis_)*wallAxis_);
-            const scalar r = mag(radial);
-            const scalar delta = R_[i] + r - wallRadius_;
-            if (delta <= 0)
+            if (meshWall_)
             {
-                wallTouching_[i] = false;
-                wallXi_[i] = Zero;
+                meshWallContacts(i, dt, counter);
+            }
+            else
+            {
+                cylinderWallContact(i, dt, counter);
+            }
+        }
+    }
+
+    //- Parcel i against the exact cylinder: one contact at most
+    void cylinderWallContact(const label i, const scalar dt, counterType* counter)
+    {
+        const vector fromAxis(x_[i] - wallOrigin_);
+        const vector radial(fromAxis - (fromAxis & wallAxis_)*wallAxis_);
+        const scalar r = mag(radial);
+        const scalar delta = R_[i] + r - wallRadius_;
+        const bool wasTouching = nWallContacts_[i] > 0;
+        if (delta <= 0)
+        {
+            nWallContacts_[i] = 0;
+            return;
+        }
+        wallContactState& state = wallContacts_[i][0];
+        if (!wasTouching)
+        {
+            state.xi = Zero;
+        }
+        // From the wall's contact site to the centre: inwards
+        const vector n(-radial/(r + VSMALL));
+        const pipeCfdDem::contactResult c = pipeCfdDem::wallContact
+        (
+            wallLaw_(), delta, n, U_[i], omega(i), R_[i], m_[i], Zero, dt,
+            state.xi
+        );
+        f_[i] += c.force;
+        torque_[i] += c.torqueA;
+        state.pRel = radial*((wallRadius_ - r)/(r + VSMALL));
+        nWallContacts_[i] = 1;
+
+        if (counter && !wasTouching)
+        {
+            counter->countWall(x_[i] + state.pRel, -(U_[i] & n));
+        }
+    }
+
+    //- Parcel i against the mesh wall's faces: the sites pipePairCollision
+    //  finds (wallContactSites), evaluated and counted as hertzMindlinWall
+    //  does, each with the history of the previous sub-step's contact in
+    //  its direction (WallCollisionRecord::match)
+    void meshWallContacts(const label i, const scalar dt, counterType* counter)
+    {
+        const polyMesh& mesh = this->mesh();
+        const point& pos = x_[i];
+        const scalar R = R_[i];
+        Vector<label> bin;
+        for (direction c = 0; c < 3; ++c)
+        {
+            bin[c] = wallBinOf(pos, c);
+        }
+        const label b = (bin.z()*nWallBins_.y() + bin.y())*nWallBins_.x() + bin.x();
+
+        sites_.clear();
+        for (label k = wallBinStart_[b]; k < wallBinStart_[b + 1]; ++k)
+        {
+            const label w = wallBinFaces_[k];
+            if (magSqr(pos - wallCentres_[w]) >= sqr(R + wallFaceRadii_[w]))
+            {
                 continue;
             }
-            // From the wall's contact site to the centre: inwards
-            const vector n(-radial/(r + VSMALL));
-            const pipeCfdDem::contactResult c = pipeCfdDem::wallContact
-            (
-                wallLaw_(), delta, n, U_[i], omega(i), R_[i], m_[i], Zero, dt,
-                wallXi_[i]
-            );
-            f_[i] += c.force;
-            torque_[i] += c.torqueA;
-
-            if (counter && !wallTouching_[i])
+            const label facei = wallFaces_[w];
+            const pointHit nearest = mesh.faces()[facei].nearestPoint(pos, mesh.points());
+            if (nearest.distance() < R)
             {
-                const point site(x_[i] - (wallRadius_ - r)*n);
-                counter->countWall(site, -(U_[i] & n));
+                sites_.add(nearest, pos, R, normalised(mesh.faceAreas()[facei]), w);
             }
-            wallTouching_[i] = true;
+        }
+        sites_.findSharp(R);
+
+        const wallContactSlots old(wallContacts_[i]);
+        const label nOld = nWallContacts_[i];
+        label nNew = 0;
+        bool touching = false;
+        point contact(Zero);
+        for (const UList<point>* points : {&sites_.flatPoints, &sites_.sharpPoints})
+        {
+            for (const point& site : *points)
+            {
+                const vector rPW(pos - site);
+                const scalar distance = mag(rPW);
+                const scalar delta = R - distance;
+                if (delta <= 0)
+                {
+                    continue;
+                }
+                if (nNew == maxWallContacts)
+                {
+                    FatalErrorInFunction
+                        << "parcel " << i << " at " << pos << " touches more"
+                        << " than " << maxWallContacts << " wall sites"
+                        << exit(FatalError);
+                }
+                // Its history: the first of the last sub-step's contacts in
+                // its direction, within the angle whose cosine is
+                // |pRel|/R (WallCollisionRecord::match); none: a new contact
+                const vector pRel(-rPW);
+                wallContactState state{pRel, Zero};
+                for (label k = 0; k < nOld; ++k)
+                {
+                    const vector& q = old[k].pRel;
+                    if ((pRel & q)/(mag(q)*distance) > distance/R)
+                    {
+                        state.xi = old[k].xi;
+                        break;
+                    }
+                }
+                const vector n(rPW/(distance + VSMALL));
+                const pipeCfdDem::contactResult c = pipeCfdDem::wallContact
+                (
+                    wallLaw_(), delta, n, U_[i], omega(i), R, m_[i], Zero, dt,
+                    state.xi
+                );
+                f_[i] += c.force;
+                torque_[i] += c.torqueA;
+                wallContacts_[i][nNew++] = state;
+                if (!touching)
+                {
+                    touching = true;
+                    contact = site;
+                }
+            }
+        }
+        nWallContacts_[i] = nNew;
+
+        if (counter && touching && nOld == 0)
+        {
+            const vector n(normalised(pos - contact));
+            counter->countWall(contact, -(U_[i] & n));
         }
     }
 
@@ -505,15 +787,12 @@ private:
 
             // Forget the old records, keep the touching contacts
             p.collisionRecords().update();
-            if (wallTouching_[i])
+            for (label k = 0; k < nWallContacts_[i]; ++k)
             {
-                const vector fromAxis(x_[i] - wallOrigin_);
-                const vector radial(fromAxis - (fromAxis & wallAxis_)*wallAxis_);
-                const scalar r = mag(radial);
                 p.collisionRecords().matchWallRecord
                 (
-                    radial*((wallRadius_ - r)/(r + VSMALL)), R_[i]
-                ).collisionData() = wallXi_[i];
+                    wallContacts_[i][k].pRel, R_[i]
+                ).collisionData() = wallContacts_[i][k].xi;
             }
         }
         for (const auto& contact : contacts_)
@@ -578,6 +857,19 @@ private:
 
         gather(cloud, td, deltaT, dt, torque);
         const label n = x_.size();
+        if (meshWall_)
+        {
+            // The bins hold the faces within the largest parcel's radius
+            scalar reach = 0;
+            for (const scalar R : R_)
+            {
+                reach = max(reach, R);
+            }
+            if (reach > wallReach_)
+            {
+                binWallFaces(reach);
+            }
+        }
         const scalar secondsForces = lap();
 
         for (label sub = 0; sub < nSub; ++sub)

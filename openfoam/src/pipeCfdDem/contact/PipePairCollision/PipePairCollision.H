@@ -27,7 +27,9 @@ Description
         of cells.
 
     Referred parcels and wall faces (parallel runs) are handled as in
-    pairCollision.
+    pairCollision.  A parcel's wall contact sites are sorted by
+    pipeCfdDem::wallContactSites (pairCollision's rule), which the flat DEM
+    loop's mesh wall shares.
 
     Dictionary: as pairCollision, under pipePairCollisionCoeffs.
 \*---------------------------------------------------------------------------*/
@@ -41,6 +43,7 @@ Description
 #include "WallModel.H"
 #include "WallSiteData.H"
 #include "DynamicField.H"
+#include "wallContactSites.H"
 
 namespace Foam
 {
@@ -51,14 +54,6 @@ class PipePairCollision
     public CollisionModel<CloudType>
 {
     typedef typename CloudType::parcelType parcelType;
-
-    //- pairCollision's limits for a flat wall contact and for merging the
-    //  contact points of neighbouring faces
-    static constexpr scalar cosPhiMinFlatWall = 1 - SMALL;
-    static scalar flatWallDuplicateExclusion()
-    {
-        return Foam::sqrt(1 - sqr(cosPhiMinFlatWall));
-    }
 
     autoPtr<PairModel<CloudType>> pairModel_;
     autoPtr<WallModel<CloudType>> wallModel_;
@@ -180,87 +175,6 @@ class PipePairCollision
         }
     }
 
-    static bool duplicatePointInList
-    (
-        const DynamicList<point>& existingPoints,
-        const point& pointToTest,
-        const scalar duplicateRangeSqr
-    )
-    {
-        for (const point& x : existingPoints)
-        {
-            if (magSqr(x - pointToTest) < duplicateRangeSqr)
-            {
-                return true;
-            }
-        }
-        return false;
-    }
-
-    static bool duplicatePointInList
-    (
-        const DynamicList<point>& existingPoints,
-        const point& pointToTest,
-        const UList<scalar>& duplicateRangeSqr
-    )
-    {
-        forAll(existingPoints, i)
-        {
-            if (magSqr(existingPoints[i] - pointToTest) < duplicateRangeSqr[i])
-            {
-                return true;
-            }
-        }
-        return false;
-    }
-
-    //- Sort a face's nearest point into the flat or other sites
-    //  (pairCollision's rule)
-    void classifySite
-    (
-        const pointHit& nearest,
-        const point& pos,
-        const scalar r,
-        const vector& normal,
-        const WallSiteData<vector>& wSD,
-        DynamicList<point>& flatSitePoints,
-        DynamicList<scalar>& flatSiteExclusionDistancesSqr,
-        DynamicList<WallSiteData<vector>>& flatSiteData,
-        DynamicList<point>& otherSitePoints,
-        DynamicList<scalar>& otherSiteDistances,
-        DynamicList<WallSiteData<vector>>& otherSiteData
-    ) const
-    {
-        const point& nearPt = nearest.rawPoint();
-        const vector pW(normalised(nearPt - pos));
-        const scalar normalAlignment = normal & pW;
-
-        if (normalAlignment > cosPhiMinFlatWall)
-        {
-            if
-            (
-                !duplicatePointInList
-                (
-                    flatSitePoints, nearPt, sqr(r*flatWallDuplicateExclusion())
-                )
-            )
-            {
-                flatSitePoints.append(nearPt);
-                flatSiteExclusionDistancesSqr.append
-                (
-                    sqr(r) - sqr(nearest.distance())
-                );
-                flatSiteData.append(wSD);
-            }
-        }
-        else
-        {
-            otherSitePoints.append(nearPt);
-            otherSiteDistances.append(nearest.distance());
-            otherSiteData.append(wSD);
-        }
-    }
-
     void wallInteraction()
     {
         const polyMesh& mesh = this->owner().mesh();
@@ -271,14 +185,11 @@ class PipePairCollision
             mesh.lookupObject<volVectorField>(il_.UName());
         const auto& cellOccupancy = this->owner().cellOccupancy();
 
-        DynamicList<point> flatSitePoints;
-        DynamicList<scalar> flatSiteExclusionDistancesSqr;
+        // A parcel's sites (pairCollision's sorting) and each face's wall
+        // data, by the sites' tags
+        pipeCfdDem::wallContactSites sites;
+        DynamicList<WallSiteData<vector>> siteData;
         DynamicList<WallSiteData<vector>> flatSiteData;
-        DynamicList<point> otherSitePoints;
-        DynamicList<scalar> otherSiteDistances;
-        DynamicList<WallSiteData<vector>> otherSiteData;
-        DynamicList<point> sharpSitePoints;
-        DynamicList<scalar> sharpSiteExclusionDistancesSqr;
         DynamicList<WallSiteData<vector>> sharpSiteData;
 
         forAll(dil, realCelli)
@@ -290,15 +201,8 @@ class PipePairCollision
 
             forAll(cellParcels, i)
             {
-                flatSitePoints.clear();
-                flatSiteExclusionDistancesSqr.clear();
-                flatSiteData.clear();
-                otherSitePoints.clear();
-                otherSiteDistances.clear();
-                otherSiteData.clear();
-                sharpSitePoints.clear();
-                sharpSiteExclusionDistancesSqr.clear();
-                sharpSiteData.clear();
+                sites.clear();
+                siteData.clear();
 
                 parcelType& p = *cellParcels[i];
                 const point& pos = positions_[start + i];
@@ -327,17 +231,18 @@ class PipePairCollision
                         const label patchFacei =
                             realFacei - mesh.boundaryMesh()[patchi].start();
 
-                        classifySite
+                        sites.add
                         (
                             nearest, pos, r,
                             normalised(mesh.faceAreas()[realFacei]),
+                            siteData.size()
+                        );
+                        siteData.append
+                        (
                             WallSiteData<vector>
                             (
                                 patchi, U.boundaryField()[patchi][patchFacei]
-                            ),
-                            flatSitePoints, flatSiteExclusionDistancesSqr,
-                            flatSiteData, otherSitePoints, otherSiteDistances,
-                            otherSiteData
+                            )
                         );
                     }
                 }
@@ -351,52 +256,38 @@ class PipePairCollision
 
                     if (nearest.distance() < r)
                     {
-                        classifySite
+                        sites.add
                         (
                             nearest, pos, r, rwf.unitNormal(pts),
+                            siteData.size()
+                        );
+                        siteData.append
+                        (
                             WallSiteData<vector>
                             (
                                 rwf.patchIndex(),
                                 il_.referredWallData()[refWallFacei]
-                            ),
-                            flatSitePoints, flatSiteExclusionDistancesSqr,
-                            flatSiteData, otherSitePoints, otherSiteDistances,
-                            otherSiteData
+                            )
                         );
                     }
                 }
 
-                // The other sites, nearest first: sharp unless within a flat
-                // contact (pairCollision's grouping)
-                for (const label k : sortedOrder(otherSiteDistances))
+                sites.findSharp(r);
+
+                flatSiteData.clear();
+                for (const label tag : sites.flatTags)
                 {
-                    const point& otherPt = otherSitePoints[k];
-                    if
-                    (
-                        !duplicatePointInList
-                        (
-                            flatSitePoints, otherPt,
-                            flatSiteExclusionDistancesSqr
-                        )
-                     && !duplicatePointInList
-                        (
-                            sharpSitePoints, otherPt,
-                            sharpSiteExclusionDistancesSqr
-                        )
-                    )
-                    {
-                        sharpSitePoints.append(otherPt);
-                        sharpSiteExclusionDistancesSqr.append
-                        (
-                            sqr(r) - sqr(otherSiteDistances[k])
-                        );
-                        sharpSiteData.append(otherSiteData[k]);
-                    }
+                    flatSiteData.append(siteData[tag]);
+                }
+                sharpSiteData.clear();
+                for (const label tag : sites.sharpTags)
+                {
+                    sharpSiteData.append(siteData[tag]);
                 }
 
                 wallModel_->evaluateWall
                 (
-                    p, flatSitePoints, flatSiteData, sharpSitePoints,
+                    p, sites.flatPoints, flatSiteData, sites.sharpPoints,
                     sharpSiteData
                 );
             }
