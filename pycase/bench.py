@@ -16,7 +16,8 @@ step, max RSS; for ours the split of a step (cloud, sources, fluid fraction,
 fluid: its "Step CPU split" line; the fluid's own parts, momentum,
 pressure, k-epsilon: its "Fluid CPU split" line; the pressure solver's
 iterations per step) and the cloud's cost per parcel and DEM sub-step; ours
-again with the flat DEM loop (--dem-loop flat, one process); ours with water
+again with the flat DEM loop (--dem-loop flat, one process; for the 2 mm
+case also on two processes, and against the facets); ours with water
 alone on the same mesh and steps (the single-phase fluid step the two-phase
 one is measured against); the ratio ours/stock, the np = 2 speed-up and the
 projected wall time of the paper preset's 4 s.  Cases: 11,000 parcels of 2 mm
@@ -296,6 +297,19 @@ def benchmark(out: Path, small: bool = False, log=print, command: str = "python 
             entry["denseParticleFoamLoth_np2"] = run_timed(parallel, foamenv.SOLVER, n_procs=2)
             ours_s = entry["denseParticleFoamLoth"]["s_per_step_median"]
             entry["np2_speedup"] = ours_s / entry["denseParticleFoamLoth_np2"]["s_per_step_median"]
+            # the flat loop on 2 processes (its halos), and on one against the facets
+            log(f"bench: {name}: denseParticleFoamLoth --dem-loop flat on 2 processes")
+            flat_parallel = work / "flat-np2"
+            shutil.copytree(flat, flat_parallel, ignore=shutil.ignore_patterns("log.*", "[1-9]*", "0.*"))
+            with FoamFile(flat_parallel / "system" / "caseParameters") as f:
+                f["pCoarsestCells"] = casegen.coarsest_cells(cfg.mesh, 2)
+            entry["denseParticleFoamLoth_flat_np2"] = run_timed(flat_parallel, foamenv.SOLVER, n_procs=2)
+            entry["flat_np2_speedup"] = (entry["denseParticleFoamLoth_flat"]["s_per_step_median"]
+                                         / entry["denseParticleFoamLoth_flat_np2"]["s_per_step_median"])
+            log(f"bench: {name}: denseParticleFoamLoth --dem-loop flat --flat-wall mesh")
+            flat_mesh = our_case(work / "flat-mesh", cfg.model_copy(update={"dem_loop": "flat", "flat_wall": "mesh"}),
+                                 positions, steps)
+            entry["denseParticleFoamLoth_flat_mesh"] = run_timed(flat_mesh, foamenv.SOLVER)
             paper = make_config("paper")
             entry["projected_paper_baseline_h_np2"] = (entry["denseParticleFoamLoth_np2"]["s_per_step_median"]
                                                        * paper.timing.end_time / paper.timing.dt_cfd / 3600)
@@ -315,7 +329,7 @@ def benchmark(out: Path, small: bool = False, log=print, command: str = "python 
 
 
 SOLVER_ENTRIES = ("DPMFoam", "denseParticleFoamLoth", "denseParticleFoamLoth_flat", "denseParticleFoamLoth_np2",
-                  "denseParticleFoamLoth_water")
+                  "denseParticleFoamLoth_flat_np2", "denseParticleFoamLoth_flat_mesh", "denseParticleFoamLoth_water")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -353,6 +367,9 @@ def main(argv: list[str] | None = None) -> int:
             print(f"bench: {name}: np=2 speed-up "
                   f"{entry['np2_speedup']:.2f}, paper baseline (4 s) projected "
                   f"{entry['projected_paper_baseline_h_np2']:.1f} h on 2 cores")
+        if "flat_np2_speedup" in entry:
+            print(f"bench: {name}: flat DEM loop np=2 speed-up {entry['flat_np2_speedup']:.2f}; against the "
+                  f"facets {entry['denseParticleFoamLoth_flat_mesh']['s_per_step_median']:.3f} s per CFD step")
     return 0
 
 

@@ -371,8 +371,6 @@ class CaseConfig(_Schema):
             if not ok:
                 raise ConfigError(name, value, reason, allowed)
 
-        need(self.dem_loop != "flat" or self.n_procs == 1, "n_procs", self.n_procs,
-             "the flat DEM loop runs on one process for now", "1 with dem_loop flat, or dem_loop openfoam")
         m = self.mesh
         outer = (1 - m.core_fraction) * m.diameter / 2
         need(m.wall_cell * m.n_radial < outer, "mesh.wall_cell", m.wall_cell,
@@ -508,7 +506,9 @@ def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: flo
     if n_procs is not None:
         data["n_procs"] = n_procs
     elif dem_loop == "flat":
-        data["n_procs"] = 1  # the flat DEM loop runs on one process (for now), whatever the preset's
+        # The flat DEM loop takes one process unless told: on few cores, runs
+        # side by side use them better than one run over them (docs/models.md)
+        data["n_procs"] = 1
     if seed is not None:
         data["seed"] = seed
     if turbulence_modulation is not None:

@@ -31,7 +31,8 @@ def test_small_benchmark_record(tmp_path, built, capsys):
     record = json.loads((tmp_path / "smoke.json").read_text())
     assert record["machine"]["cores"] >= 1 and record["git_commit"]
     entry = record["cases"]["2mm"]
-    for solver in ("DPMFoam", "denseParticleFoamLoth", "denseParticleFoamLoth_flat", "denseParticleFoamLoth_np2"):
+    for solver in ("DPMFoam", "denseParticleFoamLoth", "denseParticleFoamLoth_flat", "denseParticleFoamLoth_np2",
+                   "denseParticleFoamLoth_flat_np2", "denseParticleFoamLoth_flat_mesh"):
         e = entry[solver]
         assert e["measured_steps"] == 5 and e["s_per_step_median"] > 0 and e["max_rss_mb"] > 10
         assert e["parcels_start"] <= 300 and e["parcels_start"] > 250  # a few may leave through the ends
@@ -54,7 +55,8 @@ def test_small_benchmark_record(tmp_path, built, capsys):
     assert sum(split[k] for k in ("cloud_s", "sources_s", "fluid_fraction_s", "fluid_s")) == \
         pytest.approx(entry["denseParticleFoamLoth"]["s_per_step_median"], abs=0.03)
     assert entry["DPMFoam"]["split_median_s"] is None
-    assert entry["ratio_vs_dpmfoam"] > 0 and entry["np2_speedup"] > 0
+    assert entry["ratio_vs_dpmfoam"] > 0 and entry["np2_speedup"] > 0 and entry["flat_np2_speedup"] > 0
+    assert entry["denseParticleFoamLoth_flat_np2"]["n_procs"] == 2
     # The fluid's own parts are the fluid within the print's rounding
     for solver in ("denseParticleFoamLoth", "denseParticleFoamLoth_flat", "denseParticleFoamLoth_water"):
         e = entry[solver]

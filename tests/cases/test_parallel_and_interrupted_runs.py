@@ -27,11 +27,13 @@ CFD_STEP = 2e-4        # s
 DEADLINE_S = 1800
 
 
-def test_parallel_run_matches_serial(tmp_path, built):
+@pytest.mark.parametrize("loop", ["openfoam", "flat"])
+def test_parallel_run_matches_serial(tmp_path, built, loop):
     """The smoke case on 2 processes (cut at z = 0.3 m, between the pressure
-    planes) has the serial run's statistics."""
+    planes) has the serial run's statistics, with either DEM loop (the flat
+    loop's halos and migration: docs/models.md, The DEM loop)."""
     out = tmp_path / "run"
-    assert cli.main(["run", "--preset", "smoke", "--quiet", "--out", str(out), "--np", "2"]) == 0
+    assert cli.main(["run", "--preset", "smoke", "--quiet", "--out", str(out), "--np", "2", "--dem-loop", loop]) == 0
     assert (out / "processor1").exists() and (out / "log.reconstructPar").exists()
     assert_same_statistics(read_run(out), read_reference("smoke"))
 

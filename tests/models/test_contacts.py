@@ -552,6 +552,57 @@ def test_flat_loop_mesh_wall_matches_openfoams_loop(tmp_path, built, shot):
         assert all(after[VEL] @ n < -0.3 for n in normals)
 
 
+# Two processors cut the smoke mesh at z = Z0 (simple 1 1 2): what the flat
+# loop's halos and end-of-step migration must get right, with the paper's
+# steps (10 sub-steps a CFD step, so beads cross the cut within a step).
+CUT_SHOTS = {
+    # an oblique, spinning pair meeting on the cut, one bead on each side
+    "pair-on-the-cut": [particle((-R / 4, 0, Z0 - R - 0.1e-3), (0.1, 0.0, 0.5), spin=(0, 0, 200.0)),
+                        particle((R / 4, 0, Z0 + R + 0.1e-3), (-0.1, 0.0, -0.5), spin=(50.0, 0, 0))],
+    # a bead 0.15 mm below the cut hits one resting beyond it (0.13 mm
+    # apart) and crosses the cut during the contact: the contact and its
+    # history start across processors and go on on one
+    "hit-then-cross": [particle((0, 0, Z0 - 0.15e-3), (0.0, 0.0, 2.0), spin=(0, 100.0, 0)),
+                       particle((R / 3, 0, Z0 - 0.15e-3 + 2.1e-3), (0.0, 0.0, 0.0))],
+    # a bead sliding along the facets across the cut (mesh wall below)
+    "wall-across-the-cut": [particle(_R_START * facet_normal(3) + np.array([0, 0, Z0 - 0.7e-3]),
+                                     facet_normal(3) + np.array([0, 0, 3.0]))],
+}
+
+
+@pytest.mark.parametrize("shot", list(CUT_SHOTS))
+def test_flat_loop_on_two_processors_gives_serials_beads(tmp_path, built, shot):
+    """The flat loop on two processors: the same beads as on one, to
+    rounding (1e-12 m, 1e-9 m/s, 1e-6 rad/s, as the loops' comparison), and
+    the same counts: a pair on the cut is one collision, evaluated on both
+    sides; a bead that crosses the cut during a contact with a bead beyond it
+    is where it would be (it took the rest of its displacement to the other
+    processor) and the contact's history goes on there; the facets beyond
+    the cut are the other processor's, and a bead sliding across it touches
+    them. The mesh wall throughout (the round wall needs no faces)."""
+    states = {}
+    for n_procs in (1, 2):
+        case, cfg = dem_case(tmp_path / f"np{n_procs}", dt_cfd=PAPER_CFD, dt_dem=PAPER_DEM, dem_loop="flat",
+                             flat_wall="mesh", n_procs=n_procs)
+        states[n_procs] = (case, contacts.evolve(case, CUT_SHOTS[shot], steps=12, n_procs=n_procs))
+    (serial_case, serial), (parallel_case, parallel) = states[1], states[2]
+    assert len(serial) == len(parallel) == 13
+    for (_, a, *_), (_, b, *_) in zip(serial, parallel):
+        assert len(b) == len(a)
+        np.testing.assert_allclose(b[:, POS], a[:, POS], rtol=0, atol=1e-12)
+        np.testing.assert_allclose(b[:, VEL], a[:, VEL], rtol=0, atol=1e-9)
+        np.testing.assert_allclose(b[:, SPIN], a[:, SPIN], rtol=0, atol=1e-6)
+    totals = contacts.collision_totals(parallel_case)
+    assert totals == contacts.collision_totals(serial_case)
+    assert totals["pp_all"] + totals["pw_all"] == 1
+    first, last = serial[0][1], serial[-1][1]
+    if shot == "hit-then-cross":
+        assert first[0, POS][2] < Z0 < serial[1][1][0, POS][2], "the first bead must cross the cut in step 1"
+        assert last[1, VEL][2] > 0.5, "having hit the second"
+    if shot == "wall-across-the-cut":
+        assert totals["pw_all"] == 1
+
+
 def test_flat_loop_injects_as_openfoams_loop(tmp_path, built):
     """The inlet injection at C_v 5 %, no fluid forces: each parcel waits for
     its entry time within the CFD step in both loops, so the same parcels sit
@@ -567,11 +618,10 @@ def test_flat_loop_injects_as_openfoams_loop(tmp_path, built):
     np.testing.assert_allclose(states["flat"][:, VEL], states["openfoam"][:, VEL], rtol=0, atol=1e-9)
 
 
-def test_flat_loop_refuses_several_processes():
-    """One process for now: asked for two, it says so before anything runs;
-    not asked, it takes one whatever the preset's (quick: 2)."""
-    from pycase.config import ConfigError
-    with pytest.raises(ConfigError, match="one process"):
-        make_config("smoke", n_procs=2, dem_loop="flat")
+def test_flat_loop_takes_one_process_unless_told():
+    """Not asked, the flat loop takes one process whatever the preset's
+    (quick: 2; two one-process runs use two cores better than one run on
+    two); asked for two, it runs on two."""
     assert make_config("quick").n_procs == 2
     assert make_config("quick", dem_loop="flat").n_procs == 1
+    assert make_config("smoke", n_procs=2, dem_loop="flat").n_procs == 2

@@ -56,7 +56,12 @@ Description
         WallCollisionRecord matches it.
     The wall is at rest in both.
 
-    Serial only for now: a parallel run stops with a message.
+    In parallel each processor moves its own parcels, with the other
+    processors' parcels within reach of its own as halos (chosen when the
+    Verlet lists are rebuilt, on every processor at once, and sent every
+    sub-step); a pair across processors is evaluated on both sides, each for
+    its own parcel, and counted once.  Parcels change processor in the
+    end-of-step tracking, taking the rest of their displacement along.
 
     Dictionary (<cloud>Properties, subModels):
         demLoop         flat;       // openfoam (default) or flat
@@ -154,8 +159,10 @@ private:
     // The mesh wall: its faces, their centres and bounding-sphere radii,
     // and the bins (CSR: the faces of bin b from wallBinStart_[b]) that
     // hold each face within wallReach_ of them
-    labelList wallFaces_;
+    pointField wallPoints_;
+    faceList wallFaces_;
     pointField wallCentres_;
+    vectorField wallNormals_;
     scalarField wallFaceRadii_;
     boundBox wallBins_;
     Vector<label> nWallBins_ = Vector<label>(1, 1, 1);
@@ -174,6 +181,40 @@ private:
     label nBuilds_ = 0;
 
     std::unordered_map<std::uint64_t, pairContactState> contacts_;
+
+    // Parallel runs: each processor moves its own parcels and holds, as
+    // halos, the other processors' parcels within reach of its own (the
+    // box round its parcels, grown by the largest diameter and the skin),
+    // chosen when the Verlet lists are built and sent every sub-step.  A
+    // pair across processors is evaluated on both, each for its own parcel
+    // with its own history, and counted by the one whose parcel has the
+    // lower (origProc, origId).
+    List<labelPair> id_;
+    List<labelList> haloSend_;
+    List<vector> haloX_, haloU_, haloOmega_;
+    List<scalar> haloR_, haloM_;
+    List<labelPair> haloId_;
+
+    //- A pair history with a halo: this processor's parcel and the other's
+    //  identity (halo indices change when the lists are rebuilt)
+    struct haloPairKey
+    {
+        label i;
+        labelPair other;
+        bool operator==(const haloPairKey& k) const
+        {
+            return i == k.i && other == k.other;
+        }
+    };
+    struct haloPairHash
+    {
+        std::size_t operator()(const haloPairKey& k) const
+        {
+            return (std::size_t(k.i)*1000003u ^ std::size_t(k.other.first()))*1000003u
+                ^ std::size_t(k.other.second());
+        }
+    };
+    std::unordered_map<haloPairKey, pairContactState, haloPairHash> haloContacts_;
 
     static std::uint64_t pairKey(const label i, const label j)
     {
@@ -274,22 +315,57 @@ private:
         }
     }
 
-    //- The wall patches' faces, with the centres and bounding-sphere radii
-    //  of the exact test's cheap rejection (as pipePairCollision's)
+    //- The wall patches' faces of every processor (a bead near a
+    //  processor cut touches the faces beyond it), each with its own copy
+    //  of its points, with the centres, unit normals and bounding-sphere
+    //  radii of the exact test's cheap rejection (as pipePairCollision's)
     void readMeshWall()
     {
         const polyMesh& mesh = this->mesh();
-        DynamicList<label> faces;
+        DynamicList<point> points;
+        DynamicList<face> faces;
         for (const polyPatch& patch : mesh.boundaryMesh())
         {
             if (isA<wallPolyPatch>(patch))
             {
-                forAll(patch, k)
+                for (const face& f : patch)
                 {
-                    faces.append(patch.start() + k);
+                    face g(f.size());
+                    forAll(f, k)
+                    {
+                        g[k] = points.size();
+                        points.append(mesh.points()[f[k]]);
+                    }
+                    faces.append(g);
                 }
             }
         }
+        List<pointField> allPoints(Pstream::nProcs());
+        List<faceList> allFaces(Pstream::nProcs());
+        allPoints[Pstream::myProcNo()] = points;
+        allFaces[Pstream::myProcNo()] = faces;
+        Pstream::gatherList(allPoints);
+        Pstream::scatterList(allPoints);
+        Pstream::gatherList(allFaces);
+        Pstream::scatterList(allFaces);
+
+        points.clear();
+        faces.clear();
+        forAll(allFaces, proc)
+        {
+            const label offset = points.size();
+            points.append(allPoints[proc]);
+            for (const face& f : allFaces[proc])
+            {
+                face g(f);
+                for (label& pointi : g)
+                {
+                    pointi += offset;
+                }
+                faces.append(g);
+            }
+        }
+        wallPoints_.transfer(points);
         wallFaces_.transfer(faces);
         if (wallFaces_.empty())
         {
@@ -298,15 +374,18 @@ private:
                 << exit(FatalError);
         }
         wallCentres_.setSize(wallFaces_.size());
+        wallNormals_.setSize(wallFaces_.size());
         wallFaceRadii_.setSize(wallFaces_.size());
         forAll(wallFaces_, k)
         {
-            const point& c = mesh.faceCentres()[wallFaces_[k]];
+            const face& f = wallFaces_[k];
+            const point c = f.centre(wallPoints_);
             wallCentres_[k] = c;
+            wallNormals_[k] = f.unitNormal(wallPoints_);
             wallFaceRadii_[k] = 0;
-            for (const label pointi : mesh.faces()[wallFaces_[k]])
+            for (const label pointi : f)
             {
-                wallFaceRadii_[k] = max(wallFaceRadii_[k], mag(mesh.points()[pointi] - c));
+                wallFaceRadii_[k] = max(wallFaceRadii_[k], mag(wallPoints_[pointi] - c));
             }
         }
     }
@@ -389,6 +468,7 @@ private:
             l->setSize(n);
         }
         parcels_.setSize(n);
+        id_.setSize(n);
         held_.setSize(n);
         wallContacts_.setSize(n);
         nWallContacts_.setSize(n);
@@ -430,51 +510,179 @@ private:
                     wallContactState{walls[k].pRel(), walls[k].collisionData()};
             }
 
-            index.insert(labelPair(p.origProc(), p.origId()), i);
+            id_[i] = labelPair(p.origProc(), p.origId());
+            index.insert(id_[i], i);
             ++i;
         }
 
-        // The pair histories: each pair once, from its lower index
+        // The pair histories: each pair of this processor's parcels once,
+        // from its lower index; a pair with another processor's parcel (in
+        // a parallel run) by that parcel's identity
         contacts_.clear();
+        haloContacts_.clear();
         for (label i = 0; i < n; ++i)
         {
             for (const auto& rec : parcels_[i]->collisionRecords().pairRecords())
             {
-                const label j = index.lookup
-                (
-                    labelPair(rec.origProcOfOther(), rec.origIdOfOther()), -1
-                );
+                const labelPair other(rec.origProcOfOther(), rec.origIdOfOther());
+                const label j = index.lookup(other, -1);
                 if (j > i)
                 {
                     contacts_[pairKey(i, j)] = pairContactState{rec.collisionData(), -1};
+                }
+                else if (j < 0 && Pstream::parRun())
+                {
+                    haloContacts_[haloPairKey{i, other}] =
+                        pairContactState{rec.collisionData(), -1};
                 }
             }
         }
         nbrStart_.clear();
     }
 
-    //- The Verlet list: pairs closer than their radii plus the skin
+    //- The largest diameter, of every processor's parcels
+    scalar largestDiameter() const
+    {
+        scalar dMax = 0;
+        for (const scalar R : R_)
+        {
+            dMax = max(dMax, 2*R);
+        }
+        return returnReduce(dMax, maxOp<scalar>());
+    }
+
+    //- Send this processor's halo parcels' state to the others and receive
+    //  theirs; `choose`: choose them first (the lists are being rebuilt),
+    //  and send their radii, masses and identities as well
+    void exchangeHalos(const bool choose)
+    {
+        const label nProcs = Pstream::nProcs();
+        const label me = Pstream::myProcNo();
+        if (choose)
+        {
+            const scalar reach = largestDiameter()*(1 + skinFraction_);
+            List<boundBox> regions(nProcs, boundBox::invertedBox);
+            if (x_.size())
+            {
+                const boundBox own(x_, false);
+                const vector grow(reach, reach, reach);
+                regions[me] = boundBox(own.min() - grow, own.max() + grow);
+            }
+            Pstream::gatherList(regions);
+            Pstream::scatterList(regions);
+            haloSend_.setSize(nProcs);
+            forAll(regions, proc)
+            {
+                DynamicList<label> send;
+                if (proc != me && regions[proc].valid())
+                {
+                    forAll(x_, i)
+                    {
+                        if (regions[proc].contains(x_[i]))
+                        {
+                            send.append(i);
+                        }
+                    }
+                }
+                haloSend_[proc].transfer(send);
+            }
+        }
+
+        PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+        for (label proc = 0; proc < nProcs; ++proc)
+        {
+            if (proc == me)
+            {
+                continue;
+            }
+            const labelList& send = haloSend_[proc];
+            UOPstream os(proc, buffers);
+            os  << List<vector>(UIndirectList<vector>(x_, send))
+                << List<vector>(UIndirectList<vector>(U_, send));
+            List<vector> spins(send.size());
+            forAll(send, k)
+            {
+                spins[k] = omega(send[k]);
+            }
+            os  << spins;
+            if (choose)
+            {
+                os  << List<scalar>(UIndirectList<scalar>(R_, send))
+                    << List<scalar>(UIndirectList<scalar>(m_, send))
+                    << List<labelPair>(UIndirectList<labelPair>(id_, send));
+            }
+        }
+        buffers.finishedSends();
+
+        DynamicList<vector> x, U, spin;
+        DynamicList<scalar> R, m;
+        DynamicList<labelPair> ids;
+        for (label proc = 0; proc < nProcs; ++proc)
+        {
+            if (proc == me)
+            {
+                continue;
+            }
+            UIPstream is(proc, buffers);
+            List<vector> xs, Us, spins;
+            is  >> xs >> Us >> spins;
+            x.append(xs);
+            U.append(Us);
+            spin.append(spins);
+            if (choose)
+            {
+                List<scalar> Rs, ms;
+                List<labelPair> idList;
+                is  >> Rs >> ms >> idList;
+                R.append(Rs);
+                m.append(ms);
+                ids.append(idList);
+            }
+        }
+        haloX_.transfer(x);
+        haloU_.transfer(U);
+        haloOmega_.transfer(spin);
+        if (choose)
+        {
+            haloR_.transfer(R);
+            haloM_.transfer(m);
+            haloId_.transfer(ids);
+        }
+    }
+
+    //- The Verlet list: pairs closer than their radii plus the skin, of
+    //  this processor's parcels (0 ... n-1) and of each with the halos
+    //  (n + their index)
     void buildNeighbours()
     {
         const label n = x_.size();
+        const label nAll = n + haloX_.size();
         nbrStart_.setSize(n + 1);
         nbr_.clear();
         xBuilt_ = x_;
         ++nBuilds_;
+        const scalar dMax = largestDiameter();
+        skin_ = skinFraction_*dMax;
         if (n == 0)
         {
             nbrStart_ = 0;
             return;
         }
 
-        scalar dMax = 0;
-        for (const scalar R : R_)
+        List<point> xAll(nAll);
+        scalarList RAll(nAll);
+        forAll(x_, i)
         {
-            dMax = max(dMax, 2*R);
+            xAll[i] = x_[i];
+            RAll[i] = R_[i];
         }
-        skin_ = skinFraction_*dMax;
+        forAll(haloX_, h)
+        {
+            xAll[n + h] = haloX_[h];
+            RAll[n + h] = haloR_[h];
+        }
         const scalar h = dMax + skin_;
-        const boundBox bb(x_, false);
+        const boundBox bb(xAll, false);
         Vector<label> nCells;
         for (direction c = 0; c < 3; ++c)
         {
@@ -482,18 +690,18 @@ private:
         }
         const label nGrid = nCells.x()*nCells.y()*nCells.z();
         labelList head(nGrid, -1);
-        labelList next(n, -1);
-        labelList cellOf(n);
+        labelList next(nAll, -1);
+        labelList cellOf(nAll);
         auto cellIndex = [&](const label ix, const label iy, const label iz)
         {
             return (iz*nCells.y() + iy)*nCells.x() + ix;
         };
-        List<Vector<label>> ijk(n);
-        for (label i = n - 1; i >= 0; --i)
+        List<Vector<label>> ijk(nAll);
+        for (label i = nAll - 1; i >= 0; --i)
         {
             for (direction c = 0; c < 3; ++c)
             {
-                ijk[i][c] = min(label((x_[i][c] - bb.min()[c])/h), nCells[c] - 1);
+                ijk[i][c] = min(label((xAll[i][c] - bb.min()[c])/h), nCells[c] - 1);
             }
             cellOf[i] = cellIndex(ijk[i].x(), ijk[i].y(), ijk[i].z());
             next[i] = head[cellOf[i]];
@@ -515,7 +723,7 @@ private:
                             if
                             (
                                 j > i
-                             && magSqr(x_[i] - x_[j]) < sqr(R_[i] + R_[j] + skin_)
+                             && magSqr(x_[i] - xAll[j]) < sqr(R_[i] + RAll[j] + skin_)
                             )
                             {
                                 nbr_.append(j);
@@ -558,7 +766,14 @@ private:
         f_ = Zero;
         torque_ = Zero;
 
-        if (neighboursStale())
+        // Rebuilt on every processor when one's parcels have moved half the
+        // skin: the halos are chosen with the lists
+        const bool stale = returnReduce(neighboursStale(), orOp<bool>());
+        if (Pstream::parRun())
+        {
+            exchangeHalos(stale);
+        }
+        if (stale)
         {
             buildNeighbours();
         }
@@ -568,6 +783,11 @@ private:
             for (label k = nbrStart_[i]; k < nbrStart_[i + 1]; ++k)
             {
                 const label j = nbr_[k];
+                if (j >= n)
+                {
+                    haloPairContact(i, j - n, dt, stamp, counter);
+                    continue;
+                }
                 const vector rAB(x_[i] - x_[j]);
                 const scalar distance = mag(rAB);
                 const scalar delta = R_[i] + R_[j] - distance;
@@ -613,6 +833,10 @@ private:
         {
             it = (it->second.stamp == stamp) ? std::next(it) : contacts_.erase(it);
         }
+        for (auto it = haloContacts_.begin(); it != haloContacts_.end(); )
+        {
+            it = (it->second.stamp == stamp) ? std::next(it) : haloContacts_.erase(it);
+        }
 
         for (label i = 0; i < n; ++i)
         {
@@ -624,6 +848,54 @@ private:
             {
                 cylinderWallContact(i, dt, counter);
             }
+        }
+    }
+
+    //- Parcel i against halo h (another processor's parcel): the force and
+    //  torque on i; the pair's other processor does the same for its parcel
+    void haloPairContact
+    (
+        const label i,
+        const label h,
+        const scalar dt,
+        const label stamp,
+        counterType* counter
+    )
+    {
+        const vector rAB(x_[i] - haloX_[h]);
+        const scalar distance = mag(rAB);
+        const scalar delta = R_[i] + haloR_[h] - distance;
+        if (delta <= 0)
+        {
+            return;
+        }
+        const vector n(rAB/(distance + VSMALL));
+        const haloPairKey key{i, haloId_[h]};
+        auto found = haloContacts_.find(key);
+        const bool newContact = found == haloContacts_.end();
+        if (newContact)
+        {
+            found = haloContacts_.emplace(key, pairContactState{Zero, stamp}).first;
+        }
+        pairContactState& state = found->second;
+        state.stamp = stamp;
+
+        const pipeCfdDem::contactResult c = pipeCfdDem::pairContact
+        (
+            pairLaw_(), delta, n, U_[i], haloU_[h], omega(i), haloOmega_[h],
+            R_[i], haloR_[h], m_[i], haloM_[h], dt, state.xi
+        );
+        f_[i] += c.force;
+        torque_[i] += c.torqueA;
+
+        // Counted once: by the processor of the lower identity
+        if (counter && newContact && id_[i] < haloId_[h])
+        {
+            counter->countPair
+            (
+                haloX_[h] + (haloR_[h] - 0.5*delta)*n,
+                -((U_[i] - haloU_[h]) & n)
+            );
         }
     }
 
@@ -669,7 +941,6 @@ private:
     //  its direction (WallCollisionRecord::match)
     void meshWallContacts(const label i, const scalar dt, counterType* counter)
     {
-        const polyMesh& mesh = this->mesh();
         const point& pos = x_[i];
         const scalar R = R_[i];
         Vector<label> bin;
@@ -687,11 +958,10 @@ private:
             {
                 continue;
             }
-            const label facei = wallFaces_[w];
-            const pointHit nearest = mesh.faces()[facei].nearestPoint(pos, mesh.points());
+            const pointHit nearest = wallFaces_[w].nearestPoint(pos, wallPoints_);
             if (nearest.distance() < R)
             {
-                sites_.add(nearest, pos, R, normalised(mesh.faceAreas()[facei]), w);
+                sites_.add(nearest, pos, R, wallNormals_[w], w);
             }
         }
         sites_.findSharp(R);
@@ -795,6 +1065,13 @@ private:
                 ).collisionData() = wallContacts_[i][k].xi;
             }
         }
+        for (const auto& contact : haloContacts_)
+        {
+            parcels_[contact.first.i]->collisionRecords().matchPairRecord
+            (
+                contact.first.other.first(), contact.first.other.second()
+            ).collisionData() = contact.second.xi;
+        }
         for (const auto& contact : contacts_)
         {
             parcelType& pA = *parcels_[label(contact.first >> 32)];
@@ -814,13 +1091,6 @@ private:
     template<class TrackCloudType>
     void flatMotion(TrackCloudType& cloud, typename parcelType::trackingData& td)
     {
-        if (Pstream::parRun())
-        {
-            FatalErrorInFunction
-                << "demLoop flat runs on one process for now: run serially"
-                << " or with demLoop openfoam" << exit(FatalError);
-        }
-
         const Time& time = this->db().time();
         const scalar deltaT = time.deltaTValue();
         const label nSub = this->collision().nSubCycles();
@@ -860,12 +1130,9 @@ private:
         if (meshWall_)
         {
             // The bins hold the faces within the largest parcel's radius
-            scalar reach = 0;
-            for (const scalar R : R_)
-            {
-                reach = max(reach, R);
-            }
-            if (reach > wallReach_)
+            // (of every processor's: the same bins everywhere)
+            const scalar reach = 0.5*largestDiameter();
+            if (reach > 0 && reach > wallReach_)
             {
                 binWallFaces(reach);
             }

@@ -80,13 +80,13 @@ class PipeParcel
 
     //- The flat loop's tracking: the displacement through the mesh, with
     //  the face and patch interactions of KinematicParcel::move (inlet and
-    //  outlet removal, processor transfer) but no fluid step, which the
-    //  loop has done.  The loop's wall is the round pipe, inside the
-    //  faceted mesh wall by more than a bead's radius (the facets' inscribed
-    //  circle is within 0.2 % of the pipe's): a track that reaches a wall
-    //  face is a DEM position outside the pipe, which no rebound can mend
-    //  (the displacement is fixed: it would hit the face again, forever), so
-    //  the run stops there, saying which bead and how fast
+    //  outlet removal, processor transfer: the parcel takes the rest of its
+    //  displacement along) but no fluid step, which the loop has done.  The
+    //  loop's wall, the round pipe or the facets, keeps a bead's centre a
+    //  radius inside the mesh wall: a track that reaches a wall face is a DEM
+    //  position outside the pipe, which no rebound can mend (the
+    //  displacement is fixed: it would hit the face again, forever), so the
+    //  run stops there, saying which bead and how fast
     template<class TrackCloudType>
     bool trackFlatDisplacement
     (
@@ -175,7 +175,14 @@ public:
     :
         ParcelType(mesh, is, readFields, newFormat),
         injected_(true)
-    {}
+    {
+        // A parcel sent to another processor during the flat loop's
+        // tracking carries the rest of its displacement (operator<<)
+        if (readFields)
+        {
+            is >> flatDisplacement_;
+        }
+    }
 
     PipeParcel(const PipeParcel& p)
     :
@@ -210,6 +217,18 @@ public:
     virtual autoPtr<particle> clone() const
     {
         return autoPtr<particle>(new PipeParcel(*this));
+    }
+
+    //- The parcel as it moves to another processor: the base parcel's data,
+    //  then the flat loop's displacement, which the tracking continues
+    //  there (read back by the Istream constructor; a referred parcel of
+    //  pairCollision's lists carries it too, as zero)
+    friend Ostream& operator<<(Ostream& os, const PipeParcel<ParcelType>& p)
+    {
+        os  << static_cast<const ParcelType&>(p) << token::SPACE
+            << p.flatDisplacement_;
+        os.check(FUNCTION_NAME);
+        return os;
     }
 
     virtual autoPtr<particle> clone(const polyMesh& mesh) const
@@ -529,10 +548,6 @@ public:
         }
     }
 
-    friend Ostream& operator<<(Ostream& os, const PipeParcel<ParcelType>& p)
-    {
-        return os << static_cast<const ParcelType&>(p);
-    }
 };
 
 template<class ParcelType>
