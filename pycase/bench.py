@@ -150,6 +150,15 @@ def _per_step(lines: list[str], pattern: re.Pattern) -> list[int]:
     return steps
 
 
+def on_two_processes(case: Path, folder: Path, cfg) -> Path:
+    """A copy of the prepared `case` in `folder` for two processes (run_timed
+    decomposes it): its coarsest pressure level sized for two."""
+    shutil.copytree(case, folder, ignore=shutil.ignore_patterns("log.*", "[1-9]*", "0.*"))
+    with FoamFile(folder / "system" / "caseParameters") as f:
+        f["pCoarsestCells"] = casegen.coarsest_cells(cfg.mesh, 2)
+    return folder
+
+
 def run_timed(case: Path, solver: str, n_procs: int = 1) -> dict:
     """Run `solver` on `case` (decomposed axially when n_procs > 1); the
     per-step figures from its log and its max RSS (the process tree's, from
@@ -290,20 +299,14 @@ def benchmark(out: Path, small: bool = False, log=print, command: str = "python 
                                               / entry["DPMFoam"]["s_per_step_median"])
         if name == "2mm":
             log(f"bench: {name}: denseParticleFoamLoth on 2 processes")
-            parallel = work / "np2"
-            shutil.copytree(ours, parallel, ignore=shutil.ignore_patterns("log.*", "[1-9]*", "0.*"))
-            with FoamFile(parallel / "system" / "caseParameters") as f:
-                f["pCoarsestCells"] = casegen.coarsest_cells(cfg.mesh, 2)
-            entry["denseParticleFoamLoth_np2"] = run_timed(parallel, foamenv.SOLVER, n_procs=2)
+            entry["denseParticleFoamLoth_np2"] = run_timed(on_two_processes(ours, work / "np2", cfg), foamenv.SOLVER,
+                                                           n_procs=2)
             ours_s = entry["denseParticleFoamLoth"]["s_per_step_median"]
             entry["np2_speedup"] = ours_s / entry["denseParticleFoamLoth_np2"]["s_per_step_median"]
             # the flat loop on 2 processes (its halos), and on one against the facets
             log(f"bench: {name}: denseParticleFoamLoth --dem-loop flat on 2 processes")
-            flat_parallel = work / "flat-np2"
-            shutil.copytree(flat, flat_parallel, ignore=shutil.ignore_patterns("log.*", "[1-9]*", "0.*"))
-            with FoamFile(flat_parallel / "system" / "caseParameters") as f:
-                f["pCoarsestCells"] = casegen.coarsest_cells(cfg.mesh, 2)
-            entry["denseParticleFoamLoth_flat_np2"] = run_timed(flat_parallel, foamenv.SOLVER, n_procs=2)
+            entry["denseParticleFoamLoth_flat_np2"] = run_timed(on_two_processes(flat, work / "flat-np2", cfg),
+                                                                foamenv.SOLVER, n_procs=2)
             entry["flat_np2_speedup"] = (entry["denseParticleFoamLoth_flat"]["s_per_step_median"]
                                          / entry["denseParticleFoamLoth_flat_np2"]["s_per_step_median"])
             log(f"bench: {name}: denseParticleFoamLoth --dem-loop flat --flat-wall mesh")

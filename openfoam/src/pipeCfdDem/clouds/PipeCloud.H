@@ -759,6 +759,46 @@ private:
         return L_[i]/I_[i];
     }
 
+    //- Whether spheres at xA and xB of radii RA and RB overlap: then the
+    //  overlap delta and the unit normal n from B to A
+    static bool overlapping
+    (
+        const point& xA,
+        const point& xB,
+        const scalar RA,
+        const scalar RB,
+        scalar& delta,
+        vector& n
+    )
+    {
+        const vector rAB(xA - xB);
+        const scalar distance = mag(rAB);
+        delta = RA + RB - distance;
+        n = rAB/(distance + VSMALL);
+        return delta > 0;
+    }
+
+    //- A pair's history in `contacts`, marked touching this sub-step
+    //  (`stamp`); isNew: it was not touching before (a new one, xi zero)
+    template<class Map, class Key>
+    static pairContactState& touch
+    (
+        Map& contacts,
+        const Key& key,
+        const label stamp,
+        bool& isNew
+    )
+    {
+        auto found = contacts.find(key);
+        isNew = found == contacts.end();
+        if (isNew)
+        {
+            found = contacts.emplace(key, pairContactState{Zero, stamp}).first;
+        }
+        found->second.stamp = stamp;
+        return found->second;
+    }
+
     //- The sub-step's contacts: forces and torques into f_ and torque_
     void contacts(const scalar dt, const label stamp, counterType* counter)
     {
@@ -788,25 +828,14 @@ private:
                     haloPairContact(i, j - n, dt, stamp, counter);
                     continue;
                 }
-                const vector rAB(x_[i] - x_[j]);
-                const scalar distance = mag(rAB);
-                const scalar delta = R_[i] + R_[j] - distance;
-                if (delta <= 0)
+                scalar delta;
+                vector n;
+                if (!overlapping(x_[i], x_[j], R_[i], R_[j], delta, n))
                 {
                     continue;
                 }
-                const vector n(rAB/(distance + VSMALL));
-                auto found = contacts_.find(pairKey(i, j));
-                const bool newContact = found == contacts_.end();
-                if (newContact)
-                {
-                    found = contacts_.emplace
-                    (
-                        pairKey(i, j), pairContactState{Zero, stamp}
-                    ).first;
-                }
-                pairContactState& state = found->second;
-                state.stamp = stamp;
+                bool newContact;
+                pairContactState& state = touch(contacts_, pairKey(i, j), stamp, newContact);
 
                 const pipeCfdDem::contactResult c = pipeCfdDem::pairContact
                 (
@@ -862,23 +891,15 @@ private:
         counterType* counter
     )
     {
-        const vector rAB(x_[i] - haloX_[h]);
-        const scalar distance = mag(rAB);
-        const scalar delta = R_[i] + haloR_[h] - distance;
-        if (delta <= 0)
+        scalar delta;
+        vector n;
+        if (!overlapping(x_[i], haloX_[h], R_[i], haloR_[h], delta, n))
         {
             return;
         }
-        const vector n(rAB/(distance + VSMALL));
-        const haloPairKey key{i, haloId_[h]};
-        auto found = haloContacts_.find(key);
-        const bool newContact = found == haloContacts_.end();
-        if (newContact)
-        {
-            found = haloContacts_.emplace(key, pairContactState{Zero, stamp}).first;
-        }
-        pairContactState& state = found->second;
-        state.stamp = stamp;
+        bool newContact;
+        pairContactState& state =
+            touch(haloContacts_, haloPairKey{i, haloId_[h]}, stamp, newContact);
 
         const pipeCfdDem::contactResult c = pipeCfdDem::pairContact
         (
