@@ -31,6 +31,8 @@ nav:
   - Results:
       - results/index.md
       - Lift map, quick water run: results/lift-map-quick-water/README.md
+      - Coupling interval, quick row 1: results/coupling-study-quick-1/README.md
+      - Coupling interval, quick row 1, the report: results/coupling-study-quick-1/report.md
       - Coupling interval, quick row 2: results/coupling-study-quick-2/README.md
       - Coupling interval, the report: results/coupling-study-quick-2/report.md
       - DEM loops, quick row 1: results/loop-study-quick-1/README.md

@@ -108,7 +108,8 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--np", type=int, dest="n_procs", help="MPI processes, axial decomposition (default: the preset's)")
     timing_options(run)
     run.add_argument("--dt-dem", type=float, metavar="S",
-                     help="DEM step in s (default 2e-5; the 2e-4 s CFD step must be a whole multiple)")
+                     help="DEM step in s (default 2e-5; the preset's CFD step, 2e-4 s or quick's 5e-4 s, must be a "
+                          "whole multiple)")
     run.add_argument("--seed", type=int, help="seed of the random draws (injection positions, random walk; default 1)")
     run.add_argument("--turbulence-modulation", choices=("on", "off"),
                      help="Crowe's turbulence modulation by the particles in the water's k-epsilon (default on)")

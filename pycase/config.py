@@ -124,11 +124,14 @@ PRESETS = {
         sampling=dict(z_profile=0.5, z_pressure_low=0.3, z_pressure_high=0.5, n_bins=5),
     ),
     # The real pipe and physics on a coarse mesh, short simulated time;
-    # Table 2 row 1's loading (C_v 1 %) unless told otherwise, to fit in minutes.
+    # Table 2 row 1's loading (C_v 1 %) unless told otherwise, to fit in
+    # minutes.  A CFD step of 5e-4 s (25 DEM steps): the coupling-interval
+    # study on this mesh (row 1, 3 s, docs/results/coupling-study-quick-1)
+    # found it within the noise of the paper's 2e-4 s, and 1e-3 s not.
     "quick": dict(
         cv=0.010, n_procs=2,
         mesh=dict(length=2.5, n_core=8, n_radial=6, n_axial=125),
-        timing=dict(end_time=0.6, average_start=0.5, average_end=0.6),
+        timing=dict(end_time=0.6, average_start=0.5, average_end=0.6, dt_cfd=5e-4),
         sampling=dict(n_bins=8),
     ),
     # The paper's mesh (89,600 cells), steps, 4 s with 2-4 s averaging.

@@ -20,6 +20,15 @@ def test_injection_rate_hand_calculation():
     assert make_config("paper", table2_row=7).injection_rate == pytest.approx(8 * 19494.0, rel=1e-4)
 
 
+def test_presets_steps():
+    """The paper preset keeps the paper's steps (CFD 2e-4 s, DEM 2e-5 s: 10 DEM
+    steps a CFD step); quick takes the 5e-4 s CFD step its coupling study
+    found within the noise (25 DEM steps); smoke the paper's."""
+    steps = {name: (make_config(name).timing.dt_cfd, make_config(name).timing.dt_dem)
+             for name in ("smoke", "quick", "paper")}
+    assert steps == {"smoke": (2e-4, 2e-5), "quick": (5e-4, 2e-5), "paper": (2e-4, 2e-5)}
+
+
 def test_table2_rows_and_units():
     cfg = make_config("quick", table2_row=4)
     assert (cfg.cv, cfg.uf, cfg.dp) == (0.025, 1.5, 0.002)

@@ -44,7 +44,7 @@ def test_collision_rates_from_the_window_steps_in_five_batches():
     Steps outside the window count in the totals only."""
     from pycase.post.results import collision_rates, collision_series
 
-    cfg = make_config("quick")
+    cfg = make_config("quick", dt_cfd=2e-4)
     dt = cfg.timing.dt_cfd
     t = np.round(np.arange(1, 3001) * dt, 6)  # steps ending at 2e-4 ... 0.6 s
     inside = t > 0.5 + dt / 2
@@ -262,7 +262,7 @@ def test_momentum_balance_summary_hand_numbers(tmp_path):
     steps outside the window (0.5, 0.6] s do not count."""
     from pycase.post.results import BALANCE_TERMS, momentum_balance_summary
 
-    cfg = make_config("quick")
+    cfg = make_config("quick", dt_cfd=2e-4)
     dt = cfg.timing.dt_cfd
     row = [3.0, -3.5538, 0.0, -1.9, -1.9, -0.05, 0.01, 0.0, -2.5138, 1e-6, -0.04, 39.7, 0.999, 1e-6, 0.1]
     early = [[round(0.4 + i * dt, 6), *([99.0] * len(row))] for i in range(1, 6)]
