@@ -163,6 +163,10 @@ private:
     faceList wallFaces_;
     pointField wallCentres_;
     vectorField wallNormals_;
+    // Whether each face is flat (its points within 1e-9 of its size of its
+    // plane): then a bead farther than its radius from the plane cannot
+    // touch it, the cheap test that spares most nearest-point searches
+    boolList wallFlat_;
     scalarField wallFaceRadii_;
     boundBox wallBins_;
     Vector<label> nWallBins_ = Vector<label>(1, 1, 1);
@@ -376,6 +380,7 @@ private:
         wallCentres_.setSize(wallFaces_.size());
         wallNormals_.setSize(wallFaces_.size());
         wallFaceRadii_.setSize(wallFaces_.size());
+        wallFlat_.setSize(wallFaces_.size());
         forAll(wallFaces_, k)
         {
             const face& f = wallFaces_[k];
@@ -383,10 +388,13 @@ private:
             wallCentres_[k] = c;
             wallNormals_[k] = f.unitNormal(wallPoints_);
             wallFaceRadii_[k] = 0;
+            scalar offPlane = 0;
             for (const label pointi : f)
             {
                 wallFaceRadii_[k] = max(wallFaceRadii_[k], mag(wallPoints_[pointi] - c));
+                offPlane = max(offPlane, mag((wallPoints_[pointi] - c) & wallNormals_[k]));
             }
+            wallFlat_[k] = offPlane <= 1e-9*wallFaceRadii_[k];
         }
     }
 
@@ -975,7 +983,11 @@ private:
         for (label k = wallBinStart_[b]; k < wallBinStart_[b + 1]; ++k)
         {
             const label w = wallBinFaces_[k];
-            if (magSqr(pos - wallCentres_[w]) >= sqr(R + wallFaceRadii_[w]))
+            if
+            (
+                magSqr(pos - wallCentres_[w]) >= sqr(R + wallFaceRadii_[w])
+             || (wallFlat_[w] && mag((pos - wallCentres_[w]) & wallNormals_[w]) >= R)
+            )
             {
                 continue;
             }
