@@ -85,6 +85,8 @@ Description
 #include "dividedCoupling.H"
 #include "readChoice.H"
 #include "wallContactSites.H"
+#include "uniformGrid.H"
+#include "allGathered.H"
 #include "wallPolyPatch.H"
 #include "boundBox.H"
 #include "HashTable.H"
@@ -149,6 +151,9 @@ private:
     List<parcelType*> parcels_;
     List<vector> x_, x0_, U_, L_, f_, torque_;
     List<scalar> R_, m_, I_, nParticle_, entry_;
+    // The largest diameter of every processor's parcels (fixed within a
+    // CFD step: found once by gather)
+    scalar dMax_ = 0;
     List<heldFluid> held_;
     List<vector> halfOmega_;
     List<vector> dUTrans_;
@@ -168,9 +173,7 @@ private:
     // touch it, the cheap test that spares most nearest-point searches
     boolList wallFlat_;
     scalarField wallFaceRadii_;
-    boundBox wallBins_;
-    Vector<label> nWallBins_ = Vector<label>(1, 1, 1);
-    scalar wallBinSize_ = 0;
+    pipeCfdDem::uniformGrid wallGrid_;
     scalar wallReach_ = -1;
     labelList wallBinStart_;
     labelList wallBinFaces_;
@@ -198,6 +201,10 @@ private:
     List<vector> haloX_, haloU_, haloOmega_;
     List<scalar> haloR_, haloM_;
     List<labelPair> haloId_;
+    // Where each processor's halos start in the halo lists (haloFrom_[proc]
+    // to haloFrom_[proc + 1]), and the send buffer of the spins
+    labelList haloFrom_;
+    List<vector> haloSpins_;
 
     //- A pair history with a halo: this processor's parcel and the other's
     //  identity (halo indices change when the lists are rebuilt)
@@ -344,14 +351,8 @@ private:
                 }
             }
         }
-        List<pointField> allPoints(Pstream::nProcs());
-        List<faceList> allFaces(Pstream::nProcs());
-        allPoints[Pstream::myProcNo()] = points;
-        allFaces[Pstream::myProcNo()] = faces;
-        Pstream::gatherList(allPoints);
-        Pstream::scatterList(allPoints);
-        Pstream::gatherList(allFaces);
-        Pstream::scatterList(allFaces);
+        const List<List<point>> allPoints(pipeCfdDem::allGathered<List<point>>(points));
+        const List<faceList> allFaces(pipeCfdDem::allGathered<faceList>(faces));
 
         points.clear();
         faces.clear();
@@ -398,29 +399,14 @@ private:
         }
     }
 
-    label wallBinOf(const point& x, const direction c) const
-    {
-        return min
-        (
-            max(label((x[c] - wallBins_.min()[c])/wallBinSize_), label(0)),
-            nWallBins_[c] - 1
-        );
-    }
-
     //- Bin the wall faces: each goes into every bin within reach of its
     //  bounding sphere, so a bin lists every face that has a point within
     //  reach of any point in it (or beyond the bins, of the nearest bin)
     void binWallFaces(const scalar reach)
     {
         wallReach_ = reach;
-        const boundBox bb(wallCentres_, false);
-        wallBins_ = bb;
-        wallBinSize_ = max(4*reach, SMALL);
-        for (direction c = 0; c < 3; ++c)
-        {
-            nWallBins_[c] = max(label((bb.max()[c] - bb.min()[c])/wallBinSize_) + 1, 1);
-        }
-        const label nBins = nWallBins_.x()*nWallBins_.y()*nWallBins_.z();
+        wallGrid_ = pipeCfdDem::uniformGrid(boundBox(wallCentres_, false), 4*reach);
+        const label nBins = wallGrid_.size();
         wallBinStart_.setSize(nBins + 1);
         wallBinStart_ = 0;
         List<DynamicList<label>> binned(nBins);
@@ -428,19 +414,15 @@ private:
         {
             const scalar extent = wallFaceRadii_[k] + reach;
             const vector e(extent, extent, extent);
-            Vector<label> lo, hi;
-            for (direction c = 0; c < 3; ++c)
-            {
-                lo[c] = wallBinOf(wallCentres_[k] - e, c);
-                hi[c] = wallBinOf(wallCentres_[k] + e, c);
-            }
+            const Vector<label> lo = wallGrid_.binOf(wallCentres_[k] - e);
+            const Vector<label> hi = wallGrid_.binOf(wallCentres_[k] + e);
             for (label iz = lo.z(); iz <= hi.z(); ++iz)
             {
                 for (label iy = lo.y(); iy <= hi.y(); ++iy)
                 {
                     for (label ix = lo.x(); ix <= hi.x(); ++ix)
                     {
-                        binned[(iz*nWallBins_.y() + iy)*nWallBins_.x() + ix].append(k);
+                        binned[wallGrid_.index(ix, iy, iz)].append(k);
                     }
                 }
             }
@@ -546,17 +528,13 @@ private:
             }
         }
         nbrStart_.clear();
-    }
 
-    //- The largest diameter, of every processor's parcels
-    scalar largestDiameter() const
-    {
-        scalar dMax = 0;
+        dMax_ = 0;
         for (const scalar R : R_)
         {
-            dMax = max(dMax, 2*R);
+            dMax_ = max(dMax_, 2*R);
         }
-        return returnReduce(dMax, maxOp<scalar>());
+        reduce(dMax_, maxOp<scalar>());
     }
 
     //- Send this processor's halo parcels' state to the others and receive
@@ -568,16 +546,15 @@ private:
         const label me = Pstream::myProcNo();
         if (choose)
         {
-            const scalar reach = largestDiameter()*(1 + skinFraction_);
-            List<boundBox> regions(nProcs, boundBox::invertedBox);
+            const scalar reach = dMax_*(1 + skinFraction_);
+            boundBox mine(boundBox::invertedBox);
             if (x_.size())
             {
                 const boundBox own(x_, false);
                 const vector grow(reach, reach, reach);
-                regions[me] = boundBox(own.min() - grow, own.max() + grow);
+                mine = boundBox(own.min() - grow, own.max() + grow);
             }
-            Pstream::gatherList(regions);
-            Pstream::scatterList(regions);
+            const List<boundBox> regions(pipeCfdDem::allGathered(mine));
             haloSend_.setSize(nProcs);
             forAll(regions, proc)
             {
@@ -596,65 +573,83 @@ private:
             }
         }
 
+        // After the choice only the processors that chose halos send, to
+        // those that chose them (both know from the choice's exchange)
         PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
         for (label proc = 0; proc < nProcs; ++proc)
         {
-            if (proc == me)
+            const labelList& send = haloSend_[proc];
+            if (proc == me || (!choose && send.empty()))
             {
                 continue;
             }
-            const labelList& send = haloSend_[proc];
             UOPstream os(proc, buffers);
-            os  << List<vector>(UIndirectList<vector>(x_, send))
-                << List<vector>(UIndirectList<vector>(U_, send));
-            List<vector> spins(send.size());
+            os  << UIndirectList<vector>(x_, send)
+                << UIndirectList<vector>(U_, send);
+            haloSpins_.setSize(send.size());
             forAll(send, k)
             {
-                spins[k] = omega(send[k]);
+                haloSpins_[k] = omega(send[k]);
             }
-            os  << spins;
+            os  << haloSpins_;
             if (choose)
             {
-                os  << List<scalar>(UIndirectList<scalar>(R_, send))
-                    << List<scalar>(UIndirectList<scalar>(m_, send))
-                    << List<labelPair>(UIndirectList<labelPair>(id_, send));
+                os  << UIndirectList<scalar>(R_, send)
+                    << UIndirectList<scalar>(m_, send)
+                    << UIndirectList<labelPair>(id_, send);
             }
         }
         buffers.finishedSends();
 
-        DynamicList<vector> x, U, spin;
-        DynamicList<scalar> R, m;
-        DynamicList<labelPair> ids;
-        for (label proc = 0; proc < nProcs; ++proc)
+        if (choose)
         {
-            if (proc == me)
+            DynamicList<vector> x, U, spin;
+            DynamicList<scalar> R, m;
+            DynamicList<labelPair> ids;
+            haloFrom_.setSize(nProcs + 1);
+            for (label proc = 0; proc < nProcs; ++proc)
             {
-                continue;
-            }
-            UIPstream is(proc, buffers);
-            List<vector> xs, Us, spins;
-            is  >> xs >> Us >> spins;
-            x.append(xs);
-            U.append(Us);
-            spin.append(spins);
-            if (choose)
-            {
+                haloFrom_[proc] = x.size();
+                if (proc == me)
+                {
+                    continue;
+                }
+                UIPstream is(proc, buffers);
+                List<vector> xs, Us, spins;
                 List<scalar> Rs, ms;
                 List<labelPair> idList;
-                is  >> Rs >> ms >> idList;
+                is  >> xs >> Us >> spins >> Rs >> ms >> idList;
+                x.append(xs);
+                U.append(Us);
+                spin.append(spins);
                 R.append(Rs);
                 m.append(ms);
                 ids.append(idList);
             }
-        }
-        haloX_.transfer(x);
-        haloU_.transfer(U);
-        haloOmega_.transfer(spin);
-        if (choose)
-        {
+            haloFrom_[nProcs] = x.size();
+            haloX_.transfer(x);
+            haloU_.transfer(U);
+            haloOmega_.transfer(spin);
             haloR_.transfer(R);
             haloM_.transfer(m);
             haloId_.transfer(ids);
+            return;
+        }
+
+        // The same halos' new state, read into their places
+        for (label proc = 0; proc < nProcs; ++proc)
+        {
+            const label start = haloFrom_[proc];
+            const label nFrom = haloFrom_[proc + 1] - start;
+            if (proc == me || nFrom == 0)
+            {
+                continue;
+            }
+            UIPstream is(proc, buffers);
+            SubList<vector> xs(haloX_, nFrom, start);
+            SubList<vector> Us(haloU_, nFrom, start);
+            SubList<vector> spins(haloOmega_, nFrom, start);
+            is  >> xs >> Us >> spins;
         }
     }
 
@@ -669,8 +664,7 @@ private:
         nbr_.clear();
         xBuilt_ = x_;
         ++nBuilds_;
-        const scalar dMax = largestDiameter();
-        skin_ = skinFraction_*dMax;
+        skin_ = skinFraction_*dMax_;
         if (n == 0)
         {
             nbrStart_ = 0;
@@ -689,31 +683,17 @@ private:
             xAll[n + h] = haloX_[h];
             RAll[n + h] = haloR_[h];
         }
-        const scalar h = dMax + skin_;
-        const boundBox bb(xAll, false);
-        Vector<label> nCells;
-        for (direction c = 0; c < 3; ++c)
-        {
-            nCells[c] = max(label((bb.max()[c] - bb.min()[c])/h) + 1, 1);
-        }
-        const label nGrid = nCells.x()*nCells.y()*nCells.z();
-        labelList head(nGrid, -1);
+        const pipeCfdDem::uniformGrid grid(boundBox(xAll, false), dMax_ + skin_);
+        const Vector<label>& nCells = grid.n();
+        labelList head(grid.size(), -1);
         labelList next(nAll, -1);
-        labelList cellOf(nAll);
-        auto cellIndex = [&](const label ix, const label iy, const label iz)
-        {
-            return (iz*nCells.y() + iy)*nCells.x() + ix;
-        };
         List<Vector<label>> ijk(nAll);
         for (label i = nAll - 1; i >= 0; --i)
         {
-            for (direction c = 0; c < 3; ++c)
-            {
-                ijk[i][c] = min(label((xAll[i][c] - bb.min()[c])/h), nCells[c] - 1);
-            }
-            cellOf[i] = cellIndex(ijk[i].x(), ijk[i].y(), ijk[i].z());
-            next[i] = head[cellOf[i]];
-            head[cellOf[i]] = i;
+            ijk[i] = grid.binOf(xAll[i]);
+            const label cell = grid.index(ijk[i]);
+            next[i] = head[cell];
+            head[cell] = i;
         }
 
         for (label i = 0; i < n; ++i)
@@ -726,7 +706,7 @@ private:
                 {
                     for (label ix = max(c.x() - 1, 0); ix <= min(c.x() + 1, nCells.x() - 1); ++ix)
                     {
-                        for (label j = head[cellIndex(ix, iy, iz)]; j >= 0; j = next[j])
+                        for (label j = head[grid.index(ix, iy, iz)]; j >= 0; j = next[j])
                         {
                             if
                             (
@@ -972,12 +952,12 @@ private:
     {
         const point& pos = x_[i];
         const scalar R = R_[i];
-        Vector<label> bin;
-        for (direction c = 0; c < 3; ++c)
+        const label b = wallGrid_.index(wallGrid_.binOf(pos));
+        if (wallBinStart_[b] == wallBinStart_[b + 1])
         {
-            bin[c] = wallBinOf(pos, c);
+            nWallContacts_[i] = 0;  // no face within reach: most parcels
+            return;
         }
-        const label b = (bin.z()*nWallBins_.y() + bin.y())*nWallBins_.x() + bin.x();
 
         sites_.clear();
         for (label k = wallBinStart_[b]; k < wallBinStart_[b + 1]; ++k)
@@ -1164,7 +1144,7 @@ private:
         {
             // The bins hold the faces within the largest parcel's radius
             // (of every processor's: the same bins everywhere)
-            const scalar reach = 0.5*largestDiameter();
+            const scalar reach = 0.5*dMax_;
             if (reach > 0 && reach > wallReach_)
             {
                 binWallFaces(reach);

@@ -62,6 +62,7 @@ Description
 #include "InjectionModel.H"
 #include "injectedSolids.H"
 #include "Random.H"
+#include "allGathered.H"
 #include "mathematicalConstants.H"
 
 namespace Foam
@@ -146,18 +147,15 @@ class PipeInletInjection
                 diameters.append(p.d());
             }
         }
-        List<List<point>> allCentres(Pstream::nProcs());
-        List<List<vector>> allVelocities(Pstream::nProcs());
-        List<List<scalar>> allDiameters(Pstream::nProcs());
-        allCentres[Pstream::myProcNo()] = centres;
-        allVelocities[Pstream::myProcNo()] = velocities;
-        allDiameters[Pstream::myProcNo()] = diameters;
-        Pstream::gatherList(allCentres);
-        Pstream::scatterList(allCentres);
-        Pstream::gatherList(allVelocities);
-        Pstream::scatterList(allVelocities);
-        Pstream::gatherList(allDiameters);
-        Pstream::scatterList(allDiameters);
+        const List<List<point>> allCentres(pipeCfdDem::allGathered<List<point>>(centres));
+        const List<List<vector>> allVelocities
+        (
+            pipeCfdDem::allGathered<List<vector>>(velocities)
+        );
+        const List<List<scalar>> allDiameters
+        (
+            pipeCfdDem::allGathered<List<scalar>>(diameters)
+        );
         nearCentres_.clear();
         nearEntries_.clear();
         nearVelocities_.clear();
