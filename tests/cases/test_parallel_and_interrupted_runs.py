@@ -16,6 +16,8 @@ import numpy as np
 import pytest
 
 from pycase import cli, locks, timedirs
+from pycase.casegen import read_config
+from pycase.post.results import pressure_drop
 from reference_runs import assert_same_statistics, read_reference, read_run
 
 pytestmark = pytest.mark.solver
@@ -109,5 +111,20 @@ def test_interrupted_run_resumes_to_the_same_result(tmp_path, built):
     summary, prof = read_run(out)
     assert summary["simulated_time_s"] == pytest.approx(0.2)
     assert_same_statistics((summary, prof), read_reference("smoke"))
+    # A resume continues the run, without a surge: the first two steps after
+    # the resume from killed_at (inside the 0.1-0.2 s window) keep the
+    # pressure drop within 10 % of the window's mean, as every other step
+    # does (its step-to-step standard deviation is 1.3 % of the mean).  Before
+    # the fluid fraction kept its old time from the start, the first step of
+    # a resume dropped its change of solids volume from the continuity
+    # equation and the column surged and came back: here -9.8 and +15.9 kPa
+    # round the 3.1 kPa mean (measured with that line taken out; on the
+    # paper mesh the planes' pressure force was 35.4 and -24.3 N in those two
+    # steps against 5.6 N in the others).
+    series = pressure_drop(out, read_config(out))["series"]
+    after = (series["t"] > killed_at + 1e-9) & (series["t"] < killed_at + 2.5 * CFD_STEP)
+    assert after.sum() == 2
+    dp_mean = summary["pressure"]["dp_Pa"]
+    assert np.all(np.abs(series["dp_series_Pa"][after] - dp_mean) < 0.10 * dp_mean), series["dp_series_Pa"][after]
     assert not (out / locks.LOCK_NAME).exists()
     assert "DEM loop: flat arrays" in log.read_text()

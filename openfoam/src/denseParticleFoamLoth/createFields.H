@@ -141,6 +141,16 @@ scalar fluidFractionCpu = 0;
 
 #include "updateFluidFraction.H"
 
+// Keep the fluid fraction's old time from here on, so that the first step's
+// update (updateFluidFraction.H, primitiveFieldRef) stores this value as
+// the old one.  Without it the first ddt(alphac) asked for the old time only
+// after the update and got the new value: a zero ddt that dropped that
+// step's change of the solids volume (the injected beads) from the
+// continuity equation, and the water column surged by one bead's volume
+// and back in the first two steps of every run and of every resume
+// (+-30 N round a 5.6 N pressure force between the paper mesh's planes).
+alphac.oldTime();
+
 surfaceScalarField alphacf("alphacf", fvc::interpolate(alphac));
 surfaceScalarField alphaPhic
 (
