@@ -257,9 +257,10 @@ def benchmark(out: Path, small: bool = False, log=print, command: str = "python 
     shutil.rmtree(out / "work", ignore_errors=True)
     steps = WARMUP_STEPS + (5 if small else MEASURED_STEPS)
     preset = "smoke" if small else "paper"
-    # name: (d_p, parcels, C_v in the paper pipe); stock DPMFoam runs the 2 mm ones
-    cases = {"2mm": (2e-3, 300, 0.025)} if small else \
-        {"2mm": (2e-3, 11_000, 0.025), "2mm_cv5": (2e-3, 22_000, 0.05), "1mm": (1e-3, 88_000, 0.025)}
+    # name: (d_p, parcels, C_v in the paper pipe, whether stock DPMFoam runs it too: the 2 mm cases,
+    # where ours/stock is measured)
+    cases = {"2mm": (2e-3, 300, 0.025, True)} if small else \
+        {"2mm": (2e-3, 11_000, 0.025, True), "2mm_cv5": (2e-3, 22_000, 0.05, True), "1mm": (1e-3, 88_000, 0.025, False)}
     # the bench's own earlier record does not count as a change to the code
     dirty = subprocess.run(["git", "-C", str(foamenv.ROOT), "status", "--porcelain", "--untracked-files=no",
                             "--", ".", ":(exclude)bench"], capture_output=True, text=True).stdout.strip()
@@ -267,7 +268,7 @@ def benchmark(out: Path, small: bool = False, log=print, command: str = "python 
               "uncommitted_changes": bool(dirty),
               "date": time.strftime("%Y-%m-%dT%H:%M:%S"), "preset": preset, "cases": {}}
     water_fluid_s = None
-    for name, (dp, n, cv) in cases.items():
+    for name, (dp, n, cv, with_stock) in cases.items():
         cfg = make_config(preset, table2_row=None, cv=cv, uf=4.5, dp=dp, n_procs=1)
         work = out / "work" / name
         positions = prefill(cfg, n)
@@ -280,7 +281,7 @@ def benchmark(out: Path, small: bool = False, log=print, command: str = "python 
             log(f"bench: {name}: denseParticleFoamLoth, water alone, {steps} steps")
             entry["denseParticleFoamLoth_water"] = run_timed(water, foamenv.SOLVER)
             water_fluid_s = entry["denseParticleFoamLoth_water"]["split_median_s"]["fluid_s"]
-        if dp == 2e-3:
+        if with_stock:
             stock = stock_case(work, ours)
             log(f"bench: {name}: DPMFoam, {n} parcels, {steps} steps")
             entry["DPMFoam"] = run_timed(stock, "DPMFoam")
