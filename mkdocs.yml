@@ -30,6 +30,8 @@ nav:
   - Parallel runs and clusters: clusters.md
   - Results:
       - results/index.md
+      - Table 2 row 1, paper mesh, 4 s: results/paper-row1-4s/README.md
+      - "paper mesh, row 1: the run": results/paper-row1-4s/results/report.md
       - Lift map, quick water run: results/lift-map-quick-water/README.md
       - Coupling interval, quick row 1: results/coupling-study-quick-1/README.md
       - Coupling interval, quick row 1, the report: results/coupling-study-quick-1/report.md
