@@ -203,12 +203,27 @@ def array_script(run_dirs: list[Path], n_procs: int, study: str, options: SlurmO
     return "\n".join(lines)
 
 
-def report_script(folder: Path, command: list[str], study: str, options: SlurmOptions, cwd: Path) -> str:
-    """The batch script of the study's summary, figures and report, after its runs."""
+def report_script(folder: Path, command: list[str], study: str, options: SlurmOptions, cwd: Path,
+                  runs: list[str]) -> str:
+    """The batch script of the study's summary, figures and report, after its
+    runs (the job arrays `runs`)."""
     folder = Path(folder).resolve()
-    lines = _header(f"{study}-report", 1, folder / SCRIPTS / "report.log", options, options.extra_lines())
+    scripts = folder / SCRIPTS
+    record = shlex.quote(str(scripts / "report.json"))
+    after = ", ".join(f'\\"{job}\\"' for job in runs)
+    lines = _header(f"{study}-report", 1, scripts / "report.log", options, options.extra_lines())
     lines += ["", f"# Written by run-case {study} --slurm: after the runs, the study's summary,",
               "# figures and report from the runs finished (--collect runs none).",
+              "# afterany also lets this job start when a run task requeues itself (that",
+              "# instance ends CANCELLED before the task is pending again): while a run",
+              "# task is still queued, submit this script again after them and stop.",
+              f"still=$(squeue -h -o %A -j {','.join(runs) or '0'} 2>/dev/null | sort -u | paste -sd: -)",
+              'if [ -n "$still" ]; then',
+              f'    job=$(sbatch --parsable --dependency=afterany:"$still" {shlex.quote(str(scripts / "report.sbatch"))}) || exit 1',
+              f'    printf "{{\\"job_id\\": \\"%s\\", \\"after\\": [{after}]}}\\n" "${{job%%;*}}" > {record}.tmp && mv {record}.tmp {record}',
+              '    echo "run-case: runs still queued ($still): the report is Slurm job ${job%%;*}, after them"',
+              "    exit 0",
+              "fi",
               f"cd {shlex.quote(str(cwd))}",
               " ".join(shlex.quote(a) for a in [run_case_program(), *command, "--collect"]) + "; code=$?",
               "# the report of what there is, even when a run did not finish (the summary says which)",
@@ -306,7 +321,8 @@ def submit_plan(plan, folder: Path, submission: Submission, prepare, finished, l
             log(f"run-case: {run.name}: {run.label}: submitted as Slurm job {task} ({script})")
         jobs.append((array_name(n_procs), array))
     script = scripts / "report.sbatch"
-    atomic_write(script, report_script(folder, submission.command, submission.study, submission.options, cwd))
+    atomic_write(script, report_script(folder, submission.command, submission.study, submission.options, cwd,
+                                       [job for _, job in jobs]))
     after = ["--dependency=afterany:" + ":".join(job for _, job in jobs)] if jobs else []
     job = sbatch(script, *after)
     atomic_write(scripts / "report.json", json.dumps({"job_id": job, "after": [j for _, j in jobs]}, indent=2) + "\n")

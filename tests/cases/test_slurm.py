@@ -163,14 +163,21 @@ def test_a_study_runs_as_slurm_jobs_stopped_at_their_limit_and_requeued(slurm_cl
     assert "#SBATCH --ntasks=1" in script and "#SBATCH --array=0-1" in script
     assert f"{folder / 'pg-carrier-acceleration'}  # task 1" in script
 
+    def current_report_job():
+        # the report job submits itself again while a requeued run is queued (slurm.report_script),
+        # rewriting report.json before it ends
+        return json.loads((folder / "slurm" / "report.json").read_text())["job_id"]
+
     seen = []
     deadline = time.time() + 40 * 60
     while time.time() < deadline:
         _released(env)
         assert cli.main(["status", str(folder)]) == 0
         seen += capsys.readouterr().out.splitlines()
+        report_job = current_report_job()
         report_state = (slurm.job_fields(report_job) or {}).get("JobState")
-        if report_state not in ("PENDING", "RUNNING", "CONFIGURING", "COMPLETING", None):
+        if report_state not in ("PENDING", "RUNNING", "CONFIGURING", "COMPLETING", None) \
+                and current_report_job() == report_job:
             break
         time.sleep(5)
     fields = {name: slurm.job_fields(job) for name, job in jobs.items()}
@@ -188,7 +195,7 @@ def test_a_study_runs_as_slurm_jobs_stopped_at_their_limit_and_requeued(slurm_cl
     run_lines = [line for line in seen if "/pg-" in line]
     assert any(f"Slurm job {jobs['pg-carrier-acceleration']}: running" in line for line in run_lines)
     assert any("requeued" in line for line in run_lines)
-    assert any(f"summary and report: Slurm job {report_job}: pending (Dependency)" in line for line in seen)
+    assert any("summary and report: Slurm job " in line and ": pending (Dependency)" in line for line in seen)
     # The paper's F_p on one process is the smoke reference's case: stopped and resumed, the same statistics
     assert_same_statistics(read_run(folder / "pg-full"), read_reference("smoke"))
 
