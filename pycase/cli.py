@@ -178,6 +178,11 @@ def _parser() -> argparse.ArgumentParser:
     pub.add_argument("source", type=Path, help="a run directory or a study folder")
     pub.add_argument("dest", type=Path, help="the folder to write (e.g. docs/results/<name>)")
 
+    gate = sub.add_parser("slurm-report-gate", help="(the report job of --slurm runs it first) while a run task of "
+                                                    "the study is still queued, submit the report job again after "
+                                                    f"it and exit {slurm.REPORT_RESUBMITTED}; exit 0 when none is")
+    gate.add_argument("folder", type=Path, help="a study folder submitted with --slurm")
+
     models = sub.add_parser("models", help="the compiled force/torque/turbulence correlations")
     msub = models.add_subparsers(dest="models_command", required=True)
     ev = msub.add_parser("eval", help="print one model's coefficients as JSON")
@@ -413,6 +418,14 @@ def cmd_status(args) -> int:
     return 0
 
 
+def cmd_slurm_report_gate(args) -> int:
+    job = slurm.report_gate(args.folder)
+    if job is None:
+        return 0
+    print(f"run-case: run tasks of {args.folder} are still queued: the report is Slurm job {job}, after them")
+    return slurm.REPORT_RESUBMITTED
+
+
 def cmd_report(args) -> int:
     try:
         out = report.report(args.path)
@@ -483,6 +496,7 @@ def main(argv: list[str] | None = None) -> int:
         with runner.stop_on_signals(), slurm.dispatching(_dispatch(args, sys.argv[1:] if argv is None else argv)):
             return {"run": cmd_run, "post": cmd_post, "models": cmd_models, "report": cmd_report,
                     "figures": cmd_figures, "publish": cmd_publish, "status": cmd_status, "bench": cmd_bench,
+                    "slurm-report-gate": cmd_slurm_report_gate,
                     **{name: _study_command(study.run) for name, study in studies.STUDIES.items()}}[args.command](args)
     except runner.Interrupted as e:
         print(f"run-case: {e}", file=sys.stderr)

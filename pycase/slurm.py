@@ -33,6 +33,8 @@ from .config import ConfigError
 
 JOB_RECORD = ".slurm-job.json"
 SCRIPTS = "slurm"  # the study folder's subfolder of job scripts and their logs
+REPORT_RECORD = "report.json"  # in SCRIPTS: the report job and the run arrays it waits for
+REPORT_RESUBMITTED = 75  # the gate's exit code when it has submitted the report job again (EX_TEMPFAIL)
 # Whether a run directory holds its finished run (a task's script asks it
 # when run-case has ended: finished, or stopped by the signal, or failed)
 FINISHED_CHECK = "import sys; from pycase.run import Run; sys.exit(0 if Run(sys.argv[1]).finished else 1)"
@@ -203,33 +205,60 @@ def array_script(run_dirs: list[Path], n_procs: int, study: str, options: SlurmO
     return "\n".join(lines)
 
 
-def report_script(folder: Path, command: list[str], study: str, options: SlurmOptions, cwd: Path,
-                  runs: list[str]) -> str:
+def report_script(folder: Path, command: list[str], study: str, options: SlurmOptions, cwd: Path) -> str:
     """The batch script of the study's summary, figures and report, after its
-    runs (the job arrays `runs`)."""
+    runs (the job arrays in slurm/report.json)."""
     folder = Path(folder).resolve()
     scripts = folder / SCRIPTS
-    record = shlex.quote(str(scripts / "report.json"))
-    after = ", ".join(f'\\"{job}\\"' for job in runs)
+    program = shlex.quote(run_case_program())
     lines = _header(f"{study}-report", 1, scripts / "report.log", options, options.extra_lines())
     lines += ["", f"# Written by run-case {study} --slurm: after the runs, the study's summary,",
               "# figures and report from the runs finished (--collect runs none).",
               "# afterany also lets this job start when a run task requeues itself (that",
               "# instance ends CANCELLED before the task is pending again): while a run",
-              "# task is still queued, submit this script again after them and stop.",
-              f"still=$(squeue -h -o %A -j {','.join(runs) or '0'} 2>/dev/null | sort -u | paste -sd: -)",
-              'if [ -n "$still" ]; then',
-              f'    job=$(sbatch --parsable --dependency=afterany:"$still" {shlex.quote(str(scripts / "report.sbatch"))}) || exit 1',
-              f'    printf "{{\\"job_id\\": \\"%s\\", \\"after\\": [{after}]}}\\n" "${{job%%;*}}" > {record}.tmp && mv {record}.tmp {record}',
-              '    echo "run-case: runs still queued ($still): the report is Slurm job ${job%%;*}, after them"',
-              "    exit 0",
-              "fi",
+              "# task is still queued, the gate submits this script again after them and",
+              f"# this job ends ({REPORT_RESUBMITTED}).",
               f"cd {shlex.quote(str(cwd))}",
+              f"{program} slurm-report-gate {shlex.quote(str(folder))}; gate=$?",
+              f"if [ $gate -eq {REPORT_RESUBMITTED} ]; then exit 0; elif [ $gate -ne 0 ]; then exit $gate; fi",
               " ".join(shlex.quote(a) for a in [run_case_program(), *command, "--collect"]) + "; code=$?",
               "# the report of what there is, even when a run did not finish (the summary says which)",
-              f"{shlex.quote(run_case_program())} report {shlex.quote(str(folder))} || code=$?",
+              f"{program} report {shlex.quote(str(folder))} || code=$?",
               "exit $code", ""]
     return "\n".join(lines)
+
+
+def write_report_record(folder: Path, job: str, after: list[str]) -> None:
+    """slurm/report.json: the report job and the run arrays it waits for
+    (`run-case status` and the gate read it)."""
+    atomic_write(Path(folder) / SCRIPTS / REPORT_RECORD,
+                 json.dumps({"job_id": job, "after": list(after)}, indent=2) + "\n")
+
+
+def queued_jobs(jobs: list[str]) -> list[str]:
+    """The job ids of the tasks of `jobs` (job arrays) that Slurm still has
+    queued or running; none when Slurm no longer knows them."""
+    if not jobs:
+        return []
+    done = subprocess.run(["squeue", "-h", "-o", "%A", "-j", ",".join(jobs)], capture_output=True, text=True)
+    # squeue refuses ids it has purged ("Invalid job id specified"): nothing of them is queued
+    return sorted(set(done.stdout.split())) if done.returncode == 0 else []
+
+
+def report_gate(folder: Path) -> str | None:
+    """What the report job does first (`run-case slurm-report-gate`): while
+    a task of the runs it waits for is still queued, submit the report
+    script again after those tasks and record it; the new job id, or None
+    when no run task is queued and the report may go on."""
+    path = Path(folder) / SCRIPTS / REPORT_RECORD
+    # a report submitted with no runs to wait for may start before submit_plan has written its record
+    record = json.loads(path.read_text()) if path.exists() else {"after": []}
+    still = queued_jobs(record["after"])
+    if not still:
+        return None
+    job = sbatch(Path(folder) / SCRIPTS / "report.sbatch", "--dependency=afterany:" + ":".join(still))
+    write_report_record(folder, job, record["after"])
+    return job
 
 
 def sbatch(script: Path, *options: str) -> str:
@@ -272,7 +301,7 @@ def job_state(run_dir: Path) -> str | None:
 
 def report_job_state(folder: Path) -> str | None:
     """The Slurm state of a study folder's report job; None if it has none."""
-    path = Path(folder) / SCRIPTS / "report.json"
+    path = Path(folder) / SCRIPTS / REPORT_RECORD
     return _state_of(json.loads(path.read_text())["job_id"]) if path.exists() else None
 
 
@@ -321,10 +350,9 @@ def submit_plan(plan, folder: Path, submission: Submission, prepare, finished, l
             log(f"run-case: {run.name}: {run.label}: submitted as Slurm job {task} ({script})")
         jobs.append((array_name(n_procs), array))
     script = scripts / "report.sbatch"
-    atomic_write(script, report_script(folder, submission.command, submission.study, submission.options, cwd,
-                                       [job for _, job in jobs]))
+    atomic_write(script, report_script(folder, submission.command, submission.study, submission.options, cwd))
     after = ["--dependency=afterany:" + ":".join(job for _, job in jobs)] if jobs else []
     job = sbatch(script, *after)
-    atomic_write(scripts / "report.json", json.dumps({"job_id": job, "after": [j for _, j in jobs]}, indent=2) + "\n")
+    write_report_record(folder, job, [j for _, j in jobs])
     log(f"run-case: the summary, figures and report: Slurm job {job}, after the runs ({script})")
     raise Submitted(jobs + [("report", job)], folder)

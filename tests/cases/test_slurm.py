@@ -271,3 +271,37 @@ def test_a_task_script_decides_by_the_runs_files(case, tmp_path, monkeypatch):
     calls = (tmp_path / "scontrol.calls").read_text() if (tmp_path / "scontrol.calls").exists() else ""
     assert (proc.returncode, calls) == {"finishes": (0, ""), "stopped": (0, "requeue 41_0\n"),
                                         "finishes-as-signalled": (0, ""), "fails": (1, "")}[case], out
+
+
+def test_the_report_job_waits_again_while_a_run_task_is_queued(slurm_cluster, tmp_path, monkeypatch, capsys):
+    """The report job's gate (afterany also fires when a run task requeues
+    itself): with a run array still queued (held here, so it never runs)
+    it submits the report script again after that array's tasks, rewrites
+    slurm/report.json with the new job (the arrays it waits for unchanged)
+    and exits 75; once the array has ended, it lets the report go on (0)."""
+    for name, value in slurm_cluster.items():
+        monkeypatch.setenv(name, value)
+    env = dict(os.environ)
+    folder = tmp_path / "study"
+    (folder / "slurm").mkdir(parents=True)
+    (folder / "slurm" / "report.sbatch").write_text("#!/bin/bash\n#SBATCH --time=1\necho report\n")
+    array = subprocess.run(["sbatch", "--parsable", "--hold", "--array=0-1", "--time=1", f"--chdir={tmp_path}",
+                            "--wrap", "sleep 30"], env=env, capture_output=True, text=True, check=True).stdout
+    array = array.strip().split(";")[0]
+    slurm.write_report_record(folder, "1", [array])
+    try:
+        assert cli.main(["slurm-report-gate", str(folder)]) == slurm.REPORT_RESUBMITTED
+        said = capsys.readouterr().out
+        record = json.loads((folder / "slurm" / "report.json").read_text())
+        assert record["after"] == [array] and record["job_id"] not in ("1", array), record
+        assert f"the report is Slurm job {record['job_id']}" in said
+        fields = slurm.job_fields(record["job_id"])
+        assert fields["JobState"] == "PENDING" and fields["Reason"] == "Dependency", fields
+        assert fields["Dependency"].startswith("afterany:"), fields
+    finally:
+        subprocess.run(["scancel", array], env=env, capture_output=True)
+    _wait(lambda: not subprocess.run(["squeue", "-h", "-j", array], env=env, capture_output=True,
+                                     text=True).stdout.strip(), 30, "the held array gone from squeue")
+    subprocess.run(["scancel", record["job_id"]], env=env, capture_output=True)
+    assert cli.main(["slurm-report-gate", str(folder)]) == 0
+    assert json.loads((folder / "slurm" / "report.json").read_text()) == record  # not submitted again
