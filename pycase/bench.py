@@ -127,6 +127,7 @@ _FRACTION = re.compile(r"^Fluid fraction \(64 parts\): ([0-9.eE+-]+) s CPU this 
 _SUBCYCLES = re.compile(r"^\s*(\d+) move-collide subCycles")
 _PARCELS = re.compile(r"^\s*Current number of parcels\s*=\s*(\d+)")
 # the solver's pressure solves: "GAMG:  Solving for p, ... No Iterations 9"
+_COURANT = re.compile(r"^Courant Number mean: \S+ max: ([0-9.eE+-]+)")
 _P_SOLVE = re.compile(r"^\w+:\s+Solving for p,.*No Iterations (\d+)")
 _SPLIT = re.compile(r"^Step CPU split \(s\): cloud (\S+) sources (\S+) fluidFraction (\S+) fluid (\S+)")
 # the flat DEM loop's parts of its cloud step (docs/models.md, The DEM loop)
@@ -203,6 +204,7 @@ def run_timed(case: Path, solver: str, n_procs: int = 1) -> dict:
     if len(fluid) > WARMUP_STEPS:
         fluid_split = {f"{part}_s": float(v) for part, v in zip(FLUID_PARTS, np.median(fluid[WARMUP_STEPS:], axis=0))}
     p_iterations = _per_step(lines, _P_SOLVE)[WARMUP_STEPS:]
+    courant = [float(m.group(1)) for line in lines if (m := _COURANT.match(line))]
     flat = np.array([[float(v) for v in m.groups()] for line in lines if (m := _FLAT_SPLIT.match(line))])
     flat_split = None
     if len(flat) > WARMUP_STEPS and subcycles and len(parcels) > WARMUP_STEPS:
@@ -225,6 +227,8 @@ def run_timed(case: Path, solver: str, n_procs: int = 1) -> dict:
         "split_median_s": split,
         "fluid_split_median_s": fluid_split,
         "p_iterations_per_step_median": float(statistics.median(p_iterations)) if p_iterations else None,
+        # the largest of the steps' Courant numbers, warm-up included: a sane start keeps water alone's
+        "courant_max": max(courant) if courant else None,
         "flat_dem_split_median_s": flat_split,
         # wait4's maximum resident set: the largest single process (one rank on np > 1)
         "max_rss_mb": usage.ru_maxrss / 1024, "wall_s": wall,

@@ -68,6 +68,14 @@ def test_small_benchmark_record(tmp_path, built, capsys):
         assert e["s_per_simulated_s"] == pytest.approx(e["s_per_step_median"] / entry["dt_cfd_s"])
     # Water alone: no parcels, no cloud time; the two-phase fluid steps are measured against its
     water = entry["denseParticleFoamLoth_water"]
+    # The pre-filled beads are the initial state, not water displaced in the first step: the
+    # water's Courant number stays water alone's (its velocity rises by about C_v = 2.5 % in
+    # the beads' interstices, hence 10 %).  When the first step took their whole volume as
+    # a ddt of the fluid fraction, the paper mesh's first step went from 0.085 to 6.1 and the
+    # second blew up.
+    for solver in ("denseParticleFoamLoth", "denseParticleFoamLoth_flat", "denseParticleFoamLoth_np2",
+                   "denseParticleFoamLoth_flat_np2", "denseParticleFoamLoth_flat_mesh"):
+        assert 0 < entry[solver]["courant_max"] <= 1.1 * water["courant_max"], (solver, entry[solver]["courant_max"])
     assert water["parcels_start"] in (None, 0) and water["split_median_s"]["cloud_s"] == 0
     assert "fluid_vs_water" not in water and "fluid_vs_water" not in entry["DPMFoam"]
     assert "fluid_vs_water" not in entry["denseParticleFoamLoth_np2"]  # water alone ran on one core

@@ -141,15 +141,25 @@ scalar fluidFractionCpu = 0;
 
 #include "updateFluidFraction.H"
 
-// Keep the fluid fraction's old time from here on, so that the first step's
-// update (updateFluidFraction.H, primitiveFieldRef) stores this value as
-// the old one.  Without it the first ddt(alphac) asked for the old time only
-// after the update and got the new value: a zero ddt that dropped that
-// step's change of the solids volume (the injected beads) from the
-// continuity equation, and the water column surged by one bead's volume
-// and back in the first two steps of every run and of every resume
-// (+-30 N round a 5.6 N pressure force between the paper mesh's planes).
-alphac.oldTime();
+// A run that starts with parcels in the pipe (a resume) keeps the fluid
+// fraction's old time from here on, so that the first step's update
+// (updateFluidFraction.H, primitiveFieldRef) stores this value as the old
+// one.  Without it the first ddt(alphac) asked for the old time only after
+// the update and got the new value: a zero ddt that dropped that step's
+// change of the solids volume from the continuity equation, and the water
+// column surged by one bead's volume and back in the first two steps of
+// every resume (+-30 N round a 5.6 N pressure force between the paper
+// mesh's planes).  A run that starts with none takes its first step's
+// fraction as its initial state (the old time is then made from it): what
+// that step injects was there from the start, not water displaced within
+// one step.  That is the pre-filled pipe of make bench, all its beads
+// injected at once: with their volume as a ddt, the paper mesh's first
+// step's Courant number rose from 0.085 to 6.1 and the second step blew
+// up (the smoke pipe's: 0.095 to 0.31).
+if (returnReduce(cloud.size(), sumOp<label>()) > 0)
+{
+    alphac.oldTime();
+}
 
 surfaceScalarField alphacf("alphacf", fvc::interpolate(alphac));
 surfaceScalarField alphaPhic
