@@ -102,8 +102,6 @@ Foam::pipeCfdDem::dividedCoupling::dividedCoupling
         readFluidForcesPerCfdStep(cloudProperties.subOrEmptyDict("solution"))
     ),
     axis_(0, 0, 1),
-    faceNormals_(mesh.faceAreas()/mag(mesh.faceAreas())),
-    faceOffsets_(mesh.faceCentres() & faceNormals_),
     solidVolume_(mesh.nCells(), 0),
     kEnergy_(mesh.nCells(), 0),
     epsEnergy_(mesh.nCells(), 0),
@@ -127,7 +125,57 @@ Foam::pipeCfdDem::dividedCoupling::dividedCoupling
             remoteEps_[patchi].setSize(2*pp.size(), 0);
         }
     }
+    setPlanes();
     setSpread(cloudProperties);
+}
+
+
+void Foam::pipeCfdDem::dividedCoupling::setPlanes()
+{
+    const vectorField normals(mesh_.faceAreas()/mag(mesh_.faceAreas()));
+    const scalarField offsets(mesh_.faceCentres() & normals);
+    const labelList& owner = mesh_.faceOwner();
+    const labelList& neighbour = mesh_.faceNeighbour();
+    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
+    const cellList& cells = mesh_.cells();
+
+    planeStart_.setSize(cells.size() + 1);
+    label slots = 0;
+    forAll(cells, celli)
+    {
+        planeStart_[celli] = slots;
+        slots += cells[celli].size();
+    }
+    planeStart_[cells.size()] = slots;
+    planeNormals_.setSize(slots);
+    planeOffsets_.setSize(slots);
+    planeAcross_.setSize(slots);
+    forAll(cells, celli)
+    {
+        label slot = planeStart_[celli];
+        for (const label facei : cells[celli])
+        {
+            const bool own = (owner[facei] == celli);
+            planeNormals_[slot] = (own ? normals[facei] : -normals[facei]);
+            planeOffsets_[slot] = (own ? offsets[facei] : -offsets[facei]);
+            if (mesh_.isInternalFace(facei))
+            {
+                planeAcross_[slot] = (own ? neighbour[facei] : owner[facei]);
+            }
+            else if
+            (
+                isA<processorPolyPatch>(patches[patches.whichPatch(facei)])
+            )
+            {
+                planeAcross_[slot] = -1 - facei;
+            }
+            else
+            {
+                planeAcross_[slot] = outside_;
+            }
+            ++slot;
+        }
+    }
 }
 
 
@@ -331,43 +379,35 @@ Foam::label Foam::pipeCfdDem::dividedCoupling::walk
     const label fallback
 ) const
 {
-    const labelList& owner = mesh_.faceOwner();
-    const labelList& neighbour = mesh_.faceNeighbour();
-    const cellList& cells = mesh_.cells();
-
     label c = start;
     for (label step = 0; step < 50; ++step)
     {
         // The face whose plane x lies furthest beyond (outward from c)
         scalar furthest = 0;
-        label exitFace = -1;
-        for (const label facei : cells[c])
+        label exitSlot = -1;
+        for (label slot = planeStart_[c]; slot < planeStart_[c + 1]; ++slot)
         {
-            const scalar along = (x & faceNormals_[facei]) - faceOffsets_[facei];
-            const scalar beyond = (owner[facei] == c ? along : -along);
+            const scalar beyond = (x & planeNormals_[slot]) - planeOffsets_[slot];
             if (beyond > furthest)
             {
                 furthest = beyond;
-                exitFace = facei;
+                exitSlot = slot;
             }
         }
-        if (exitFace < 0)
+        if (exitSlot < 0)
         {
             return c;
         }
-        if (mesh_.isInternalFace(exitFace))
+        const label across = planeAcross_[exitSlot];
+        if (across == outside_)
         {
-            c = (owner[exitFace] == c ? neighbour[exitFace] : owner[exitFace]);
-        }
-        else
-        {
-            const label patchi = mesh_.boundaryMesh().whichPatch(exitFace);
-            if (isA<processorPolyPatch>(mesh_.boundaryMesh()[patchi]))
-            {
-                return -1 - exitFace;
-            }
             return fallback;   // beyond the wall, inlet or outlet
         }
+        if (across < 0)
+        {
+            return across;     // -1 - face: beyond a processor face
+        }
+        c = across;
     }
     return fallback;   // no convergence (should not happen): keep the volume
 }
@@ -380,11 +420,9 @@ bool Foam::pipeCfdDem::dividedCoupling::sphereInCell
     const label celli
 ) const
 {
-    const labelList& owner = mesh_.faceOwner();
-    for (const label facei : mesh_.cells()[celli])
+    for (label slot = planeStart_[celli]; slot < planeStart_[celli + 1]; ++slot)
     {
-        const scalar along = (x & faceNormals_[facei]) - faceOffsets_[facei];
-        if ((owner[facei] == celli ? along : -along) > -r)
+        if ((x & planeNormals_[slot]) - planeOffsets_[slot] > -r)
         {
             return false;
         }

@@ -102,10 +102,22 @@ private:
     //  cell (the far share), sized for processor patches only
     List<labelList> farCells_;
 
-    //- Per face: unit normal (owner to neighbour) and the distance of its
-    //  plane from the origin along it (the walk's plane tests)
-    vectorField faceNormals_;
-    scalarField faceOffsets_;
+    //- Per cell, its faces' planes turned outward, contiguous for the
+    //  walk's plane tests (cell c's are slots planeStart_[c] to
+    //  planeStart_[c+1]-1, in the order of mesh.cells()[c]): the unit
+    //  normal, the plane's distance from the origin along it, and what lies
+    //  across (a cell; -1 - face for a processor face; outside_ for the
+    //  wall, inlet or outlet).  The neighbour's slot holds the owner's
+    //  normal and offset negated, so that its test is the owner's negated
+    //  bit for bit.
+    labelList planeStart_;
+    vectorField planeNormals_;
+    scalarField planeOffsets_;
+    labelList planeAcross_;
+    static constexpr label outside_ = labelMin;
+
+    //- Fill the plane table (constructor)
+    void setPlanes();
 
     //- Per-step accumulations in this processor's cells
     scalarField solidVolume_;   //!< m^3
