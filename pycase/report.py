@@ -154,6 +154,8 @@ def report(path: Path) -> Path:
             lines += shape_table(path) + [""]
         lines += [f"## {heading}", ""]
         lines += markdown_table(columns, [list(c) for c in checks]) + [""]
+        if verdicts.beside is not None:
+            lines += verdicts.beside(path)
         lines += figure_links(path / "figures", path)
         out = path / "report.md"
     elif (path / "convergence.csv").exists():

@@ -15,8 +15,10 @@ from pathlib import Path
 
 import numpy as np
 
+from .casegen import read_config
 from .post.readers import read_columns
 from .post.results import MID_RADIUS, area_mean, ring_nearest
+from .validation import colebrook_friction_factor
 
 SIGMAS = 2.0  # a difference counts when it exceeds this many combined standard errors
 # A profile's differences count when noise alone would give ones as large
@@ -111,6 +113,46 @@ def pressure_q(summary, key) -> Quantity:
 def collision_q(summary, key) -> Quantity:
     c = summary.get("collisions") or {}
     return quantity(c.get(f"{key}_per_s"), c.get(f"{key}_per_s_stderr"))
+
+
+def slurry_estimate(run_dir: Path) -> dict | None:
+    """The vertical-slurry engineering estimate of a run's I_total: the
+    water column, water alone's friction at U_f (Colebrook, smooth pipe) and
+    the in-situ solids' buoyant weight, each over rho_f g:
+    I = 1 + f rho_f U_f^2/(2 D rho_f g) + alpha_s (rho_p - rho_f)/rho_f,
+    alpha_s the solids volume between the pressure planes over the slab's
+    (the momentum balance's).  None for a run without that balance."""
+    summary, cfg = summary_of(run_dir), read_config(run_dir)
+    m, p = summary.get("momentum_balance"), summary["pressure"]
+    if not m or "solids_volume_m3" not in m or "z_low_m" not in p or not p.get("I_total"):
+        return None  # post-processed before the momentum balance or the planes were recorded
+    rho_g = p["dp_Pa"] / (p["I_total"] * (p["z_high_m"] - p["z_low_m"]))  # the run's own rho_f g
+    friction = colebrook_friction_factor(cfg.uf * cfg.mesh.diameter / cfg.nu_f) * cfg.rho_f * cfg.uf**2 \
+        / (2 * cfg.mesh.diameter)
+    alpha_s = m["solids_volume_m3"] / (m["area_m2"] * m["length_m"])
+    parts = {"water_column": 1.0, "water_friction": friction / rho_g,
+             "solids_weight": alpha_s * (cfg.material.rho_p - cfg.rho_f) / cfg.rho_f}
+    return {**parts, "in_situ_solids_fraction": alpha_s, "I_total": sum(parts.values())}
+
+
+def collision_onset(run_dir: Path, reach: float = 0.8) -> tuple[float | None, float | None]:
+    """When particle-particle collisions begin in the pressure window (the
+    start of the first interval of results/collisions.csv with one) and when
+    they have risen to their steady rate (the start of the first interval
+    whose rate reaches `reach` of the averaging window's mean: a single
+    crossing, where "every interval near the mean from then on" would be
+    broken by the 0.05 s intervals' own noise, about 7 % at 4,000 a
+    second); None where there is none."""
+    c = read_columns(run_dir / "results" / "collisions.csv")
+    start, end, pp = c["t_start_s"], c["t_end_s"], c["pp_window"]
+    rate = pp / (end - start)
+    first = next((float(t) for t, n in zip(start, pp) if n > 0), None)
+    window = summary_of(run_dir)["averaging_window_s"]
+    inside = (start >= window[0] - 1e-9) & (end <= window[1] + 1e-9)
+    if first is None or not inside.any() or rate[inside].mean() <= 0:
+        return first, None
+    risen = np.nonzero(rate >= reach * rate[inside].mean())[0]
+    return first, float(start[risen[0]])
 
 
 def not_at_the_plane(runs: dict[str, dict]) -> str | None:

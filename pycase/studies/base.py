@@ -254,6 +254,8 @@ class Verdicts:
     columns: tuple[str, str, str]
     checks: Callable[[Path], list[tuple[str, str, str]]]
     shapes: bool = False
+    # More of the report after the checks (the study folder -> Markdown lines; None: nothing)
+    beside: Callable[[Path], list[str]] | None = None
 
 
 # The heading of the studies' checks of the paper's conclusions

@@ -8,8 +8,8 @@ from pathlib import Path
 
 from .. import plots
 from ..config import TABLE2, ConfigError, make_config
-from ..verdicts import (Quantity, area_mean_q, collision_q, greater, not_at_the_plane, pm_of, pressure_q, profile_q,
-                        profiles_of, summary_of, trend)
+from ..verdicts import (Quantity, area_mean_q, collision_onset, collision_q, greater, markdown_table, not_at_the_plane,
+                        pm, pm_of, pressure_q, profile_q, profiles_of, slurry_estimate, summary_of, trend)
 from .base import PAPER_CONCLUSIONS, PlannedRun, RunResult, Study, Verdicts, as_found, finished, rows_of, run_plan, \
     timing_options, write_study_record, write_summary
 
@@ -148,6 +148,65 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
     return checks
 
 
+# The paper's Section 3 on when particle-particle collisions begin in the
+# pressure window and when they are steady, by U_f (m/s): (first, steady), s
+PAPER_COLLISION_TIMES = {4.5: (0.37, 0.5), 1.5: (1.1, 1.5)}
+# How near ours must be: two of the counter's 0.05 s intervals (the paper's
+# times are read from its figures, to about that)
+COLLISION_TIME_TOLERANCE = 0.1
+
+
+def table2_beside(folder: Path) -> list[str]:
+    """The report's "Beside the paper": each run's collision onset against the
+    paper's times, and its I_total against the vertical-slurry engineering
+    estimate (verdicts.slurry_estimate)."""
+    with open(folder / "summary.csv") as f:
+        lines = [line for line in csv.DictReader(f) if line["status"] in ("done", "skipped")]
+    rows, statements = [], []
+    for line in {x["run"]: x for x in lines}.values():  # each run once (rows 2, 6 and 9 are one), in row order
+        run = folder / line["run"]
+        uf = float(line["uf_m_s"])
+        first, steady = collision_onset(run)
+        estimate = slurry_estimate(run)
+        measured = pressure_q(summary_of(run), "I_total")
+        paper = PAPER_COLLISION_TIMES.get(uf)
+        rows.append([line["run"], f"{float(line['cv']) * 100:g}", f"{uf:g}", f"{float(line['dp_mm']):g}",
+                     "none" if first is None else f"{first:g}", "–" if steady is None else f"{steady:g}",
+                     "–" if paper is None else f"{paper[0]:g} / {paper[1]:g}", pm_of(measured),
+                     "–" if estimate is None else f"{estimate['I_total']:.4f}",
+                     "–" if estimate is None else pm(100 * (measured.value / estimate["I_total"] - 1),
+                                                     100 * measured.error / estimate["I_total"], " %")])
+    for uf, (first_paper, steady_paper) in PAPER_COLLISION_TIMES.items():
+        # the U_f group's run at that speed (rows 4 and 6), as the paper's figure shows it
+        line = next((x for x in lines if float(x["uf_m_s"]) == uf and x["row"]
+                     and int(x["row"]) in TABLE2_GROUPS["uf"][0]), None)
+        what = f"U_f {uf:g} m/s: pp collisions start at about {first_paper:g} s, steady after {steady_paper:g} s"
+        if line is None:
+            statements.append([what, "the run is missing or failed", "inconclusive"])
+            continue
+        first, steady = collision_onset(folder / line["run"])
+        if first is None or steady is None:
+            found = "no pp collisions in the window" if first is None else \
+                f"first at {first:g} s; no rate over the averaging window to rise to"
+            statements.append([what, f"{line['run']}: {found}", "inconclusive"])
+            continue
+        near = abs(first - first_paper) <= COLLISION_TIME_TOLERANCE and \
+            abs(steady - steady_paper) <= COLLISION_TIME_TOLERANCE
+        statements.append([what, f"{line['run']}: first at {first:g} s, 80 % of the steady rate at {steady:g} s",
+                           "agrees" if near else "disagrees"])
+    return ["## Beside the paper", "",
+            "When particle-particle collisions begin in the pressure window (the start of the first 0.05 s "
+            "interval with one) and when they reach 80 % of their rate over the averaging window, against the "
+            "paper's Section 3 (agrees: both within "
+            f"{COLLISION_TIME_TOLERANCE:g} s, two of the counter's intervals). I_total against the "
+            "vertical-slurry engineering estimate: the water column, water alone's friction at U_f (Colebrook, "
+            "smooth pipe) and the in-situ solids' buoyant weight between the pressure planes, over ρ_f g.", ""] + \
+        markdown_table(["run", "C_v (%)", "U_f (m/s)", "d (mm)", "first pp collision (s)", "80 % of steady (s)",
+                        "paper: first / steady (s)", "I_total (–)", "I estimate (–)", "I_total / estimate − 1"],
+                       rows) + [""] + \
+        markdown_table(["the paper says", "these results", "verdict"], statements) + [""]
+
+
 def _add_options(parser) -> None:
     timing_options(parser)
     parser.add_argument("--rows", metavar="N,N,...",
@@ -166,4 +225,5 @@ STUDY = Study(
   run-case table2 --preset quick --rows 4,5,6 --end-time 3 --window 1
   run-case report runs/table2-quick
 """, _add_options, _run, lambda folder, record, results: table2_figures(folder, record["preset"], results),
-    verdicts=Verdicts("Table 2 matrix", PAPER_CONCLUSIONS, ("conclusion", "these results", "verdict"), table2_checks))
+    verdicts=Verdicts("Table 2 matrix", PAPER_CONCLUSIONS, ("conclusion", "these results", "verdict"), table2_checks,
+                      beside=table2_beside))

@@ -11,7 +11,7 @@ import pytest
 from foamlib import FoamFile
 
 import pycase.run
-from pycase import casegen, cli, runner, studies
+from pycase import casegen, cli, runner, studies, verdicts
 from pycase.config import TABLE2
 from pycase.run import same_case
 
@@ -901,3 +901,70 @@ def test_a_study_is_one_registration(tmp_path, monkeypatch, capsys):
     assert "--resume DIR" in text and "--dem-loop" in text and "exit codes: 0 every run finished" in text
     assert cli.main(["toy-study", "--case", "2", "--out", str(tmp_path / "toy")]) == 0
     assert called == [(tmp_path / "toy", 2, "quick", 1, None)]
+
+
+def test_slurry_estimate_and_collision_onset_of_the_published_row_1():
+    """The engineering estimate and the collision times of the paper-mesh
+    row 1 (docs/results/paper-row1-4s) against hand numbers."""
+    run = Path(__file__).resolve().parents[2] / "docs" / "results" / "paper-row1-4s"
+    # Colebrook by fixed-point iteration (not the code's root finder): Re = 4.5 x 0.0304 x 998.2 / 1e-3
+    re, f = 4.5 * 0.0304 * 998.2 / 1e-3, 0.02
+    for _ in range(50):
+        f = (-2 * math.log10(2.51 / (re * math.sqrt(f)))) ** -2
+    friction = f * 998.2 * 4.5**2 / (2 * 0.0304) / (998.2 * 9.81)  # the case's g is 9.81 m/s^2
+    # the slab's solids (momentum_balance): 3.6469862e-6 m^3 in 7.25833567e-4 m^2 x 0.5 m
+    alpha_s = 3.6469862e-6 / (7.25833567e-4 * 0.5)
+    estimate = verdicts.slurry_estimate(run)
+    assert estimate["in_situ_solids_fraction"] == pytest.approx(alpha_s, rel=1e-6)
+    assert estimate["water_friction"] == pytest.approx(friction, rel=1e-5)  # g from the run's own dp / (I dz)
+    assert estimate["solids_weight"] == pytest.approx(alpha_s * (2450 - 998.2) / 998.2, rel=1e-6)
+    assert estimate["I_total"] == pytest.approx(1 + friction + alpha_s * (2450 - 998.2) / 998.2, rel=1e-5)
+    assert estimate["I_total"] == pytest.approx(1.5875, abs=1e-4)  # the measured 1.5723 is 1.0 % below it
+    # collisions.csv: 0 pp in every interval before 0.35 s, 6 in 0.35-0.4; 129 in 0.45-0.5 and 177
+    # in 0.5-0.55 against 80 % of the window's mean (3,989 /s x 0.05 s x 0.8 = 160)
+    assert verdicts.collision_onset(run) == (0.35, 0.5)
+
+
+def test_collision_onset_of_a_rising_series(tmp_path):
+    """First interval with a collision, and the first whose rate reaches 80 %
+    of the averaging window's mean; a later dip does not move it."""
+    (tmp_path / "results").mkdir()
+    counts = [0, 0, 10, 50, 85, 100, 60, 100, 100]  # per 0.05 s; window 0.25-0.45 s: mean 90 a step
+    with open(tmp_path / "results" / "collisions.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["t_start_s", "t_end_s", "pp_window", "pw_window"])
+        for i, n in enumerate(counts):
+            w.writerow([0.05 * i, 0.05 * (i + 1), n, 0])
+    (tmp_path / "results" / "summary.json").write_text(json.dumps({"averaging_window_s": [0.25, 0.45]}))
+    first, steady = verdicts.collision_onset(tmp_path)
+    assert first == pytest.approx(0.10) and steady == pytest.approx(0.20)  # 85 >= 0.8 x 90 = 72 > 50
+    assert verdicts.collision_onset(tmp_path, reach=0.95)[1] == pytest.approx(0.25)  # 100 >= 85.5
+
+
+def test_matrix_report_sets_the_collision_times_beside_the_papers(tmp_path, fake):
+    """The matrix report's "Beside the paper": the 4.5 m/s run's collisions
+    begin at 0.35 s and reach 80 % of their rate at 0.45 s (the paper's 0.37
+    and 0.5 s: agrees, within 0.1 s); the 1.5 m/s run's at 0.6 and 0.7 s (the paper's 1.1
+    and 1.5 s: disagrees); each run once in the table (rows 2, 6, 9 are one)."""
+    fake()
+    folder = tmp_path / "t2"
+    studies.table2("smoke", folder, log=lambda *_: None)
+    for run, counts in (("row2", [0] * 7 + [5, 60, 90] + [100] * 10), ("row4", [0] * 12 + [20, 20, 90] + [100] * 5)):
+        with open(folder / run / "results" / "collisions.csv", "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["t_start_s", "t_end_s", "pp_window", "pw_window", "pp_all", "pw_all"])
+            for i, n in enumerate(counts):
+                w.writerow([round(0.05 * i, 2), round(0.05 * (i + 1), 2), n, 0, n, 0])
+        path = folder / run / "results" / "summary.json"
+        summary = json.loads(path.read_text())
+        summary["averaging_window_s"] = [0.75, 1.0]
+        path.write_text(json.dumps(summary))
+    assert cli.main(["report", str(folder)]) == 0
+    text = (folder / "report.md").read_text()
+    assert "## Beside the paper" in text
+    assert "| U_f 4.5 m/s: pp collisions start at about 0.37 s, steady after 0.5 s | row2: first at 0.35 s, " \
+           "80 % of the steady rate at 0.45 s | agrees |" in text
+    assert "| U_f 1.5 m/s: pp collisions start at about 1.1 s, steady after 1.5 s | row4: first at 0.6 s, " \
+           "80 % of the steady rate at 0.7 s | disagrees |" in text
+    beside = text[text.index("## Beside the paper"):]
+    assert beside.count("| row2 |") == 1
