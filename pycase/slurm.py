@@ -9,7 +9,10 @@ to run-case, which has the solver write its time and stop, and
 the task requeues itself (`scontrol requeue`: the same job id, pending
 again) until its run is finished.  One more job, dependent on all of them
 (`afterany`), runs the study's own command with `--collect`: the summary,
-figures and report of every run finished, without running any.
+figures and report of every run finished, without running any; it first
+asks `run-case slurm-report-gate` whether a run task is still queued (a
+task's requeue can release afterany) and, if one is, is submitted again
+after it (slurm/report.json names the current report job).
 
 Each run directory keeps its job in `.slurm-job.json`, which `run-case
 status` reads to add the job's Slurm state to what the files say.
