@@ -273,7 +273,8 @@ def benchmark(out: Path, small: bool = False, log=print, command: str = "python 
               "date": time.strftime("%Y-%m-%dT%H:%M:%S"), "preset": preset, "cases": {}}
     water_fluid_s = None
     for name, (dp, n, cv, with_stock) in cases.items():
-        cfg = make_config(preset, table2_row=None, cv=cv, uf=4.5, dp=dp, n_procs=1)
+        # OpenFOAM's DEM loop as "denseParticleFoamLoth" (the name the records have kept); the flat loop below
+        cfg = make_config(preset, table2_row=None, cv=cv, uf=4.5, dp=dp, n_procs=1, dem_loop="openfoam")
         work = out / "work" / name
         positions = prefill(cfg, n)
         ours = our_case(work, cfg, positions, steps)
@@ -321,6 +322,9 @@ def benchmark(out: Path, small: bool = False, log=print, command: str = "python 
             paper = make_config("paper")
             entry["projected_paper_baseline_h_np2"] = (entry["denseParticleFoamLoth_np2"]["s_per_step_median"]
                                                        * paper.timing.end_time / paper.timing.dt_cfd / 3600)
+            # the same with the flat loop (the default): the paper preset's row at C_v 2.5 % on two processes
+            entry["projected_paper_flat_h_np2"] = (entry["denseParticleFoamLoth_flat_np2"]["s_per_step_median"]
+                                                   * paper.timing.end_time / paper.timing.dt_cfd / 3600)
         for solver, e in entry.items():
             if isinstance(e, dict) and "s_per_step_median" in e:
                 # per simulated second: solvers or presets on different CFD steps compare here

@@ -117,9 +117,9 @@ def _parser() -> argparse.ArgumentParser:
                      help="the slip of Crowe's Re_p and |u - v|^2: instantaneous, with the random walk's u' "
                           "(default, the paper's text), or mean (its Eq. 9)")
     run.add_argument("--dem-loop", choices=DEM_LOOPS,
-                     help="how the DEM sub-steps run: openfoam, OpenFOAM's leapfrog through the mesh with the "
-                          "faceted wall (default); flat, the same over flat arrays with the mesh tracked once per "
-                          "CFD step and the round pipe as the wall (one process: --np defaults to 1 with it)")
+                     help="how the DEM sub-steps run: flat, the leapfrog over flat arrays with the mesh tracked "
+                          "once per CFD step and the round pipe (or the facets, --flat-wall) as the wall (default); "
+                          "openfoam, OpenFOAM's leapfrog through the mesh with the faceted wall")
     run.add_argument("--flat-wall", choices=FLAT_WALLS,
                      help="the flat DEM loop's wall: cylinder, the exact round pipe (default), or mesh, the "
                           "mesh's facets as OpenFOAM's loop sees them")
@@ -142,8 +142,7 @@ def _parser() -> argparse.ArgumentParser:
     several.add_argument("--jobs", type=int, default=1, metavar="J", help="runs at a time (default 1)")
     dem_loop = argparse.ArgumentParser(add_help=False)
     dem_loop.add_argument("--dem-loop", choices=DEM_LOOPS,
-                          help="the DEM loop of every run (default: the preset's, OpenFOAM's); flat runs one "
-                               "process unless --np says otherwise")
+                          help="the DEM loop of every run (default flat; openfoam, OpenFOAM's own)")
 
     for study in studies.STUDIES.values():
         parents = [common] + ([several] if study.several_runs else []) + ([dem_loop] if study.dem_loop_option else [])
@@ -282,8 +281,8 @@ def _default_out(cfg) -> Path:
     wall = "" if cfg.wall_function == "standard" else f"_wall-{cfg.wall_function}"
     pressure = "" if cfg.pressure_gradient == "full" else f"_pg-{cfg.pressure_gradient}"
     spread = "" if cfg.volume_spread == "axial-spline" else f"_spread-{cfg.volume_spread}"
-    loop = "" if cfg.dem_loop == "openfoam" else f"_dem-{cfg.dem_loop}" + (
-        "" if cfg.flat_wall == "cylinder" else f"-{cfg.flat_wall}-wall")
+    loop = f"_dem-{cfg.dem_loop}" if cfg.dem_loop != "flat" else (
+        "" if cfg.flat_wall == "cylinder" else f"_{cfg.flat_wall}-wall")
     return Path("runs") / f"{cfg.preset}-{name}{lift}{pressure}{spread}{modulation}{wall}{loop}"
 
 

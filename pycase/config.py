@@ -94,9 +94,10 @@ PRESSURE_GRADIENT_FORCES = ("full", "carrier-acceleration")
 VOLUME_SPREADS = {"axial-spline": "axialSpline", "divided": "divided"}
 
 # How the DEM sub-steps of a CFD step run (docs/models.md, The DEM loop):
-# "openfoam", OpenFOAM's leapfrog, three passes through the mesh per sub-step,
-# the faceted mesh wall; "flat", the same leapfrog over flat arrays with the
-# mesh tracked once per CFD step and the exact cylinder as the wall (serial).
+# "flat" (the default), the leapfrog over flat arrays with the mesh tracked
+# once per CFD step and the round pipe (or the facets, flat_wall) as the
+# wall; "openfoam", OpenFOAM's leapfrog, three passes through the mesh per
+# sub-step, the faceted mesh wall.
 DEM_LOOPS = ("openfoam", "flat")
 # The flat DEM loop's wall: the exact round pipe, or the mesh's facets (the openfoam loop's)
 FLAT_WALLS = ("cylinder", "mesh")
@@ -268,7 +269,7 @@ class CaseConfig(_Schema):
                                                      "the spin of Loth's spin part", "unknown reading")
     modulation_slip: Literal[SLIP_READINGS] = _choice("instantaneous", SLIP_READINGS,
                                                       "the slip of Crowe's Re_p and |u - v|^2", "unknown reading")
-    dem_loop: Literal[DEM_LOOPS] = _choice("openfoam", DEM_LOOPS, "how the DEM sub-steps run", "unknown DEM loop")
+    dem_loop: Literal[DEM_LOOPS] = _choice("flat", DEM_LOOPS, "how the DEM sub-steps run", "unknown DEM loop")
     flat_wall: Literal[FLAT_WALLS] = _choice("cylinder", FLAT_WALLS, "the flat DEM loop's wall: the exact round pipe "
                                              "or the mesh's facets (the openfoam loop's wall is the facets)",
                                              "unknown wall")
@@ -508,10 +509,6 @@ def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: flo
     data = _merge({"preset": preset}, PRESETS[preset])
     if n_procs is not None:
         data["n_procs"] = n_procs
-    elif dem_loop == "flat":
-        # The flat DEM loop takes one process unless told: on few cores, runs
-        # side by side use them better than one run over them (docs/models.md)
-        data["n_procs"] = 1
     if seed is not None:
         data["seed"] = seed
     if turbulence_modulation is not None:

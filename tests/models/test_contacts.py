@@ -618,10 +618,10 @@ def test_flat_loop_injects_as_openfoams_loop(tmp_path, built):
     np.testing.assert_allclose(states["flat"][:, VEL], states["openfoam"][:, VEL], rtol=0, atol=1e-9)
 
 
-def test_flat_loop_takes_one_process_unless_told():
-    """Not asked, the flat loop takes one process whatever the preset's
-    (quick: 2; two one-process runs use two cores better than one run on
-    two); asked for two, it runs on two."""
-    assert make_config("quick").n_procs == 2
-    assert make_config("quick", dem_loop="flat").n_procs == 1
+def test_the_flat_loop_is_the_default_on_the_presets_processes():
+    """The flat loop is the default DEM loop (OpenFOAM's when asked), on the
+    preset's processes (quick: 2) or the ones asked for, whichever loop."""
+    assert make_config("quick").dem_loop == "flat" and make_config("quick").n_procs == 2
+    assert make_config("quick", dem_loop="openfoam").n_procs == 2
+    assert make_config("quick", n_procs=1).n_procs == 1
     assert make_config("smoke", n_procs=2, dem_loop="flat").n_procs == 2

@@ -38,12 +38,13 @@ def test_study_timing_overrides_every_run():
 
 def test_study_dem_loop_reaches_every_run():
     """--dem-loop of table2, lift-study and modulation-study (its water runs
-    and its --rows runs too): flat, on one process (config: flat is serial)."""
-    for plan in (studies.table2_plan("quick", dem_loop="flat"),
-                 studies.lift_plan("quick", dem_loop="flat", table2_row=2),
-                 studies.modulation_plan("quick", rows=[1, 2], dem_loop="flat")):
-        assert {(r.cfg.dem_loop, r.cfg.n_procs) for r in plan} == {("flat", 1)}
-    assert {r.cfg.dem_loop for r in studies.modulation_plan("quick", rows=[1])} == {"openfoam"}
+    and its --rows runs too): OpenFOAM's when asked, on the preset's
+    processes; the flat loop (the default) when not."""
+    for plan in (studies.table2_plan("quick", dem_loop="openfoam"),
+                 studies.lift_plan("quick", dem_loop="openfoam", table2_row=2),
+                 studies.modulation_plan("quick", rows=[1, 2], dem_loop="openfoam")):
+        assert {(r.cfg.dem_loop, r.cfg.n_procs) for r in plan} == {("openfoam", 2)}
+    assert {r.cfg.dem_loop for r in studies.modulation_plan("quick", rows=[1])} == {"flat"}
 
 
 def test_lift_plan():
@@ -704,8 +705,8 @@ def test_modulation_study_over_rows_judges_u_rms_against_c_v_for_each_reading(tm
 
 
 def test_loop_study_cli_and_report(tmp_path, fake, capsys):
-    """run-case loop-study: the case with the flat DEM loop on one process
-    (round wall, then the facets) and with OpenFOAM's loop (the reference, last) on the case's processes,
+    """run-case loop-study: the case with the flat DEM loop (round wall, then
+    the facets) and with OpenFOAM's loop (the reference, last), all on the case's processes,
     each run's own case.json saying so, compared like the meshes of the
     mesh study, figures (no I-against-parameter figure: the loop is a
     choice, not a number) and a report."""
@@ -717,7 +718,7 @@ def test_loop_study_cli_and_report(tmp_path, fake, capsys):
     assert [line["run"] for line in lines] == ["dem-flat", "dem-flat-mesh", "dem-openfoam"]
     configs = [casegen.read_config(out / line["run"]) for line in lines]
     assert [(c.dem_loop, c.flat_wall, c.n_procs) for c in configs] == \
-        [("flat", "cylinder", 1), ("flat", "mesh", 1), ("openfoam", "cylinder", 2)]
+        [("flat", "cylinder", 2), ("flat", "mesh", 2), ("openfoam", "cylinder", 2)]
     parameters = FoamFile(out / "dem-flat-mesh" / "system" / "caseParameters")
     assert (parameters["demLoop"], parameters["flatWall"]) == ("flat", "mesh")
     assert all(c.cv == 0.005 and c.timing.dt_cfd == 2e-4 for c in configs)  # the preset's case, all
