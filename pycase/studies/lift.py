@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+
 from .. import plots
 from ..config import make_config
 from ..verdicts import finished_runs, greater, labelled, not_at_the_plane, profile_q, profiles_of, summary_of
@@ -80,13 +82,22 @@ def lift_checks(folder: Path) -> list[tuple[str, str, str]]:
     def wall(name):
         return profile_q(prof[name], "alpha_p", -1)
 
+    def highest_other(name):
+        # the ring, other than the centre's, of the largest alpha_p: a centre peak
+        # lies above it.  Not the wall ring alone: a bead's centre cannot come
+        # within d/2 of the wall, so that ring holds few and lies below the centre
+        # with no lift at all (quick, 2.32 mm, lift off: centre/wall 3.95 +- 0.59)
+        i = 1 + int(np.nanargmax(prof[name]["alpha_p"][1:]))
+        return profile_q(prof[name], "alpha_p", i), float(prof[name]["r_over_R"][i])
+
     checks = []
     for name, loth in LOTH_RUNS.items():
         if name not in lines:
             continue
+        other, at = highest_other(name)
         checks += [
-            (f"{loth}: solids fraction peaks at the centre (centre > wall ring)",
-             labelled(("centre", centre(name)), ("wall", wall(name))), greater(centre(name), wall(name))),
+            (f"{loth}: solids fraction peaks at the centre (centre ring above every other ring)",
+             labelled(("centre", centre(name)), (f"highest other ring (r/R {at:.2f})", other)), greater(centre(name), other)),
             (f"{loth} gives a more central peak than Saffman + Magnus (centre ring)",
              labelled(("Loth", centre(name)), ("Saffman-Magnus", centre("lift-saffman-magnus"))),
              greater(centre(name), centre("lift-saffman-magnus"))),

@@ -270,10 +270,12 @@ def test_lift_study_cli(tmp_path, fake, capsys):
     assert float(line["pw_over_pp_stderr"]) == pytest.approx(0.5 * math.hypot(3 / 50, 5 / 100), rel=1e-4)
     assert cli.main(["report", str(out)]) == 0
     text = (out / "report.md").read_text()
-    # 0.00455 - 0.00095 = 0.0036 > 2 x 0.0014: shown
-    # (values to the error's second digit: 0.00455 and 0.00095 in binary are a hair below)
-    assert "| Loth (instantaneous slip): solids fraction peaks at the centre (centre > wall ring) | centre 0.0046 " \
-           "± 0.0010, wall 0.0009 ± 0.0010 | shown |" in text
+    # A centre peak is judged against the highest other ring (r/R 0.6: 0.0032), not the
+    # wall ring: 0.00455 - 0.0032 = 0.00135 < 2 x 0.0014, inconclusive (against the wall
+    # ring, 0.00095, it would be "shown", as a bead-free wall ring gives with no lift)
+    # (values to the error's second digit: 0.00455 in binary is a hair below)
+    assert "| Loth (instantaneous slip): solids fraction peaks at the centre (centre ring above every other " \
+           "ring) | centre 0.0046 ± 0.0010, highest other ring (r/R 0.60) 0.0032 ± 0.0010 | inconclusive |" in text
     assert "| Loth (mean slip): solids fraction peaks at the centre" in text
     assert "| lift-loth-mean-slip | 4.8 ± 5.2 | 0.30 ± " in text
     assert "| C_v (%) | U_f (m/s) | d (mm) |" in text and "| 0.5 | 4.5 | 2.32 |" in text
