@@ -47,6 +47,13 @@ def nikuradse(re: float) -> tuple[float, float]:
             float(np.interp(math.log(re), x, NIKURADSE["bulk_over_centre"])))
 
 
+def colebrook_gradient(cfg) -> float:
+    """Water alone's frictional pressure gradient at the case's U_f in a
+    smooth pipe (Colebrook), Pa/m: f rho_f U_f^2 / (2 D)."""
+    return colebrook_friction_factor(cfg.uf * cfg.mesh.diameter / cfg.nu_f) * 0.5 * cfg.rho_f * cfg.uf**2 \
+        / cfg.mesh.diameter
+
+
 def friction(summary: dict, cfg) -> dict:
     """The run's frictional pressure gradient between the pressure planes (the
     static drop less the water column), its Darcy friction factor and
@@ -58,13 +65,14 @@ def friction(summary: dict, cfg) -> dict:
     gradient = (p["dp_Pa"] - p["water_column_Pa"]) / dz
     gradient_err = p["dp_Pa_stderr"] / dz
     scale = 0.5 * cfg.rho_f * u * u / cfg.mesh.diameter
-    f_colebrook = colebrook_friction_factor(re)
+    colebrook = colebrook_gradient(cfg)
+    f_colebrook = colebrook / scale
     tau_w = gradient * cfg.mesh.diameter / 4
     u_tau = math.sqrt(tau_w / cfg.rho_f) if tau_w > 0 else math.nan
     return {"uf_m_s": u, "Re": re, "frictional_gradient_Pa_m": gradient,
             "frictional_gradient_Pa_m_stderr": gradient_err, "f": gradient / scale, "f_stderr": gradient_err / scale,
-            "f_colebrook": f_colebrook, "colebrook_gradient_Pa_m": f_colebrook * scale,
-            "error_vs_colebrook": gradient / (f_colebrook * scale) - 1,
+            "f_colebrook": f_colebrook, "colebrook_gradient_Pa_m": colebrook,
+            "error_vs_colebrook": gradient / colebrook - 1,
             "u_tau_m_s": u_tau, "Re_tau": u_tau * cfg.mesh.diameter / 2 / cfg.nu_f}
 
 

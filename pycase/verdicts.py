@@ -18,7 +18,7 @@ import numpy as np
 from .casegen import read_config
 from .post.readers import read_columns
 from .post.results import MID_RADIUS, area_mean, ring_nearest
-from .validation import colebrook_friction_factor
+from .validation import colebrook_gradient
 
 SIGMAS = 2.0  # a difference counts when it exceeds this many combined standard errors
 # A profile's differences count when noise alone would give ones as large
@@ -124,11 +124,10 @@ def slurry_estimate(run_dir: Path) -> dict | None:
     (the momentum balance's).  None for a run without that balance."""
     summary, cfg = summary_of(run_dir), read_config(run_dir)
     m, p = summary.get("momentum_balance"), summary["pressure"]
-    if not m or "solids_volume_m3" not in m or "z_low_m" not in p or not p.get("I_total"):
+    if not m or "solids_volume_m3" not in m or "water_column_Pa" not in p:
         return None  # post-processed before the momentum balance or the planes were recorded
-    rho_g = p["dp_Pa"] / (p["I_total"] * (p["z_high_m"] - p["z_low_m"]))  # the run's own rho_f g
-    friction = colebrook_friction_factor(cfg.uf * cfg.mesh.diameter / cfg.nu_f) * cfg.rho_f * cfg.uf**2 \
-        / (2 * cfg.mesh.diameter)
+    rho_g = p["water_column_Pa"] / (p["z_high_m"] - p["z_low_m"])  # the run's own rho_f g
+    friction = colebrook_gradient(cfg)
     alpha_s = m["solids_volume_m3"] / (m["area_m2"] * m["length_m"])
     parts = {"water_column": 1.0, "water_friction": friction / rho_g,
              "solids_weight": alpha_s * (cfg.material.rho_p - cfg.rho_f) / cfg.rho_f}

@@ -162,11 +162,11 @@ def table2_beside(folder: Path) -> list[str]:
     estimate (verdicts.slurry_estimate)."""
     with open(folder / "summary.csv") as f:
         lines = [line for line in csv.DictReader(f) if line["status"] in ("done", "skipped")]
-    rows, statements = [], []
+    rows, statements, onsets = [], [], {}
     for line in {x["run"]: x for x in lines}.values():  # each run once (rows 2, 6 and 9 are one), in row order
         run = folder / line["run"]
         uf = float(line["uf_m_s"])
-        first, steady = collision_onset(run)
+        first, steady = onsets[line["run"]] = collision_onset(run)
         estimate = slurry_estimate(run)
         measured = pressure_q(summary_of(run), "I_total")
         paper = PAPER_COLLISION_TIMES.get(uf)
@@ -184,7 +184,7 @@ def table2_beside(folder: Path) -> list[str]:
         if line is None:
             statements.append([what, "the run is missing or failed", "inconclusive"])
             continue
-        first, steady = collision_onset(folder / line["run"])
+        first, steady = onsets[line["run"]]
         if first is None or steady is None:
             found = "no pp collisions in the window" if first is None else \
                 f"first at {first:g} s; no rate over the averaging window to rise to"
