@@ -33,6 +33,7 @@ from pathlib import Path
 
 from .atomic import atomic_write
 from .config import ConfigError
+from .run import Run
 
 JOB_RECORD = ".slurm-job.json"
 SCRIPTS = "slurm"  # the study folder's subfolder of job scripts and their logs
@@ -238,30 +239,86 @@ def write_report_record(folder: Path, job: str, after: list[str]) -> None:
                  json.dumps({"job_id": job, "after": list(after)}, indent=2) + "\n")
 
 
-def queued_jobs(jobs: list[str]) -> list[str]:
-    """The job ids of the tasks of `jobs` (job arrays) that Slurm still has
-    queued or running; none when Slurm no longer knows them."""
+# Slurm's job states that end a job instance for good; every other state
+# (PENDING, RUNNING, REQUEUED, COMPLETING, SUSPENDED, ...) means the task
+# is still queued or running
+ENDED_STATES = frozenset({"COMPLETED", "CANCELLED", "FAILED", "TIMEOUT", "NODE_FAIL", "OUT_OF_MEMORY",
+                          "PREEMPTED", "BOOT_FAIL", "DEADLINE"})
+GATE_SETTLE_S = 60.0  # how long the gate watches an unfinished run's ended task for its requeue
+GATE_POLL_S = 2.0
+
+
+def task_states(jobs: list[str]) -> dict[str, tuple[str, str]] | None:
+    """Every task of `jobs` (job arrays) that Slurm still knows, in any
+    state: {task ("1_0", or "1_[0-3]" for tasks not yet started): (its
+    job id, its state)}; {} when Slurm knows none of them (purged), None
+    when Slurm could not be asked (squeue failed otherwise)."""
     if not jobs:
-        return []
-    done = subprocess.run(["squeue", "-h", "-o", "%A", "-j", ",".join(jobs)], capture_output=True, text=True)
-    # squeue refuses ids it has purged ("Invalid job id specified"): nothing of them is queued
-    return sorted(set(done.stdout.split())) if done.returncode == 0 else []
+        return {}
+    done = subprocess.run(["squeue", "-h", "-t", "all", "-o", "%i %A %T", "-j", ",".join(jobs)],
+                          capture_output=True, text=True)
+    if done.returncode != 0:
+        # squeue refuses ids it has purged: nothing of them is queued
+        return {} if "Invalid job id" in done.stderr else None
+    return {task: (job, state) for task, job, state in
+            (line.split() for line in done.stdout.splitlines() if len(line.split()) == 3)}
 
 
-def report_gate(folder: Path) -> str | None:
+def run_finished(run_dir: Path) -> bool:
+    return Run(run_dir).finished
+
+
+def _unfinished_tasks(folder: Path, arrays: list[str]) -> dict[str, Path]:
+    """The study's run directories submitted as tasks of `arrays` whose run
+    is not finished: {task id: directory}."""
+    tasks = {}
+    for run_dir in sorted(p for p in Path(folder).iterdir() if p.is_dir()):
+        record = job_record(run_dir)
+        if record and record["job_id"].split("_")[0] in arrays and not run_finished(run_dir):
+            tasks[record["job_id"]] = run_dir
+    return tasks
+
+
+def report_gate(folder: Path, settle_s: float = GATE_SETTLE_S, poll_s: float = GATE_POLL_S,
+                log=print) -> str | None:
     """What the report job does first (`run-case slurm-report-gate`): while
     a task of the runs it waits for is still queued, submit the report
     script again after those tasks and record it; the new job id, or None
-    when no run task is queued and the report may go on."""
+    when no run task is queued and the report may go on.
+
+    afterany lets the report start when a run task requeues itself, and
+    for a moment that task's instance has ended (CANCELLED) before the task
+    is pending again.  So a run whose files say it is not finished and
+    whose task has ended is watched for up to `settle_s` seconds: a task
+    requeued in that time is waited for; one still ended is a run that
+    stopped for good (failed or cancelled) and the report goes on without
+    it.  When squeue cannot be asked for that long, the gate fails (no
+    report of unfinished runs)."""
     path = Path(folder) / SCRIPTS / REPORT_RECORD
     # a report submitted with no runs to wait for may start before submit_plan has written its record
     record = json.loads(path.read_text()) if path.exists() else {"after": []}
-    still = queued_jobs(record["after"])
-    if not still:
-        return None
-    job = sbatch(Path(folder) / SCRIPTS / "report.sbatch", "--dependency=afterany:" + ":".join(still))
-    write_report_record(folder, job, record["after"])
-    return job
+    arrays = record["after"]
+    unfinished = _unfinished_tasks(folder, arrays) if arrays else {}
+    deadline = time.monotonic() + settle_s
+    while True:
+        states = task_states(arrays)
+        if states is not None:
+            still = sorted({job for job, state in states.values() if state not in ENDED_STATES})
+            if still:
+                job = sbatch(Path(folder) / SCRIPTS / "report.sbatch", "--dependency=afterany:" + ":".join(still))
+                write_report_record(folder, job, arrays)
+                return job
+            ended = {task: states[task][1] for task in unfinished if task in states}
+            if not ended:
+                return None  # every run finished, or Slurm no longer knows its task
+        if time.monotonic() >= deadline:
+            if states is None:
+                raise ConfigError("slurm", ",".join(arrays), f"squeue could not be asked for {settle_s:g} s",
+                                  "a controller that answers; run the report again with --collect")
+            log("run-case: unfinished runs whose tasks ended and were not requeued: "
+                + ", ".join(f"{unfinished[t].name} ({t} {s})" for t, s in sorted(ended.items())))
+            return None
+        time.sleep(poll_s)
 
 
 def sbatch(script: Path, *options: str) -> str:

@@ -183,7 +183,9 @@ def test_a_study_runs_as_slurm_jobs_stopped_at_their_limit_and_requeued(slurm_cl
     fields = {name: slurm.job_fields(job) for name, job in jobs.items()}
     report_fields = slurm.job_fields(report_job)
     logs = {name: Path(records[name]["log"]).read_text() for name in runs}
-    assert report_fields["JobState"] == "COMPLETED", (report_fields, logs)
+    report_log = folder / "slurm" / "report.log"
+    assert report_fields["JobState"] == "COMPLETED", (report_fields, logs,
+                                                      report_log.read_text() if report_log.exists() else None)
     for name in runs:
         assert Run(folder / name).finished, logs[name]
         assert fields[name]["JobState"] == "COMPLETED"
@@ -271,6 +273,80 @@ def test_a_task_script_decides_by_the_runs_files(case, tmp_path, monkeypatch):
     calls = (tmp_path / "scontrol.calls").read_text() if (tmp_path / "scontrol.calls").exists() else ""
     assert (proc.returncode, calls) == {"finishes": (0, ""), "stopped": (0, "requeue 41_0\n"),
                                         "finishes-as-signalled": (0, ""), "fails": (1, "")}[case], out
+
+
+@pytest.mark.parametrize("case", ["requeue-seen-ended", "requeued-state", "finished", "stopped-for-good",
+                                  "squeue-fails-once", "squeue-never-answers"])
+def test_the_report_gate_decides_by_slurms_states_and_the_runs_files(case, tmp_path, monkeypatch, capsys):
+    """The gate with stand-ins for squeue (its answers scripted, one per
+    call) and sbatch: a task that is requeueing shows as ended (CANCELLED)
+    for a moment before it is pending again, so an ended task of an
+    unfinished run is asked about again until it is queued (the report is
+    submitted after it) or the settle time is over (the run stopped for
+    good: the report goes on, saying which); an ended task of a finished
+    run lets the report go on at once; a squeue that fails is asked again,
+    and one that never answers fails the gate rather than reporting on
+    runs that may still run."""
+    bin_dir = tmp_path / "bin"
+    bin_dir.mkdir()
+    answers = {  # squeue -t all -o '%i %A %T' for array 7 (task 7_0 is job 7, task 7_1 job 9)
+        "requeue-seen-ended": ["7_0 7 COMPLETED\n7_1 9 CANCELLED", "7_0 7 COMPLETED\n7_1 9 CANCELLED",
+                               "7_0 7 COMPLETED\n7_1 9 PENDING"],
+        "requeued-state": ["7_0 7 COMPLETED\n7_1 9 REQUEUED"],
+        "finished": ["7_0 7 COMPLETED\n7_1 9 CANCELLED"],
+        "stopped-for-good": ["7_0 7 COMPLETED\n7_1 9 CANCELLED"],
+        "squeue-fails-once": ["!slurm_load_jobs error: Socket timed out on send/recv operation",
+                              "7_0 7 COMPLETED\n7_1 9 RUNNING"],
+        "squeue-never-answers": ["!slurm_load_jobs error: Unable to contact slurm controller"],
+    }[case]
+    for i, answer in enumerate(answers):
+        (tmp_path / f"answer{i}").write_text(answer.lstrip("!") + "\n")
+    # the stand-in squeue: answer i on call i (the last one again after that); '!' answers fail
+    fails = [i for i, a in enumerate(answers) if a.startswith("!")]
+    (bin_dir / "squeue").write_text(
+        "#!/bin/bash\n"
+        f"n=$(cat {tmp_path}/calls 2>/dev/null || echo 0); echo $((n+1)) > {tmp_path}/calls\n"
+        f"i=$(( n < {len(answers) - 1} ? n : {len(answers) - 1} ))\n"
+        f"echo \"$@\" >> {tmp_path}/squeue.args\n"
+        f"case \" {' '.join(map(str, fails))} \" in *\" $i \"*) cat {tmp_path}/answer$i >&2; exit 1;; esac\n"
+        f"cat {tmp_path}/answer$i\n")
+    (bin_dir / "sbatch").write_text(f"#!/bin/bash\necho \"$@\" >> {tmp_path}/sbatch.calls\necho 12\n")
+    for tool in ("squeue", "sbatch"):
+        (bin_dir / tool).chmod(0o755)
+    monkeypatch.setenv("PATH", f"{bin_dir}:{os.environ['PATH']}")
+    folder = tmp_path / "study"
+    (folder / "slurm").mkdir(parents=True)
+    (folder / "slurm" / "report.sbatch").write_text("#!/bin/bash\n")
+    for index, name in enumerate(("run-a", "run-b")):
+        (folder / name).mkdir()
+        slurm.write_job_record(folder / name, f"7_{index}", folder / "slurm" / "runs-np1.sbatch",
+                               folder / "slurm" / f"runs-np1-{index}.log")
+    finished_runs = {"run-a"} | ({"run-b"} if case == "finished" else set())
+    monkeypatch.setattr(slurm, "run_finished", lambda run_dir: Path(run_dir).name in finished_runs)
+    slurm.write_report_record(folder, "8", ["7"])
+    calls = lambda: int((tmp_path / "calls").read_text())
+    sbatched = lambda: (tmp_path / "sbatch.calls").read_text() if (tmp_path / "sbatch.calls").exists() else ""
+    gate = lambda: slurm.report_gate(folder, settle_s=1.0, poll_s=0.05)
+    if case == "squeue-never-answers":
+        with pytest.raises(ConfigError, match="squeue could not be asked"):
+            gate()
+        assert calls() > 2 and sbatched() == ""
+        return
+    job = gate()
+    assert "-t all" in (tmp_path / "squeue.args").read_text()  # ended tasks too: the default hides them
+    record = json.loads((folder / "slurm" / "report.json").read_text())
+    if case in ("requeue-seen-ended", "requeued-state", "squeue-fails-once"):
+        assert job == "12" and record == {"job_id": "12", "after": ["7"]}
+        assert sbatched().split()[0] == "--parsable" and "--dependency=afterany:9" in sbatched()
+        assert calls() == len(answers)  # asked again only while the answer left it open
+    else:
+        assert job is None and sbatched() == "" and record == {"job_id": "8", "after": ["7"]}
+        said = capsys.readouterr().out
+        if case == "finished":
+            assert calls() == 1 and said == ""
+        else:  # watched for the settle time, then reported
+            assert calls() > 3
+            assert "unfinished runs whose tasks ended and were not requeued: run-b (7_1 CANCELLED)" in said
 
 
 def test_the_report_job_waits_again_while_a_run_task_is_queued(slurm_cluster, tmp_path, monkeypatch, capsys):
