@@ -22,7 +22,8 @@ LAYERS = [
     {"plots"},
     {"post.results", "post"},
     {"verdicts"},
-    {"run", "bench", "slurm"},
+    {"run", "bench"},
+    {"slurm"},  # asks whether a run is finished (run.Run)
     {"studies.base"},
     {"studies.convergence"},
     {"studies.table2", "studies.lift", "studies.modulation", "studies.single_phase", "studies.mesh",
