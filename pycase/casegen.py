@@ -72,6 +72,7 @@ def case_parameters(cfg: CaseConfig) -> dict:
         "writeSteps": round(t.write_interval / t.dt_cfd),
         "keepTimes": t.keep_times,
         "pCoarsestCells": coarsest_cells(m, cfg.n_procs),
+        "momentumBalanceSteps": MOMENTUM_BALANCE_STEPS,
         "zProfile": cell_centre_z(s.z_profile, m),
         "zPressureLow": cell_centre_z(s.z_pressure_low, m),
         "zPressureHigh": cell_centre_z(s.z_pressure_high, m),
@@ -81,6 +82,16 @@ def case_parameters(cfg: CaseConfig) -> dict:
         "collisionZMax": s.collision_window[1],
         "collisionImpactSpeed": cfg.impact_speed,
     }
+
+
+# The momentumBalance function object's interval, in CFD steps.  Its
+# whole-mesh operators (the viscous matrix, the stress tensor, the
+# convection and ddt terms) cost 0.09-0.11 s a step on the paper mesh, 12-15 %
+# of a two-phase step (measured: docs/performance.md); on every 10th step
+# the window means keep 500 samples a simulated second on the paper preset
+# (2e-4 s steps; 200 on quick),
+# each error from batch means as before.
+MOMENTUM_BALANCE_STEPS = 10
 
 
 def coarsest_cells(mesh, n_procs: int) -> int:

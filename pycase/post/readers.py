@@ -47,7 +47,8 @@ MOMENTUM_BALANCE_DEFAULTS = {"pressureOnSolids_N": 0.0}
 
 
 def momentum_balance(run_dir: Path, name: str = "momentumBalance") -> dict:
-    """Per-CFD-step output of the momentumBalance function object:
+    """The momentumBalance function object's output (every CFD step in runs
+    made before casegen.MOMENTUM_BALANCE_STEPS, every 10th since):
     {'header': {key: value} (the slab's face layers, areas, volume),
     't': ..., column: ...}.  Restart folders are merged, the later start
     winning for a repeated time; a line cut by an interruption is skipped.

@@ -186,7 +186,7 @@ def momentum_balance_summary(run_dir: Path, cfg) -> dict | None:
     length = head["zHigh_m"] - head["zLow_m"]
     area = 0.5 * (head["areaLow_m2"] + head["areaHigh_m2"])
     out = {"z_low_m": head["zLow_m"], "z_high_m": head["zHigh_m"], "length_m": length, "area_m2": area,
-           "wall_area_m2": head["wallArea_m2"], "n_steps": int(sel.sum())}
+           "wall_area_m2": head["wallArea_m2"], "n_steps": int(sel.sum())}  # the sampled steps
     for column, key in BALANCE_TERMS.items():
         out[key], out[f"{key}_stderr"] = batch_mean(data[column][sel])
     pressure = data["pressure_N"][sel]
