@@ -221,9 +221,11 @@ def test_momentum_balance_closes_and_the_wall_holds_the_water_back(particles, wa
     divided method's pressure pulses, which held part of the weight; 0.91 with
     OpenFOAM's rho V DU/Dt, where the exchange alone carries it; the beads
     are still settling into their slip on the short pipe)."""
-    for _, summary, _ in (water, particles):
+    for run_dir, summary, _ in (water, particles):
         b = summary["momentum_balance"]
-        assert b["n_steps"] > 0 and b["length_m"] > 0.19
+        timing = read_config(run_dir).timing  # sampled on every 10th CFD step of the window
+        assert b["n_steps"] == round((timing.average_end - timing.average_start) / (10 * timing.dt_cfd))
+        assert b["length_m"] > 0.19
         assert summary["tau_w_Pa"] > 0 and b["wall_shear_N"] < 0 and b["pressure_N"] > 0
         assert summary["momentum_residual_fraction"] == b["residual_fraction_of_pressure"]
         # tau_w against Colebrook at 4.5 m/s, D = 30.4 mm (f = 0.0169): f/8 rho U^2 = 42.7 Pa;
