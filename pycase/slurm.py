@@ -39,6 +39,12 @@ JOB_RECORD = ".slurm-job.json"
 SCRIPTS = "slurm"  # the study folder's subfolder of job scripts and their logs
 REPORT_RECORD = "report.json"  # in SCRIPTS: the report job and the run arrays it waits for
 REPORT_RESUBMITTED = 75  # the gate's exit code when it has submitted the report job again (EX_TEMPFAIL)
+# What a task's log says when the task stops its run for the time limit and
+# requeues itself; the report gate submits such a task again when Slurm
+# did not requeue it (at most GATE_RESUBMITS times a run)
+STOPPED_FOR_REQUEUE = "run-case: stopped before the time limit"
+REQUEUE_REFUSED = "run-case: scontrol refused the requeue"
+GATE_RESUBMITS = 3
 # Whether a run directory holds its finished run (a task's script asks it
 # when run-case has ended: finished, or stopped by the signal, or failed)
 FINISHED_CHECK = "import sys; from pycase.run import Run; sys.exit(0 if Run(sys.argv[1]).finished else 1)"
@@ -200,8 +206,9 @@ def array_script(run_dirs: list[Path], n_procs: int, study: str, options: SlurmO
               f"if {shlex.quote(sys.executable)} -c {shlex.quote(FINISHED_CHECK)} \"$run_dir\"; then",
               "    exit 0",
               "elif [ $signalled -eq 1 ]; then",
-              '    echo "run-case: stopped before the time limit at $(date -Is): requeued"',
-              '    scontrol requeue "${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}"',
+              f'    echo "{STOPPED_FOR_REQUEUE} at $(date -Is): requeued"',
+              '    scontrol requeue "${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}" || '
+              f'{{ echo "{REQUEUE_REFUSED} (exit $?)"; exit 1; }}',
               "    exit 0",
               "fi",
               'echo "run-case: $run_dir did not finish and was not stopped by the time limit (its log says why)"',
@@ -290,10 +297,13 @@ def report_gate(folder: Path, settle_s: float = GATE_SETTLE_S, poll_s: float = G
     for a moment that task's instance has ended (CANCELLED) before the task
     is pending again.  So a run whose files say it is not finished and
     whose task has ended is watched for up to `settle_s` seconds: a task
-    requeued in that time is waited for; one still ended is a run that
-    stopped for good (failed or cancelled) and the report goes on without
-    it.  When squeue cannot be asked for that long, the gate fails (no
-    report of unfinished runs)."""
+    requeued in that time is waited for.  One still ended whose log says
+    it stopped for the time limit to requeue itself was not requeued by
+    Slurm (seen once in the tests: the task ended FAILED): it is submitted
+    again (`sbatch --array=I`, at most GATE_RESUBMITS times a run) and the
+    report after it.  Any other is a run that stopped for good (failed or
+    cancelled) and the report goes on without it.  When squeue cannot be
+    asked for that long, the gate fails (no report of unfinished runs)."""
     path = Path(folder) / SCRIPTS / REPORT_RECORD
     # a report submitted with no runs to wait for may start before submit_plan has written its record
     record = json.loads(path.read_text()) if path.exists() else {"after": []}
@@ -315,10 +325,44 @@ def report_gate(folder: Path, settle_s: float = GATE_SETTLE_S, poll_s: float = G
             if states is None:
                 raise ConfigError("slurm", ",".join(arrays), f"squeue could not be asked for {settle_s:g} s",
                                   "a controller that answers; run the report again with --collect")
-            log("run-case: unfinished runs whose tasks ended and were not requeued: "
-                + ", ".join(f"{unfinished[t].name} ({t} {s})" for t, s in sorted(ended.items())))
-            return None
+            again = {task: _submit_again(unfinished[task], task, state, log)
+                     for task, state in sorted(ended.items()) if _meant_to_go_on(unfinished[task])}
+            again = {task: job for task, job in again.items() if job}
+            stopped = {task: state for task, state in ended.items() if task not in again}
+            if stopped:
+                log("run-case: unfinished runs whose tasks ended and were not requeued: "
+                    + ", ".join(f"{unfinished[t].name} ({t} {s})" for t, s in sorted(stopped.items())))
+            if not again:
+                return None
+            new_arrays = sorted({job.split("_")[0] for job in again.values()})
+            job = sbatch(Path(folder) / SCRIPTS / "report.sbatch", "--dependency=afterany:" + ":".join(new_arrays))
+            write_report_record(folder, job, arrays + new_arrays)
+            return job
         time.sleep(poll_s)
+
+
+def _meant_to_go_on(run_dir: Path) -> bool:
+    """Whether the run's task stopped it for the time limit to requeue
+    itself (its log's last run-case line says so), with resubmissions
+    left."""
+    record = job_record(run_dir)
+    if record.get("resubmitted", 0) >= GATE_RESUBMITS or not Path(record["log"]).exists():
+        return False
+    said = [line for line in Path(record["log"]).read_text(errors="replace").splitlines()
+            if line.startswith("run-case:")]
+    return bool(said) and said[-1].startswith((STOPPED_FOR_REQUEUE, REQUEUE_REFUSED))
+
+
+def _submit_again(run_dir: Path, task: str, state: str, log) -> str:
+    """Submit a run's task again (`sbatch --array=I` on its array's script),
+    record it; the new task's id."""
+    record = job_record(run_dir)
+    index = task.split("_")[1]
+    job = f"{sbatch(Path(record['script']), f'--array={index}')}_{index}"
+    write_job_record(run_dir, job, Path(record["script"]), Path(record["log"]), record.get("resubmitted", 0) + 1)
+    log(f"run-case: {run_dir.name}: its task {task} stopped for the time limit, but Slurm did not requeue it "
+        f"({state}): submitted again as Slurm job {job}")
+    return job
 
 
 def sbatch(script: Path, *options: str) -> str:
@@ -330,9 +374,11 @@ def sbatch(script: Path, *options: str) -> str:
     return done.stdout.strip().split(";")[0]
 
 
-def write_job_record(run_dir: Path, job: str, script: Path, log: Path) -> None:
+def write_job_record(run_dir: Path, job: str, script: Path, log: Path, resubmitted: int = 0) -> None:
+    """.slurm-job.json: the run's task, its script and log, and how many
+    times the report gate has submitted it again."""
     atomic_write(Path(run_dir) / JOB_RECORD, json.dumps(
-        {"job_id": job, "script": str(script), "log": str(log),
+        {"job_id": job, "script": str(script), "log": str(log), "resubmitted": resubmitted,
          "submitted": time.strftime("%Y-%m-%dT%H:%M:%S%z")}, indent=2) + "\n")
 
 

@@ -180,7 +180,9 @@ def test_a_study_runs_as_slurm_jobs_stopped_at_their_limit_and_requeued(slurm_cl
                 and current_report_job() == report_job:
             break
         time.sleep(5)
-    fields = {name: slurm.job_fields(job) for name, job in jobs.items()}
+    # the task each run's record names now: the gate submits a task again if Slurm lost its requeue
+    records = {name: slurm.job_record(folder / name) for name in runs}
+    fields = {name: slurm.job_fields(record["job_id"]) for name, record in records.items()}
     report_fields = slurm.job_fields(report_job)
     logs = {name: Path(records[name]["log"]).read_text() for name in runs}
     report_log = folder / "slurm" / "report.log"
@@ -189,7 +191,8 @@ def test_a_study_runs_as_slurm_jobs_stopped_at_their_limit_and_requeued(slurm_cl
     for name in runs:
         assert Run(folder / name).finished, logs[name]
         assert fields[name]["JobState"] == "COMPLETED"
-        assert int(fields[name]["Restarts"]) >= 1 and "requeued" in logs[name], logs[name]  # stopped by its limit
+        assert "requeued" in logs[name], logs[name]  # stopped by its limit, then requeued or submitted again
+        assert int(fields[name]["Restarts"]) >= 1 or records[name]["resubmitted"] >= 1, (fields[name], logs[name])
         assert fields[name]["EndTime"] <= report_fields["StartTime"]  # ISO times: the report after the runs
     assert (folder / "report.md").exists() and (folder / "convergence.csv").exists()
     assert "# Pressure-gradient study" in (folder / "report.md").read_text()
@@ -236,19 +239,22 @@ def test_runs_on_two_processes_run_as_slurm_tasks_of_two(slurm_cluster, tmp_path
     assert "| uf4.5 | skipped |" in (folder / "report.md").read_text()  # the report job collects finished runs
 
 
-@pytest.mark.parametrize("case", ["finishes", "stopped", "finishes-as-signalled", "fails"])
+@pytest.mark.parametrize("case", ["finishes", "stopped", "requeue-refused", "finishes-as-signalled", "fails"])
 def test_a_task_script_decides_by_the_runs_files(case, tmp_path, monkeypatch):
     """A task's script, run here with stand-ins for run-case and scontrol:
     it completes when the run finished, requeues only when the run was
     stopped by the signal and did not finish, even when the signal comes as
-    the run ends (run-case's exit code is not what decides), and fails when
-    the run failed by itself."""
+    the run ends (run-case's exit code is not what decides), fails when
+    the run failed by itself, and fails saying so when scontrol refuses the
+    requeue (the report gate then submits the task again)."""
     bin_dir = tmp_path / "bin"
     bin_dir.mkdir()
-    (bin_dir / "scontrol").write_text(f"#!/bin/bash\necho \"$@\" >> {tmp_path}/scontrol.calls\n")
+    refuse = "exit 1" if case == "requeue-refused" else "exit 0"
+    (bin_dir / "scontrol").write_text(f"#!/bin/bash\necho \"$@\" >> {tmp_path}/scontrol.calls\n{refuse}\n")
     behaviour = {  # the stand-in run-case: what it does, and on SIGTERM
         "finishes": "touch \"$3/finished\"; exit 0",
         "stopped": "sleep 30 > /dev/null & s=$!; trap 'kill $s; exit 130' TERM; wait",
+        "requeue-refused": "sleep 30 > /dev/null & s=$!; trap 'kill $s; exit 130' TERM; wait",
         "finishes-as-signalled": "sleep 30 > /dev/null & s=$!; trap 'kill $s; touch \"$3/finished\"; exit 143' TERM; wait",
         "fails": "exit 1",
     }[case]
@@ -266,27 +272,36 @@ def test_a_task_script_decides_by_the_runs_files(case, tmp_path, monkeypatch):
                SLURM_ARRAY_TASK_ID="0")
     proc = subprocess.Popen(["bash", str(script)], env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                             text=True)
-    if case in ("stopped", "finishes-as-signalled"):
+    if case in ("stopped", "requeue-refused", "finishes-as-signalled"):
         time.sleep(1.0)  # the stand-in is waiting; Slurm's signal comes
         proc.send_signal(15)
     out, _ = proc.communicate(timeout=30)
     calls = (tmp_path / "scontrol.calls").read_text() if (tmp_path / "scontrol.calls").exists() else ""
     assert (proc.returncode, calls) == {"finishes": (0, ""), "stopped": (0, "requeue 41_0\n"),
+                                        "requeue-refused": (1, "requeue 41_0\n"),
                                         "finishes-as-signalled": (0, ""), "fails": (1, "")}[case], out
+    if case in ("stopped", "requeue-refused"):  # what the report gate reads in the task's log
+        said = [line for line in out.splitlines() if line.startswith("run-case:")]
+        assert said[-1].startswith({"stopped": slurm.STOPPED_FOR_REQUEUE,
+                                    "requeue-refused": slurm.REQUEUE_REFUSED}[case]), out
 
 
 @pytest.mark.parametrize("case", ["requeue-seen-ended", "requeued-state", "finished", "stopped-for-good",
-                                  "squeue-fails-once", "squeue-never-answers"])
+                                  "requeue-lost", "requeue-lost-too-often", "squeue-fails-once",
+                                  "squeue-never-answers"])
 def test_the_report_gate_decides_by_slurms_states_and_the_runs_files(case, tmp_path, monkeypatch, capsys):
     """The gate with stand-ins for squeue (its answers scripted, one per
     call) and sbatch: a task that is requeueing shows as ended (CANCELLED)
     for a moment before it is pending again, so an ended task of an
     unfinished run is asked about again until it is queued (the report is
     submitted after it) or the settle time is over (the run stopped for
-    good: the report goes on, saying which); an ended task of a finished
-    run lets the report go on at once; a squeue that fails is asked again,
-    and one that never answers fails the gate rather than reporting on
-    runs that may still run."""
+    good: the report goes on, saying which), unless its log says it
+    stopped for the time limit to requeue itself: Slurm lost that requeue
+    (seen once in the tests: the task ended FAILED), so the gate submits the
+    task again and the report after it, up to slurm.GATE_RESUBMITS times a
+    run; an ended task of a finished run lets the report go on at once; a
+    squeue that fails is asked again, and one that never answers fails the
+    gate rather than reporting on runs that may still run."""
     bin_dir = tmp_path / "bin"
     bin_dir.mkdir()
     answers = {  # squeue -t all -o '%i %A %T' for array 7 (task 7_0 is job 7, task 7_1 job 9)
@@ -295,6 +310,8 @@ def test_the_report_gate_decides_by_slurms_states_and_the_runs_files(case, tmp_p
         "requeued-state": ["7_0 7 COMPLETED\n7_1 9 REQUEUED"],
         "finished": ["7_0 7 COMPLETED\n7_1 9 CANCELLED"],
         "stopped-for-good": ["7_0 7 COMPLETED\n7_1 9 CANCELLED"],
+        "requeue-lost": ["7_0 7 COMPLETED\n7_1 9 FAILED"],
+        "requeue-lost-too-often": ["7_0 7 COMPLETED\n7_1 9 FAILED"],
         "squeue-fails-once": ["!slurm_load_jobs error: Socket timed out on send/recv operation",
                               "7_0 7 COMPLETED\n7_1 9 RUNNING"],
         "squeue-never-answers": ["!slurm_load_jobs error: Unable to contact slurm controller"],
@@ -310,7 +327,9 @@ def test_the_report_gate_decides_by_slurms_states_and_the_runs_files(case, tmp_p
         f"echo \"$@\" >> {tmp_path}/squeue.args\n"
         f"case \" {' '.join(map(str, fails))} \" in *\" $i \"*) cat {tmp_path}/answer$i >&2; exit 1;; esac\n"
         f"cat {tmp_path}/answer$i\n")
-    (bin_dir / "sbatch").write_text(f"#!/bin/bash\necho \"$@\" >> {tmp_path}/sbatch.calls\necho 12\n")
+    (bin_dir / "sbatch").write_text(  # job ids 12, 13, ... in the order submitted
+        f"#!/bin/bash\necho \"$@\" >> {tmp_path}/sbatch.calls\n"
+        f"n=$(cat {tmp_path}/job 2>/dev/null || echo 11); echo $((n+1)) > {tmp_path}/job; echo $((n+1))\n")
     for tool in ("squeue", "sbatch"):
         (bin_dir / tool).chmod(0o755)
     monkeypatch.setenv("PATH", f"{bin_dir}:{os.environ['PATH']}")
@@ -320,7 +339,15 @@ def test_the_report_gate_decides_by_slurms_states_and_the_runs_files(case, tmp_p
     for index, name in enumerate(("run-a", "run-b")):
         (folder / name).mkdir()
         slurm.write_job_record(folder / name, f"7_{index}", folder / "slurm" / "runs-np1.sbatch",
-                               folder / "slurm" / f"runs-np1-{index}.log")
+                               folder / "slurm" / f"runs-np1-{index}.log",
+                               resubmitted=slurm.GATE_RESUBMITS if case == "requeue-lost-too-often" else 0)
+    last_said = {"stopped-for-good": "run-case: /x/run-b did not finish and was not stopped by the time limit",
+                 "requeue-lost": "run-case: stopped before the time limit at 2026-12-21T10:52:50+00:00: requeued",
+                 "requeue-lost-too-often": "run-case: scontrol refused the requeue (exit 1)"}.get(case)
+    if last_said:  # run-b's task log, as the task script writes it
+        (folder / "slurm" / "runs-np1-1.log").write_text(
+            "run-case: task 7_1 (restart 0) on vm at 2026-12-21T10:51:50+00:00: /x/run-b\n"
+            "slurmstepd-vm: error: *** JOB 9 ON vm CANCELLED AT 2026-12-21T10:52:47 ***\n" + last_said + "\n")
     finished_runs = {"run-a"} | ({"run-b"} if case == "finished" else set())
     monkeypatch.setattr(slurm, "run_finished", lambda run_dir: Path(run_dir).name in finished_runs)
     slurm.write_report_record(folder, "8", ["7"])
@@ -339,6 +366,16 @@ def test_the_report_gate_decides_by_slurms_states_and_the_runs_files(case, tmp_p
         assert job == "12" and record == {"job_id": "12", "after": ["7"]}
         assert sbatched().split()[0] == "--parsable" and "--dependency=afterany:9" in sbatched()
         assert calls() == len(answers)  # asked again only while the answer left it open
+    elif case == "requeue-lost":  # run-b's task submitted again (job 12), the report after it (13)
+        assert job == "13" and record == {"job_id": "13", "after": ["7", "12"]}
+        assert sbatched().splitlines() == [f"--parsable --array=1 {folder / 'slurm' / 'runs-np1.sbatch'}",
+                                           f"--parsable --dependency=afterany:12 {folder / 'slurm' / 'report.sbatch'}"]
+        task = slurm.job_record(folder / "run-b")
+        assert task["job_id"] == "12_1" and task["resubmitted"] == 1
+        assert task["log"] == str(folder / "slurm" / "runs-np1-1.log")
+        assert slurm.job_record(folder / "run-a")["job_id"] == "7_0"
+        assert "run-b: its task 7_1 stopped for the time limit, but Slurm did not requeue it (FAILED): " \
+               "submitted again as Slurm job 12_1" in capsys.readouterr().out
     else:
         assert job is None and sbatched() == "" and record == {"job_id": "8", "after": ["7"]}
         said = capsys.readouterr().out
@@ -346,7 +383,8 @@ def test_the_report_gate_decides_by_slurms_states_and_the_runs_files(case, tmp_p
             assert calls() == 1 and said == ""
         else:  # watched for the settle time, then reported
             assert calls() > 3
-            assert "unfinished runs whose tasks ended and were not requeued: run-b (7_1 CANCELLED)" in said
+            state = "FAILED" if case == "requeue-lost-too-often" else "CANCELLED"
+            assert f"unfinished runs whose tasks ended and were not requeued: run-b (7_1 {state})" in said
 
 
 def test_the_report_job_waits_again_while_a_run_task_is_queued(slurm_cluster, tmp_path, monkeypatch, capsys):
