@@ -327,7 +327,6 @@ def report_gate(folder: Path, settle_s: float = GATE_SETTLE_S, poll_s: float = G
                                   "a controller that answers; run the report again with --collect")
             again = {task: _submit_again(unfinished[task], task, state, log)
                      for task, state in sorted(ended.items()) if _meant_to_go_on(unfinished[task])}
-            again = {task: job for task, job in again.items() if job}
             stopped = {task: state for task, state in ended.items() if task not in again}
             if stopped:
                 log("run-case: unfinished runs whose tasks ended and were not requeued: "
