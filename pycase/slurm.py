@@ -47,7 +47,7 @@ REQUEUE_REFUSED = "run-case: scontrol refused the requeue"
 GATE_RESUBMITS = 3
 # Whether a run directory holds its finished run (a task's script asks it
 # when run-case has ended: finished, or stopped by the signal, or failed)
-FINISHED_CHECK = "import sys; from pycase.run import Run; sys.exit(0 if Run(sys.argv[1]).finished else 1)"
+FINISHED_CHECK = "import sys; from pycase.slurm import run_finished; sys.exit(0 if run_finished(sys.argv[1]) else 1)"
 
 
 @dataclass
@@ -272,6 +272,8 @@ def task_states(jobs: list[str]) -> dict[str, tuple[str, str]] | None:
 
 
 def run_finished(run_dir: Path) -> bool:
+    """Whether a run directory holds its finished run (the task script's
+    FINISHED_CHECK and the report gate ask it)."""
     return Run(run_dir).finished
 
 
