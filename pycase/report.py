@@ -28,10 +28,20 @@ CONVERGENCE_KINDS = {"time": ("Simulated-time", "the longest time"),
 CONVERGENCE_RUN_PREFIXES = (("mesh", "mesh"), ("dt-", "coupling"), ("dem-", "loop"))
 
 
+# A run's status as the report says it: "skipped" in the tables means the
+# study found the run finished by an earlier invocation, which a reader
+# would take for a run that never ran
+STATUS_WORDS = {"skipped": "done (earlier)"}
+
+
+def status_words(status: str) -> str:
+    return STATUS_WORDS.get(status, status)
+
+
 # A study's summary.csv as the report shows it: column head (with its unit),
 # the column, and how the value is written (the error's column beside it)
 SUMMARY_TABLE = (
-    ("row", "row", None), ("run", "run", None), ("status", "status", None),
+    ("row", "row", None), ("run", "run", None), ("status", "status", status_words),
     ("C_v (%)", "cv", lambda v: f"{float(v) * 100:g}"), ("U_f (m/s)", "uf_m_s", lambda v: f"{float(v):g}"),
     ("d (mm)", "dp_mm", lambda v: f"{float(v):g}"), ("lift", "lift", None), ("lift slip", "lift_slip", None),
     ("modulation", "turbulence_modulation", None), ("modulation slip", "modulation_slip", None),
@@ -73,7 +83,7 @@ def _convergence_row(line: dict) -> list[str]:
         return f"{d} ± {percent(f'd_{name}_stderr')}" + (f" (p {p})" if p else "")
 
     i_total = number("I_total", ".4f")
-    return [line["run"], line["status"], line.get("n_cells", ""), line.get("dt_cfd_s", ""), line.get("end_time_s", ""),
+    return [line["run"], status_words(line["status"]), line.get("n_cells", ""), line.get("dt_cfd_s", ""), line.get("end_time_s", ""),
             line.get("averaging_window_s", ""), f"{i_total} ± {number('I_total_stderr', '.4f')}" if i_total else "",
             difference("I_total"), difference("alpha_p", True), difference("alpha_p_mean"),
             difference("Uz_fluid_m_s", True), difference("Uz_particle_m_s", True), difference("u_rms_m_s", True),

@@ -236,7 +236,7 @@ def test_runs_on_two_processes_run_as_slurm_tasks_of_two(slurm_cluster, tmp_path
         assert "nProcs : 2" in solver_log, solver_log[:2000]
         assert (run / "processor1").is_dir() and (run / "log.reconstructPar").exists()
         assert (run / "results" / "summary.json").exists()
-    assert "| uf4.5 | skipped |" in (folder / "report.md").read_text()  # the report job collects finished runs
+    assert "| uf4.5 | done (earlier) |" in (folder / "report.md").read_text()  # the report job collects finished runs
 
 
 @pytest.mark.parametrize("case", ["finishes", "stopped", "requeue-refused", "finishes-as-signalled", "fails"])
