@@ -227,6 +227,19 @@ def case_config(preset, table2_row=None, cv=None, uf=None, dp=None, n_procs=None
                        window=window, dem_loop=dem_loop)
 
 
+# Water alone beside a study's particle runs: what u_RMS is set against
+# (verdicts.water_of finds it by this prefix)
+WATER_RUN = "water"
+
+
+def water_run(preset: str, uf: float, dp: float, name: str = WATER_RUN, n_procs=None, end_time=None, window=None,
+              dem_loop=None) -> PlannedRun:
+    """Water alone at U_f on the preset's mesh and timing (d only names the
+    case: no particles are injected), beside a study's particle runs."""
+    return PlannedRun(name, make_config(preset, n_procs=n_procs, end_time=end_time, window=window, dem_loop=dem_loop,
+                                        cv=0.0, uf=uf, dp=dp), (), f"water alone, U_f {uf:g} m/s")
+
+
 def case_title(cfg: CaseConfig) -> str:
     return f"C_v {cfg.cv * 100:g} %, U_f {cfg.uf:g} m/s, d {cfg.dp * 1e3:g} mm"
 

@@ -11,7 +11,7 @@ from .. import plots
 from ..config import make_config
 from ..verdicts import finished_runs, greater, labelled, not_at_the_plane, profile_q, profiles_of, summary_of
 from .base import PAPER_CONCLUSIONS, PlannedRun, RunResult, Study, Verdicts, case_of, case_options, finished, \
-    run_plan, timing_options, write_study_record, write_summary
+    WATER_RUN, run_plan, timing_options, water_run, write_study_record, write_summary
 
 
 # Ceramic spheres of the lift validation (paper Fig. 2; docs/models.md, The case)
@@ -25,20 +25,22 @@ LIFT_STUDY_SETS = (
     ("lift-loth", "loth", "instantaneous", "Loth, instantaneous slip"),
     ("lift-loth-mean-slip", "loth", "mean", "Loth, mean slip"),
 )
-# The modulation study's sets (docs/models.md, Turbulence modulation): name,
-# Crowe's sources on, the slip of their Re_p and |u - v|^2, label; water
 
 
 def lift_plan(preset: str, n_procs: int | None = None, end_time: float | None = None,
               window: float | None = None, **case) -> list[PlannedRun]:
     """One case with each lift set of LIFT_STUDY_SETS: ceramic spheres of
     d = 2.32 mm at the preset's C_v and U_f unless the case (a Table 2 row or
-    C_v/U_f/d) says otherwise."""
+    C_v/U_f/d) says otherwise; and water alone at its U_f, which u_RMS is
+    set against."""
     if case.get("table2_row") is None and case.get("dp") is None:
         case = dict(case, dp=LIFT_STUDY_DP)
-    return [PlannedRun(name, make_config(preset, n_procs=n_procs, end_time=end_time, window=window,
+    plan = [PlannedRun(name, make_config(preset, n_procs=n_procs, end_time=end_time, window=window,
                                          lift=lift, lift_slip=slip, **case), (), label)
             for name, lift, slip, label in LIFT_STUDY_SETS]
+    cfg = plan[0].cfg
+    return plan + [water_run(preset, cfg.uf, cfg.dp, n_procs=n_procs, end_time=end_time, window=window,
+                             dem_loop=case.get("dem_loop"))]
 
 
 def lift_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | None = None, quiet: bool = False,
@@ -56,7 +58,7 @@ def lift_figures(folder: Path, preset: str, results: list[RunResult]) -> list[Pa
     runs = [r for r in results if r.ok]
     if not runs:
         return []
-    cfg = runs[0].run.cfg
+    cfg = next((r.run.cfg for r in runs if r.run.cfg.cv > 0), runs[0].run.cfg)  # a run with beads names the case
     title = f"Lift models, d {cfg.dp * 1e3:g} mm, C_v {cfg.cv * 100:g} %, U_f {cfg.uf:g} m/s (preset {preset})"
     return plots.compare_runs(Path(folder) / "figures", "lift-study", title, [(r.run.label, r.directory) for r in runs])
 
@@ -72,7 +74,8 @@ def lift_checks(folder: Path) -> list[tuple[str, str, str]]:
     if not {"lift-none", "lift-saffman-magnus", "lift-loth"} <= set(lines):
         return [("lift comparison", "runs missing or failed", "inconclusive")]
     prof = {name: profiles_of(folder / name) for name in lines}
-    absent = not_at_the_plane({f"run {name}": summary_of(folder / name) for name in lines})
+    absent = not_at_the_plane({f"run {name}": summary_of(folder / name) for name in lines
+                               if not name.startswith(WATER_RUN)})
     if absent:
         return [("lift comparison", absent, "inconclusive")]
 

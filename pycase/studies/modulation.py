@@ -9,17 +9,18 @@ from .. import plots
 from ..config import TABLE2, ConfigError, make_config
 from ..verdicts import (U_RMS_RINGS, area_mean_q, change, collision_q, finished_runs, greater, not_at_the_plane, pm_of,
                         pressure_q, profile_q, profiles_of, study_record, summary_of, trend, water_of)
-from .base import PlannedRun, RunResult, Study, Verdicts, case_of, case_options, finished, rows_of, run_plan, \
-    timing_options, write_study_record, write_summary
+from .base import WATER_RUN, PlannedRun, RunResult, Study, Verdicts, case_of, case_options, finished, rows_of, \
+    run_plan, timing_options, water_run, write_study_record, write_summary
 
 
+# The modulation study's sets (docs/models.md, Turbulence modulation): name,
+# Crowe's sources on, the slip of their Re_p and |u - v|^2, label; water
 # alone at the same U_f is planned beside them
 MODULATION_STUDY_SETS = (
     ("modulation-off", False, "instantaneous", "modulation off"),
     ("modulation-on", True, "instantaneous", "modulation on, instantaneous slip"),
     ("modulation-on-mean-slip", True, "mean", "modulation on, mean slip"),
 )
-WATER_RUN = "water"
 
 
 def modulation_plan(preset: str, n_procs: int | None = None, end_time: float | None = None,
@@ -39,9 +40,7 @@ def modulation_plan(preset: str, n_procs: int | None = None, end_time: float | N
         speeds.setdefault(cfg.uf, cfg.dp)
     for uf, dp in speeds.items():
         name = WATER_RUN if len(speeds) == 1 else f"{WATER_RUN}-uf{uf:g}"
-        plan.append(PlannedRun(name, make_config(preset, n_procs=n_procs, end_time=end_time, window=window,
-                                                 dem_loop=dem_loop, cv=0.0, uf=uf, dp=dp), (),
-                               f"water alone, U_f {uf:g} m/s"))
+        plan.append(water_run(preset, uf, dp, name, n_procs, end_time, window, dem_loop))
     return plan
 
 

@@ -52,13 +52,18 @@ def test_lift_plan():
     issue: "Loth runs with both slip readings"); the validation bead unless
     the case is given."""
     plan = studies.lift_plan("smoke")
-    assert [(run.name, run.cfg.lift, run.cfg.lift_slip) for run in plan] == [
+    *beads, water = plan
+    assert [(run.name, run.cfg.lift, run.cfg.lift_slip) for run in beads] == [
         ("lift-none", "none", "instantaneous"), ("lift-saffman-magnus", "saffman-magnus", "instantaneous"),
         ("lift-loth", "loth", "instantaneous"), ("lift-loth-mean-slip", "loth", "mean")]
     assert all(run.cfg.dp == pytest.approx(2.32e-3) for run in plan)
     assert {run.cfg.loth_spin for run in plan} == {"absolute"}
-    row2 = studies.lift_plan("smoke", table2_row=2)
-    assert {(run.cfg.cv, run.cfg.uf, run.cfg.dp) for run in row2} == {TABLE2[2]}
+    # water alone at the case's U_f and timing, which u_RMS is set against
+    assert (water.name, water.cfg.cv, water.cfg.uf, water.cfg.timing) == ("water", 0.0, 4.5, beads[0].cfg.timing)
+    row2 = studies.lift_plan("smoke", table2_row=2, end_time=0.3)
+    assert {(run.cfg.cv, run.cfg.uf, run.cfg.dp) for run in row2[:-1]} == {TABLE2[2]}
+    # the same water run as the modulation study's of that row: one run serves both
+    assert row2[-1].cfg == studies.modulation_plan("smoke", rows=[2], end_time=0.3)[-1].cfg
 
 
 def test_modulation_plan_over_rows_shares_one_water_run():
@@ -250,10 +255,13 @@ def test_lift_study_cli(tmp_path, fake, capsys):
     out = tmp_path / "lift"
     assert cli.main(["lift-study", "--preset", "smoke", "--out", str(out)]) == 0
     lines = read_summary(out)
-    assert [(line["lift"], line["lift_slip"]) for line in lines] == [  # sorted by run name
-        ("loth", "instantaneous"), ("loth", "mean"), ("none", "instantaneous"), ("saffman-magnus", "instantaneous")]
+    assert [(line["run"], line["lift"], line["lift_slip"]) for line in lines] == [  # sorted by run name
+        ("lift-loth", "loth", "instantaneous"), ("lift-loth-mean-slip", "loth", "mean"),
+        ("lift-none", "none", "instantaneous"), ("lift-saffman-magnus", "saffman-magnus", "instantaneous"),
+        ("water", "loth", "instantaneous")]
+    assert float(lines[-1]["cv"]) == 0
     assert (out / "figures" / "lift-study-profiles.png").exists()
-    assert "4 of 4 runs finished" in capsys.readouterr().out
+    assert "5 of 5 runs finished" in capsys.readouterr().out
     assert json.loads((out / "study.json").read_text())["study"] == "lift"
     # The fake's alpha_p = C_v (1 - r^2) on rings 0.3, 0.6, 0.9, +- 0.001, smoke's
     # C_v 0.5 %: centre/wall 0.00455/0.00095 = 4.79, error 4.79 hypot(1/4.55, 1/0.95)
@@ -268,8 +276,15 @@ def test_lift_study_cli(tmp_path, fake, capsys):
     assert 0.05 < float(line["alpha_p_peak_r_over_R_stderr"]) < 0.3
     assert float(line["pw_over_pp"]) == pytest.approx(0.5)  # 50/100
     assert float(line["pw_over_pp_stderr"]) == pytest.approx(0.5 * math.hypot(3 / 50, 5 / 100), rel=1e-4)
+    # water alone has no beads at the plane, as a real water run says: that does not
+    # make the lift runs' comparisons inconclusive
+    water = out / "water" / "results" / "summary.json"
+    summary = json.loads(water.read_text())
+    summary["profile_plane_particles"] = {"present_throughout_window": False, "first_sample_with_particles_s": None}
+    water.write_text(json.dumps(summary))
     assert cli.main(["report", str(out)]) == 0
     text = (out / "report.md").read_text()
+    assert "no particles at the profile plane" not in text
     # A centre peak is judged against the highest other ring (r/R 0.6: 0.0032), not the
     # wall ring: 0.00455 - 0.0032 = 0.00135 < 2 x 0.0014, inconclusive (against the wall
     # ring, 0.00095, it would be "shown", as a bead-free wall ring gives with no lift)
@@ -278,6 +293,7 @@ def test_lift_study_cli(tmp_path, fake, capsys):
            "ring) | centre 0.0046 ± 0.0010, highest other ring (r/R 0.60) 0.0032 ± 0.0010 | inconclusive |" in text
     assert "| Loth (mean slip): solids fraction peaks at the centre" in text
     assert "| lift-loth-mean-slip | 4.8 ± 5.2 | 0.30 ± " in text
+    assert "| u_RMS area mean (m/s) (against water) |" in text and "\n| water |" in text
     assert "| C_v (%) | U_f (m/s) | d (mm) |" in text and "| 0.5 | 4.5 | 2.32 |" in text
     # a run without results (interrupted) makes the comparison inconclusive
     # instead of failing the report on its missing files
