@@ -72,6 +72,8 @@ def case_parameters(cfg: CaseConfig) -> dict:
         "writeSteps": round(t.write_interval / t.dt_cfd),
         "keepTimes": t.keep_times,
         "pCoarsestCells": coarsest_cells(m, cfg.n_procs),
+        "momentumPredictor": cfg.fluid_solver.momentum_predictor,
+        "pFinalRelTol": cfg.fluid_solver.p_final_rel_tol,
         "momentumBalanceSteps": MOMENTUM_BALANCE_STEPS,
         "zProfile": cell_centre_z(s.z_profile, m),
         "zPressureLow": cell_centre_z(s.z_pressure_low, m),

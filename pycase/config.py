@@ -227,6 +227,19 @@ class Timing(_Schema):
                              "integer >= 0 (0 keeps all)", ge=0)
 
 
+class FluidSolver(_Schema):
+    """The water's PIMPLE step (system/fvSolution through caseParameters).
+    The defaults are what every run before these options used; the cheaper
+    settings were measured per step (docs/performance.md) and are judged on
+    whole runs by `run-case fluid-solver-study`."""
+
+    momentum_predictor: bool = _field(True, "solve the momentum equation before the pressure correctors "
+                                            "(PIMPLE momentumPredictor)")
+    p_final_rel_tol: float = _field(0.0, "relative tolerance of the last pressure corrector's solve (0: to the "
+                                         "absolute tolerance, 1e-5)", "relative tolerance out of range",
+                                    "0 <= relTol < 1", ge=0, lt=1)
+
+
 class Sampling(_Schema):
     z_profile: float = _field(2.2, "height of the profile plane, m")
     z_pressure_low: float = _field(1.7, "lower pressure plane, m")
@@ -289,6 +302,7 @@ class CaseConfig(_Schema):
     mesh: Mesh = Field(default_factory=Mesh)
     timing: Timing = Field(default_factory=Timing)
     sampling: Sampling = Field(default_factory=Sampling)
+    fluid_solver: FluidSolver = Field(default_factory=FluidSolver)
     rho_f: float = _positive(WATER_DENSITY, "water density, kg/m^3")
     mu_f: float = _positive(WATER_VISCOSITY, "water viscosity, Pa s")
 

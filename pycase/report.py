@@ -64,6 +64,24 @@ def _summary_table(table: list[dict]) -> tuple[list[str], list[list[str]]]:
             [[cell(line, key, how) for _, key, how in SUMMARY_TABLE] for line in table])
 
 
+def _cost_rows(table: list[dict]) -> list[list[str]]:
+    """convergence.csv's solver times as the report's cost table (the
+    reference is the last line)."""
+    def seconds(line):
+        return float(line["solver_cpu_s"]) if line.get("solver_cpu_s") not in (None, "") else math.nan
+
+    reference = seconds(table[-1])
+    rows = []
+    for line in table:
+        cpu = seconds(line)
+        if not math.isfinite(cpu):
+            rows.append([line["run"], "", "", ""])
+            continue
+        ratio = f"{cpu / reference:.3f}" if math.isfinite(reference) and reference > 0 else ""
+        rows.append([line["run"], f"{cpu:.0f}", f"{cpu / float(line['end_time_s']):.0f}", ratio])
+    return rows
+
+
 def _convergence_row(line: dict) -> list[str]:
     """A convergence.csv line as the report shows it: differences in % with
     their errors, profiles with their p over the rings; blank where the line
@@ -201,6 +219,14 @@ def report(path: Path) -> Path:
                       "(the area mean of water less particle U_z over the rings).", ""]
             lines += markdown_table(["run", "frictional gradient (Pa/m)", "τ_w (Pa)", "residual / pressure force",
                              "in-situ α_p", "mean slip (m/s)"], [_momentum_row(line) for line in table]) + [""]
+        if any(line.get("solver_cpu_s") for line in table):  # studies written before the column have none
+            lines += ["## Cost", "",
+                      "Each run's solver time: OpenFOAM's ExecutionTime (CPU seconds of the solver process, summed "
+                      "over the run's starts), per simulated second, and against the reference run's. It compares "
+                      "runs that ran alike (one process each, on the same machine); a run resumed on another "
+                      "machine mixes two machines' speeds.", ""]
+            lines += markdown_table(["run", "solver CPU time (s)", "per simulated second (s/s)", "against the reference"],
+                                    _cost_rows(table)) + [""]
         lines += ["The full numbers are in convergence.csv.", ""]
         lines += figure_links(path / "figures", path)
         out = path / "report.md"

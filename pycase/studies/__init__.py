@@ -15,17 +15,20 @@ from .. import runner  # studies.runner: what the tests replace a solver run in
 from ..casegen import read_config
 from ..config import ConfigError
 from ..post import results as post_results  # the module whose window_results tests replace
-from . import convergence, coupling, lift, loop, mesh, modulation, pressure_gradient, single_phase, table2, time_study
+from . import (convergence, coupling, fluid_solver, lift, loop, mesh, modulation, pressure_gradient, single_phase, table2,
+               time_study)
 
 
 # The study modules, in the order of run-case --help (before the names below
 # re-export their functions, some of which share a module's name)
-_STUDY_MODULES = (table2, lift, modulation, single_phase, mesh, time_study, coupling, loop, pressure_gradient)
+_STUDY_MODULES = (table2, lift, modulation, single_phase, mesh, time_study, coupling, loop, pressure_gradient,
+                  fluid_solver)
 from .base import (PlannedRun, RunResult, Study, recorded_options, recording_options, run_plan, summary_rows,
                    write_csv, write_study_record, write_summary)
 from .convergence import (COLLISION_RATES, MOMENTUM_COLUMNS, P_SIGMAS, PAPER_DIFFERENCE, PROFILES,
                           SIGMAS, AgainstTheLast, convergence_verdict, relative_differences)
 from .coupling import COUPLING_STUDY_STEPS, coupling_plan
+from .fluid_solver import FLUID_SOLVER_VARIANTS, fluid_solver_plan
 from .lift import LIFT_STUDY_DP, LIFT_STUDY_SETS, lift_plan, lift_study
 from .loop import loop_plan
 from .mesh import MESH_STUDY, mesh_plan
@@ -38,11 +41,11 @@ from .time_study import TIME_STUDY_FACTORS, time_study
 
 # What the package offers: the registry, each study's entry points and plans
 __all__ = [
-    "AGAINST_THE_LAST", "AgainstTheLast", "COLLISION_RATES", "COUPLING_STUDY_STEPS", "LIFT_STUDY_DP",
+    "AGAINST_THE_LAST", "AgainstTheLast", "COLLISION_RATES", "COUPLING_STUDY_STEPS", "FLUID_SOLVER_VARIANTS", "LIFT_STUDY_DP",
     "LIFT_STUDY_SETS", "MESH_STUDY", "MODULATION_STUDY_SETS", "MOMENTUM_COLUMNS", "PAPER_DIFFERENCE",
     "PROFILES", "P_SIGMAS", "PlannedRun", "RunResult", "SIGMAS", "SINGLE_PHASE_END_TIME", "STUDIES", "Study",
     "TABLE2_GROUPS", "TIME_STUDY_FACTORS", "WATER_RUN", "against_the_last", "convergence_verdict",
-    "coupling_plan", "lift_plan", "lift_study", "loop_plan", "mesh_plan", "modulation_plan",
+    "coupling_plan", "fluid_solver_plan", "lift_plan", "lift_study", "loop_plan", "mesh_plan", "modulation_plan",
     "modulation_study", "post_results", "pressure_gradient_plan", "recorded_options", "recording_options",
     "relative_differences", "run_plan", "runner", "single_phase", "single_phase_plan", "study_figures",
     "summary_rows", "table2", "table2_plan", "time_study", "write_csv", "write_study_record", "write_summary"

@@ -83,7 +83,7 @@ CONVERGENCE_COLUMNS = ["run", "status", "reason", "n_cells", "dt_cfd_s", "end_ti
                        "d_Uz_fluid_m_s_stderr", "d_Uz_particle_m_s", "d_Uz_particle_m_s_stderr", "d_u_rms_m_s",
                        "d_u_rms_m_s_stderr", "d_pp_window_per_s", "d_pp_window_per_s_stderr",
                        "d_pw_window_per_s", "d_pw_window_per_s_stderr", "p_alpha_p", "p_Uz_fluid_m_s",
-                       "p_Uz_particle_m_s", "p_u_rms_m_s", *MOMENTUM_COLUMNS,
+                       "p_Uz_particle_m_s", "p_u_rms_m_s", *MOMENTUM_COLUMNS, "solver_cpu_s",
                        "within_paper_3_percent", "verdict"]
 
 
@@ -138,6 +138,8 @@ def convergence_lines(entries: list[tuple[str, str, str, dict]], reference: tupl
                         I_excess=s["pressure"]["I_excess"],
                         averaging_window_s="-".join(f"{v:g}" for v in s["averaging_window_s"]))
             line.update(momentum_columns(s))
+            # the solver's own ExecutionTime (CPU seconds) summed over the run's starts
+            line["solver_cpu_s"] = (s.get("wall_time_s") or {}).get("solver_execution_time_s")
             if reference is None:
                 line["verdict"] = f"no reference yet: {entries[-1][0]} has not finished"
         if results and reference is not None and s is reference[0]:

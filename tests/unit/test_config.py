@@ -183,6 +183,9 @@ BAD_CONFIGS = [
     (lambda c: setattr(c, "loth_spin", "free"), "loth_spin"),
     (lambda c: setattr(c, "modulation_slip", "mean-square"), "modulation_slip"),
     (lambda c: setattr(c, "flat_wall", "round"), "flat_wall"),
+    (lambda c: setattr(c.fluid_solver, "p_final_rel_tol", 1.0), "fluid_solver.p_final_rel_tol"),
+    (lambda c: setattr(c.fluid_solver, "p_final_rel_tol", -0.01), "fluid_solver.p_final_rel_tol"),
+    (lambda c: setattr(c.fluid_solver, "momentum_predictor", "no"), "fluid_solver.momentum_predictor"),
 ]
 
 
@@ -298,6 +301,7 @@ BAD_CONFIG_FILES = [
     ('[sampling]\nz_profile = 3.0\n', "sampling.z_profile"),         # the quick pipe is 2.5 m
     ('[timing]\naverage_start = 0.7\n', "timing.average_start"),     # after the 0.6 s end
     ('preset = "huge"\n', "preset"),
+    ('[fluid_solver]\nmomentum_predictor = "no"\n', "fluid_solver.momentum_predictor"),  # a boolean expected
     ('cv = 0.01\nuf = 4.5 m/s\n', "config"),                         # not TOML
 ]
 

@@ -27,7 +27,7 @@ LAYERS = [
     {"studies.base"},
     {"studies.convergence"},
     {"studies.table2", "studies.lift", "studies.modulation", "studies.single_phase", "studies.mesh",
-     "studies.time_study", "studies.coupling", "studies.loop", "studies.pressure_gradient"},
+     "studies.time_study", "studies.coupling", "studies.loop", "studies.pressure_gradient", "studies.fluid_solver"},
     {"studies"},  # the registry
     {"report"},
     {"publish"},

@@ -114,7 +114,10 @@ class FakeSolver:
                    "momentum_balance": {"frictional_gradient_Pa_m": 5000.0 + 100 * (cfg.pressure_gradient == "full"),
                                         "frictional_gradient_Pa_m_stderr": 12.0},
                    "tau_w_Pa": 40.0, "tau_w_Pa_stderr": 0.25, "momentum_residual_fraction": 1e-4,
-                   "wall_time_s": timings or {}}
+                   # the solver's CPU time: in this fake each cheaper fluid setting saves a fixed part
+                   "wall_time_s": dict(timings or {}, solver_execution_time_s=100.0
+                                       - 20 * (not cfg.fluid_solver.momentum_predictor)
+                                       - 10 * (cfg.fluid_solver.p_final_rel_tol > 0))}
         if cfg.pressure_gradient == "full":
             summary["mean_slip_velocity_m_s"] = 0.15
         results = run_dir / "results"
@@ -865,6 +868,39 @@ def test_coupling_study_cli_and_report(tmp_path, fake, capsys):
     # A case the study cannot run (an end time off the 0.05 s write grid) is refused before anything runs
     assert cli.main(["coupling-study", "--preset", "smoke", "--out", str(tmp_path / "bad"), "--end-time", "0.23"]) == 2
     assert not (tmp_path / "bad").exists()
+
+
+def test_fluid_solver_study_cli_and_report(tmp_path, fake, capsys):
+    """run-case fluid-solver-study: the case without the momentum predictor,
+    with the final pressure solve to relTol 0.01, with both, and with the
+    case's settings (the reference, last); each run's settings reach its
+    fvSolution (through caseParameters), and the report adds each run's
+    solver time against the reference's (the fake's CPU seconds above)."""
+    fake()
+    out = tmp_path / "fluid"
+    lines = run_convergence_study("fluid-solver-study", out)
+    assert [line["run"] for line in lines] == ["fluid-no-predictor", "fluid-p-final-0.01", "fluid-both", "fluid-case"]
+    settings = [casegen.read_config(out / line["run"]).fluid_solver for line in lines]
+    assert [(s.momentum_predictor, s.p_final_rel_tol) for s in settings] == \
+        [(False, 0.0), (True, 0.01), (False, 0.01), (True, 0.0)]
+    parameters = FoamFile(out / "fluid-both" / "system" / "caseParameters")
+    assert (parameters["momentumPredictor"], parameters["pFinalRelTol"]) == (False, 0.01)
+    solution = (out / "fluid-both" / "system" / "fvSolution").read_text()
+    assert "momentumPredictor $momentumPredictor;" in solution and "relTol          $pFinalRelTol;" in solution
+    assert lines[-1]["verdict"] == "reference" and [float(line["solver_cpu_s"]) for line in lines] == [80, 90, 70, 100]
+    assert "run-case: fluid-case (" in capsys.readouterr().out
+    assert cli.main(["report", str(out)]) == 0
+    text = (out / "report.md").read_text()
+    assert "# Fluid-solver study" in text and "against the last (the case's fluid-solver settings)" in text
+    # smoke runs to 0.2 s: 80 CPU s is 400 s a simulated second
+    assert "| fluid-no-predictor | 80 | 400 | 0.800 |" in text and "| fluid-case | 100 | 500 | 1.000 |" in text
+    # a study written before the solver-time column has no cost table
+    old = tmp_path / "old"
+    old.mkdir()
+    keep = [k for k in lines[0] if k != "solver_cpu_s"]
+    studies.write_csv(old / "convergence.csv", keep, [{k: line[k] for k in keep} for line in lines])
+    assert cli.main(["report", str(old)]) == 0
+    assert "## Cost" not in (old / "report.md").read_text()
 
 
 def test_resume_dir_continues_a_study_with_the_options_it_was_made_with(tmp_path, fake, capsys):
