@@ -17,7 +17,8 @@ from pathlib import Path
 from .atomic import atomic_write
 from .post.results import MID_RADIUS
 from .studies import AGAINST_THE_LAST, STUDIES
-from .verdicts import P_SIGMAS, SIGMAS, figure_links, markdown_table, pm, pm_of, quantity, shape_table, study_record, summary_of
+from .verdicts import (P_SIGMAS, SIGMAS, figure_links, markdown_table, pm, pm_of, quantity, shape_table, status_words,
+                       study_record, summary_of)
 
 # A convergence study's heading and the reference its runs are set against
 # (the plan's last run), by its study.json's kind: the studies of
@@ -26,16 +27,6 @@ from .verdicts import P_SIGMAS, SIGMAS, figure_links, markdown_table, pm, pm_of,
 CONVERGENCE_KINDS = {"time": ("Simulated-time", "the longest time"),
                      **{s.kind: (s.heading, s.reference) for s in AGAINST_THE_LAST.values()}}
 CONVERGENCE_RUN_PREFIXES = (("mesh", "mesh"), ("dt-", "coupling"), ("dem-", "loop"))
-
-
-# A run's status as the report says it: "skipped" in the tables means the
-# study found the run finished by an earlier invocation, which a reader
-# would take for a run that never ran
-STATUS_WORDS = {"skipped": "done (earlier)"}
-
-
-def status_words(status: str) -> str:
-    return STATUS_WORDS.get(status, status)
 
 
 # A study's summary.csv as the report shows it: column head (with its unit),

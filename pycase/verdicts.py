@@ -178,6 +178,16 @@ def finished_runs(folder: Path) -> dict[str, dict]:
         return {line["run"]: line for line in csv.DictReader(f) if line["status"] in ("done", "skipped")}
 
 
+# A run's status as a report says it: "skipped" in the tables means the
+# study found the run finished by an earlier invocation, which a reader
+# would take for a run that never ran
+STATUS_WORDS = {"skipped": "done (earlier)"}
+
+
+def status_words(status: str) -> str:
+    return STATUS_WORDS.get(status, status)
+
+
 def study_record(folder: Path) -> dict:
     path = Path(folder) / "study.json"
     return json.loads(path.read_text()) if path.exists() else {}

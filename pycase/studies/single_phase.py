@@ -9,7 +9,7 @@ from pathlib import Path
 from .. import plots, validation
 from ..config import WALL_FUNCTIONS, make_config
 from ..mesh import ogrid
-from ..verdicts import figure_links, markdown_table, pm_of, quantity
+from ..verdicts import figure_links, markdown_table, pm_of, quantity, status_words
 from .base import PlannedRun, Study, run_plan, write_csv
 
 
@@ -84,7 +84,7 @@ def single_phase_report(folder: Path) -> list[str]:
     def cell(line, key, fmt):
         return format(float(line[key]), fmt) if line.get(key) not in (None, "") else ""
 
-    rows = [[line["run"], line["status"], cell(line, "uf_m_s", "g"), cell(line, "Re", ".0f"),
+    rows = [[line["run"], status_words(line["status"]), cell(line, "uf_m_s", "g"), cell(line, "Re", ".0f"),
              pm_of(quantity(line.get("frictional_gradient_Pa_m"), line.get("frictional_gradient_Pa_m_stderr"))),
              cell(line, "colebrook_gradient_Pa_m", ".0f"),
              f"{float(line['error_vs_colebrook']) * 100:+.1f} %" if line.get("error_vs_colebrook") else "",

@@ -831,12 +831,14 @@ def test_single_phase_wall_function_default_and_its_report(tmp_path, capsys):
             "frictional_gradient_Pa_m_stderr": 3.0, "colebrook_gradient_Pa_m": 5170.0, "error_vs_colebrook": 0.0526,
             "y_plus_first_cell": 181.2, "log_law_rms_u_plus": 0.41, "bulk_over_centre": 0.853,
             "bulk_over_centre_nikuradse": 0.845}
-    studies.write_csv(tmp_path / "single_phase.csv", list(line), [line, {"run": "uf1.5", "status": "failed"}])
+    studies.write_csv(tmp_path / "single_phase.csv", list(line), [line, {"run": "uf1.5", "status": "failed"},
+                                                                  {"run": "uf3", "status": "skipped"}])
     assert cli.main(["report", str(tmp_path)]) == 0
     text = (tmp_path / "report.md").read_text()
     assert text.startswith(f"# Single-phase check: {tmp_path.name}")
     assert "| uf4.5 | done | 4.5 | 136000 | 5442.0 ± 3.0 | 5170 | +5.3 % | 181.2 | 0.41 | 0.853 | 0.845 |" in text
     assert "| uf1.5 | failed |" in text
+    assert "| uf3 | done (earlier) |" in text  # found finished by an earlier call, not "skipped"
     (tmp_path / "single_phase.csv").unlink()
     capsys.readouterr()
     assert cli.main(["report", str(tmp_path)]) != 0
