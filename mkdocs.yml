@@ -41,6 +41,10 @@ nav:
       - Lift study, 2.32 mm, quick: results/lift-study-quick-2.32mm/README.md
       - Lift study, the report: results/lift-study-quick-2.32mm/report.md
       - DEM loops, the report: results/loop-study-quick-1/report.md
+      - Lift study, row 2, quick: results/lift-study-quick-row2/README.md
+      - Lift study, row 2, the report: results/lift-study-quick-row2/report.md
+      - Modulation study, rows 1–3, quick: results/modulation-study-quick-rows1-3/README.md
+      - Modulation study, the report: results/modulation-study-quick-rows1-3/report.md
       - Pressure-gradient force, quick row 1: results/pressure-gradient-quick-1/README.md
       - Pressure-gradient force, the report: results/pressure-gradient-quick-1/report.md
       - Pressure drop against C_v, quick: results/quick-cv-4.5ms/README.md
