@@ -206,10 +206,19 @@ U_RMS_RINGS = (
 )
 
 
+# The water-alone run beside a study's particle runs (studies.base.water_run
+# names it so; one per U_f is WATER_RUN-uf<U_f>): what u_RMS is set against
+WATER_RUN = "water"
+
+
+def is_water_run(name: str) -> bool:
+    return name == WATER_RUN or name.startswith(WATER_RUN + "-")
+
+
 def water_of(lines: dict, uf: float) -> str | None:
     """The water run at the case's U_f, if it ran."""
     for name in lines:
-        if name.startswith("water") and float(lines[name]["uf_m_s"]) == uf:
+        if is_water_run(name) and float(lines[name]["uf_m_s"]) == uf:
             return name
     return None
 
@@ -225,7 +234,7 @@ def _shape_row(line: dict, water: dict[str, np.ndarray] | None, profiles: dict[s
     for _, get in U_RMS_RINGS:
         q = get(profiles)
         text = pm_of(q)
-        if water is not None and line["run"] != "water" and not line["run"].startswith("water-"):
+        if water is not None and not is_water_run(line["run"]):
             text += f" ({change(q, get(water))})"
         row.append(text)
     return row
@@ -236,7 +245,7 @@ def shape_table(folder: Path) -> list[str]:
     reports): where the solids sit, the collision ratio and u_RMS, each with
     its error; u_RMS also against water alone where the study has it."""
     lines = finished_runs(folder)
-    water_names = [n for n in lines if n.startswith("water")]
+    water_names = [n for n in lines if is_water_run(n)]
     header = ["run", "α_p centre / wall ring", "α_p peak ring r/R", "pw / pp"] + \
         [f"u_RMS {ring} (m/s)" + (" (against water)" if water_names else "") for ring, _ in U_RMS_RINGS]
     rows = []

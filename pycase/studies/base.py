@@ -26,6 +26,7 @@ from ..config import CaseConfig, ConfigError, make_config
 from ..post import results as post_results  # the module: tests replace its window_results
 from ..post.readers import read_columns, read_results
 from ..run import Run
+from ..verdicts import WATER_RUN
 
 
 @dataclass
@@ -225,11 +226,6 @@ def case_config(preset, table2_row=None, cv=None, uf=None, dp=None, n_procs=None
                  dem_loop=None):
     return make_config(preset, table2_row=table2_row, cv=cv, uf=uf, dp=dp, n_procs=n_procs, end_time=end_time,
                        window=window, dem_loop=dem_loop)
-
-
-# Water alone beside a study's particle runs: what u_RMS is set against
-# (verdicts.water_of finds it by this prefix)
-WATER_RUN = "water"
 
 
 def water_run(preset: str, uf: float, dp: float, name: str = WATER_RUN, n_procs=None, end_time=None, window=None,

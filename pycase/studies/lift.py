@@ -9,9 +9,10 @@ import numpy as np
 
 from .. import plots
 from ..config import make_config
-from ..verdicts import finished_runs, greater, labelled, not_at_the_plane, profile_q, profiles_of, summary_of
+from ..verdicts import (finished_runs, greater, is_water_run, labelled, not_at_the_plane, profile_q, profiles_of,
+                        summary_of)
 from .base import PAPER_CONCLUSIONS, PlannedRun, RunResult, Study, Verdicts, case_of, case_options, finished, \
-    WATER_RUN, run_plan, timing_options, water_run, write_study_record, write_summary
+    run_plan, timing_options, water_run, write_study_record, write_summary
 
 
 # Ceramic spheres of the lift validation (paper Fig. 2; docs/models.md, The case)
@@ -75,7 +76,7 @@ def lift_checks(folder: Path) -> list[tuple[str, str, str]]:
         return [("lift comparison", "runs missing or failed", "inconclusive")]
     prof = {name: profiles_of(folder / name) for name in lines}
     absent = not_at_the_plane({f"run {name}": summary_of(folder / name) for name in lines
-                               if not name.startswith(WATER_RUN)})
+                               if not is_water_run(name)})
     if absent:
         return [("lift comparison", absent, "inconclusive")]
 

@@ -7,9 +7,10 @@ from pathlib import Path
 
 from .. import plots
 from ..config import TABLE2, ConfigError, make_config
-from ..verdicts import (U_RMS_RINGS, area_mean_q, change, collision_q, finished_runs, greater, not_at_the_plane, pm_of,
-                        pressure_q, profile_q, profiles_of, study_record, summary_of, trend, water_of)
-from .base import WATER_RUN, PlannedRun, RunResult, Study, Verdicts, case_of, case_options, finished, rows_of, \
+from ..verdicts import (U_RMS_RINGS, WATER_RUN, area_mean_q, change, collision_q, finished_runs, greater, is_water_run,
+                        not_at_the_plane, pm_of, pressure_q, profile_q, profiles_of, study_record, summary_of, trend,
+                        water_of)
+from .base import PlannedRun, RunResult, Study, Verdicts, case_of, case_options, finished, rows_of, \
     run_plan, timing_options, water_run, write_study_record, write_summary
 
 
@@ -64,9 +65,9 @@ def modulation_study(preset: str, folder: Path, jobs: int = 1, n_procs: int | No
 def modulation_figures(folder: Path, preset: str, results: list[RunResult], rows: list[int] | None) -> list[Path]:
     """One figure set per case: its runs with the water run at its U_f."""
     paths = []
-    water = [r for r in results if r.run.name.startswith(WATER_RUN) and r.ok]
+    water = [r for r in results if is_water_run(r.run.name) and r.ok]
     for row in rows or [None]:
-        runs = [r for r in results if r.ok and not r.run.name.startswith(WATER_RUN)
+        runs = [r for r in results if r.ok and not is_water_run(r.run.name)
                 and (row is None or r.run.rows == (row,))]
         if not runs:
             continue
@@ -100,7 +101,7 @@ def modulation_checks(folder: Path) -> list[tuple[str, str, str]]:
     lines = finished_runs(folder)
     checks = []
     data = {name: (summary_of(folder / name), profiles_of(folder / name)) for name in lines}
-    absent = not_at_the_plane({f"run {name}": s for name, (s, _) in data.items() if not name.startswith("water")})
+    absent = not_at_the_plane({f"run {name}": s for name, (s, _) in data.items() if not is_water_run(name)})
     if absent:
         return [("modulation comparison", absent, "inconclusive")]
 
