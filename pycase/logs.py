@@ -67,14 +67,18 @@ def log_progress(log: Path) -> dict:
 
 def solver_log(run_dir: Path, solver: str) -> dict:
     """Particle bookkeeping from the solver log: the last cloud report; and
-    the solver's execution time summed over the log's runs (a resumed run
-    appends to the log, and each start counts its ExecutionTime from 0)."""
+    the solver's execution (CPU) time and clock (wall) time, each summed over
+    the log's runs (a resumed run appends to the log, and each start counts
+    its ExecutionTime and ClockTime from 0).  The summed clock time is a
+    run's wall time even when it ran in several sittings, without the
+    pauses between them."""
     log = run_dir / f"log.{solver}"
     analyzer = solver_analyzer()
     injected = in_pipe = None
     escaped: dict[str, int] = {}
     patch = None
-    earlier_runs = wall_clock = 0.0
+    earlier_runs = cpu = 0.0  # ExecutionTime: earlier starts', this start's
+    earlier_clocks = clock = 0.0  # ClockTime
     with open(log, errors="replace") as f:
         for line in f:
             analyzer.analyzeLine(line.rstrip("\n"))
@@ -89,10 +93,11 @@ def solver_log(run_dir: Path, solver: str) -> dict:
             elif s.startswith("- escape") and patch is not None:
                 escaped[patch] = int(s.split("=")[1].split(",")[0])
                 patch = None
-            elif s.startswith("ExecutionTime"):
-                wall_clock = float(s.split("=")[1].split()[0])
+            elif m := CLOCK.match(s):
+                cpu, clock = float(m[1]), float(m[2])
             elif s == "Create time":  # a (re)start of the solver
-                earlier_runs, wall_clock = earlier_runs + wall_clock, 0.0
+                earlier_runs, cpu = earlier_runs + cpu, 0.0
+                earlier_clocks, clock = earlier_clocks + clock, 0.0
     return {"time": float(analyzer.getTime() or 0.0), "particles_in_pipe": in_pipe or 0,
             "particles_injected": injected or 0, "particles_escaped": escaped,
-            "execution_time_s": earlier_runs + wall_clock}
+            "execution_time_s": earlier_runs + cpu, "clock_time_s": earlier_clocks + clock}

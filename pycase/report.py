@@ -73,6 +73,21 @@ def _cost_rows(table: list[dict]) -> list[list[str]]:
     return rows
 
 
+def _wall_rows(table: list[dict]) -> list[list[str]]:
+    """summary.csv's solver times as the report's cost table: one line per
+    run (a run shared by Table 2 rows once)."""
+    rows, seen = [], set()
+    for line in table:
+        if line["run"] in seen or line.get("solver_wall_s") in (None, ""):
+            continue
+        seen.add(line["run"])
+        wall, simulated = float(line["solver_wall_s"]), float(line["simulated_time_s"])
+        cpu = float(line["solver_cpu_s"]) if line.get("solver_cpu_s") else math.nan
+        rows.append([line["run"], line["n_procs"], f"{wall:.0f}", f"{wall / 3600:.2f}",
+                     f"{wall / simulated:.0f}", f"{cpu:.0f}" if math.isfinite(cpu) else ""])
+    return rows
+
+
 def _convergence_row(line: dict) -> list[str]:
     """A convergence.csv line as the report shows it: differences in % with
     their errors, profiles with their p over the rings; blank where the line
@@ -147,6 +162,10 @@ def report(path: Path) -> Path:
                 speed = f"{c['impact_speed_m_s'] * 1e3:.3g} mm/s"
                 rows += [[f"particle-particle impacts above {speed}", value(c, "pp_window_impacts_per_s", " 1/s")],
                          [f"particle-wall impacts above {speed}", value(c, "pw_window_impacts_per_s", " 1/s")]]
+        wall = s.get("wall_time_s") or {}
+        if wall.get("solver_clock_time_s") is not None:  # runs post-processed before it have none
+            rows += [[f"solver wall time, {inputs['n_procs']} process(es), all sittings",
+                      f"{wall['solver_clock_time_s']:.0f} s ({wall['solver_clock_time_s'] / 3600:.2f} h)"]]
         lines += markdown_table(["quantity", "value ± standard error"], rows) + [""]
         # report.md lies in results/, beside figures/: the links start there
         lines += figure_links(path / "results" / "figures", path / "results")
@@ -175,6 +194,14 @@ def report(path: Path) -> Path:
         lines += markdown_table(columns, [list(c) for c in checks]) + [""]
         if verdicts.beside is not None:
             lines += verdicts.beside(path)
+        if any(line.get("solver_wall_s") for line in table):  # studies written before the column have none
+            lines += ["## Cost", "",
+                      "Each run's solver wall time: OpenFOAM's ClockTime summed over the run's sittings (the pauses "
+                      "between them left out), per simulated second, and the first process's CPU time "
+                      "(ExecutionTime, summed the same way). A wall time holds for the machine it ran on; a run "
+                      "resumed on another machine mixes two machines' speeds.", ""]
+            lines += markdown_table(["run", "processes", "solver wall time (s)", "(h)", "per simulated second (s/s)",
+                                     "solver CPU time (s)"], _wall_rows(table)) + [""]
         lines += figure_links(path / "figures", path)
         out = path / "report.md"
     elif (path / "convergence.csv").exists():

@@ -141,6 +141,7 @@ SUMMARY_COLUMNS = [
     "pw_window_impacts_per_s_stderr", "particles_in_pipe", "simulated_time_s",
     "alpha_p_centre_to_wall", "alpha_p_centre_to_wall_stderr", "alpha_p_peak_r_over_R",
     "alpha_p_peak_r_over_R_stderr", "pw_over_pp", "pw_over_pp_stderr",
+    "n_procs", "solver_wall_s", "solver_cpu_s",
 ]
 
 
@@ -167,6 +168,7 @@ def summary_rows(results: list[RunResult], by_row: bool) -> list[dict]:
     for res in results:
         cfg, s = res.run.cfg, res.summary
         p, c = s.get("pressure", {}), s.get("collisions") or {}
+        wall = s.get("wall_time_s") or {}
         base = {
             "run": res.run.name, "status": res.status, "reason": res.reason,
             "cv": cfg.cv, "uf_m_s": cfg.uf, "dp_mm": cfg.dp * 1e3, "lift": cfg.lift, "lift_slip": cfg.lift_slip,
@@ -184,6 +186,9 @@ def summary_rows(results: list[RunResult], by_row: bool) -> list[dict]:
             "particles_in_pipe": (s.get("particles") or {}).get("in_pipe"),
             "simulated_time_s": s.get("simulated_time_s"),
             **shape_of(res.directory, s),
+            # the solver's ClockTime and ExecutionTime, each summed over the run's sittings (logs.solver_log)
+            "n_procs": cfg.n_procs, "solver_wall_s": wall.get("solver_clock_time_s"),
+            "solver_cpu_s": wall.get("solver_execution_time_s"),
         }
         for row in (res.run.rows if by_row else ("",)):
             lines.append(dict(base, row=row))

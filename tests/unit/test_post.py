@@ -122,10 +122,12 @@ def test_area_mean_leaves_out_empty_rings_and_adds_errors_in_quadrature():
     assert math.isnan(mean) and err == 0.0
 
 
-def test_solver_log_sums_the_execution_time_of_a_resumed_run(tmp_path):
+def test_solver_log_sums_the_execution_and_clock_time_of_a_resumed_run(tmp_path):
     # Two starts in one log (a run stopped and resumed): each counts its
-    # ExecutionTime from 0, so the run's is 20 + 3 = 23 s, not the last 3 s
-    # (the paper mesh study's coarse run said 26 s for 0.4 h of solver time).
+    # ExecutionTime and ClockTime from 0, so the run's CPU time is 20 + 3 =
+    # 23 s, not the last 3 s (the paper mesh study's coarse run said 26 s for
+    # 0.4 h of solver time), and its wall time 21 + 4 = 25 s, without the
+    # pause between the sittings.
     (tmp_path / "log.solver").write_text("\n".join([
         "Create time", "Time = 0.1", "Current number of parcels = 5",
         "ExecutionTime = 10.5 s  ClockTime = 11 s", "Time = 0.2", "Current number of parcels = 7",
@@ -133,6 +135,7 @@ def test_solver_log_sums_the_execution_time_of_a_resumed_run(tmp_path):
         "Create time", "Time = 0.3", "Current number of parcels = 9", "ExecutionTime = 3 s  ClockTime = 4 s", ""]))
     log = solver_log(tmp_path, "solver")
     assert log["execution_time_s"] == pytest.approx(23.0)
+    assert log["clock_time_s"] == pytest.approx(25.0)
     assert log["time"] == pytest.approx(0.3) and log["particles_in_pipe"] == 9
 
 

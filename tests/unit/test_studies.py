@@ -12,7 +12,7 @@ from foamlib import FoamFile
 
 import pycase.run
 from pycase import casegen, cli, runner, studies, verdicts
-from pycase.config import TABLE2
+from pycase.config import TABLE2, make_config
 from pycase.run import same_case
 
 
@@ -106,7 +106,8 @@ class FakeSolver:
                                 "I_excess": i - 1, "I_excess_stderr": 0.01},
                    "collisions": {"pp_window_per_s": 100.0, "pp_window_per_s_stderr": 5.0,
                                   "pw_window_per_s": 50.0, "pw_window_per_s_stderr": 3.0},
-                   "inputs": {"cv": cfg.cv, "uf_m_s": cfg.uf, "dp_m": cfg.dp, "preset": cfg.preset},
+                   "inputs": {"cv": cfg.cv, "uf_m_s": cfg.uf, "dp_m": cfg.dp, "preset": cfg.preset,
+                              "n_procs": cfg.n_procs},
                    "averaging_window_s": [cfg.timing.average_start, cfg.timing.average_end],
                    "particles": {"injected": 600, "in_pipe": 500}, "simulated_time_s": cfg.timing.end_time,
                    "in_situ_solids_fraction_profile_plane": cfg.cv, "mean_slip_velocity_m_s": 0.2,
@@ -117,7 +118,8 @@ class FakeSolver:
                    # the solver's CPU time: in this fake each cheaper fluid setting saves a fixed part
                    "wall_time_s": dict(timings or {}, solver_execution_time_s=100.0
                                        - 20 * (not cfg.fluid_solver.momentum_predictor)
-                                       - 10 * (cfg.fluid_solver.p_final_rel_tol > 0))}
+                                       - 10 * (cfg.fluid_solver.p_final_rel_tol > 0),
+                                       solver_clock_time_s=3600.0)}
         if cfg.pressure_gradient == "full":
             summary["mean_slip_velocity_m_s"] = 0.15
         results = run_dir / "results"
@@ -363,6 +365,12 @@ def test_report_of_matrix_and_run(tmp_path, fake):
     assert "| I changes most with U_f, least with d (range of I over each group) | cv: 0.400 ± 0.014, " \
            "uf: 0.180 ± 0.014, dp: 0.000 ± 0.014 | contradicted |" in text
     assert text.count("![") == 9
+    # the cost: the fake's 3600 s of wall time and 100 s of CPU a run, over the
+    # smoke preset's simulated time; the run of rows 2, 6 and 9 once
+    cost = text[text.index("## Cost"):]
+    end = make_config("smoke").timing.end_time
+    assert f"| row1 | 1 | 3600 | 1.00 | {3600 / end:.0f} | 100 |" in cost
+    assert cost.count("| row2 |") == 1 and cost.count("| row") == 7
     figures = folder / "row1" / "results" / "figures"
     figures.mkdir(parents=True, exist_ok=True)
     (figures / "profiles.png").write_bytes(b"\x89PNG\r\n\x1a\n")
@@ -373,6 +381,7 @@ def test_report_of_matrix_and_run(tmp_path, fake):
     assert "| static pressure drop Δp | 6377 ± 10 Pa |" in run_report
     assert "| I_total = Δp/(ρ g ΔL) (–) | 1.303 ± 0.010 |" in run_report
     assert "| particle-particle collisions in the window | 100.0 ± 5.0 1/s |" in run_report
+    assert "| solver wall time, 1 process(es), all sittings | 3600 s (1.00 h) |" in run_report
     links = [line[line.index("(") + 1:-1] for line in run_report.splitlines() if line.startswith("![")]
     assert links and all(link.startswith("figures/") and (folder / "row1" / "results" / link).exists()
                          for link in links)
@@ -564,7 +573,7 @@ def test_time_study_windows_of_one_run(tmp_path, fake, monkeypatch):
 
 
 def test_same_case_ignores_what_does_not_change_results():
-    from pycase.config import make_config
+
     a, b = make_config("smoke"), make_config("smoke")
     b.timing.keep_times = 7  # disk retention: a run written before or with another value resumes
     assert same_case(a, b)
@@ -618,7 +627,7 @@ def test_resume_warns_when_the_case_files_or_the_build_changed(tmp_path):
     """A resumed run keeps the dictionaries it was generated with: a template
     change since then (here fvSchemes edited) or another solver build is said."""
     from pycase import casegen
-    from pycase.config import make_config
+
     run = casegen.generate(make_config("smoke"), tmp_path / "run")
     assert casegen.resume_warnings(run) == []
     (run / "constant" / "polyMesh").mkdir()  # what the run itself adds is not a change
@@ -1023,5 +1032,5 @@ def test_matrix_report_sets_the_collision_times_beside_the_papers(tmp_path, fake
            "80 % of the steady rate at 0.45 s | agrees |" in text
     assert "| U_f 1.5 m/s: pp collisions start at about 1.1 s, steady after 1.5 s | row4: first at 0.6 s, " \
            "80 % of the steady rate at 0.7 s | disagrees |" in text
-    beside = text[text.index("## Beside the paper"):]
+    beside = text[text.index("## Beside the paper"):text.index("## Cost")]
     assert beside.count("| row2 |") == 1
