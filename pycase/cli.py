@@ -362,11 +362,14 @@ def _resume_study(args) -> None:
     command, options = studies.recorded_options(folder)
     if command is not None and command != args.command:
         raise ConfigError("resume", str(folder), f"it holds a {command} study", f"run-case {command} --resume {folder}")
+    # --rows of a study not named by its rows (table2) chooses which of the
+    # folder's runs to run now: another choice on resuming is no conflict
+    choices = () if studies.STUDIES[args.command].named_by_rows else ("rows",)
     for name, recorded in options.items():
         given = getattr(args, name, None)
         if given is None:
             setattr(args, name, recorded)
-        elif given != recorded:
+        elif given != recorded and name not in choices:
             flag = OPTION_FLAGS.get(name, "--" + name.replace("_", "-"))
             made = f"without {flag}" if recorded is None else f"with {flag} {recorded}"
             raise ConfigError(name, given, f"the study in {folder} was made {made}",

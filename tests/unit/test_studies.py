@@ -217,6 +217,9 @@ def test_rows_run_part_of_the_matrix_and_the_summary_keeps_the_rest(tmp_path, fa
     status = {int(line["row"]): line["status"] for line in read_summary(folder)}
     assert [row for row, word in status.items() if word == "not run"] == [7, 8]
     assert {status[row] for row in (2, 4, 5)} == {"skipped"}  # finished before, still in the summary
+    solver.calls.clear()  # resuming the folder with yet other rows is no conflict: they choose runs in it
+    assert cli.main(["table2", "--resume", str(folder), "--rows", "7"]) == 0
+    assert solver.calls == ["row7"]
     assert cli.main(["report", str(folder)]) == 0
     text = (folder / "report.md").read_text()
     assert "| C_v 1 → 2.5 → 5 %: I rises |" in text and "| d 1 → 1.5 → 2 mm: trends | runs missing or failed |" in text
