@@ -196,10 +196,12 @@ def report(path: Path) -> Path:
             lines += verdicts.beside(path)
         if any(line.get("solver_wall_s") for line in table):  # studies written before the column have none
             lines += ["## Cost", "",
-                      "Each run's solver wall time: OpenFOAM's ClockTime summed over the run's sittings (the pauses "
-                      "between them left out), per simulated second, and the first process's CPU time "
-                      "(ExecutionTime, summed the same way). A wall time holds for the machine it ran on; a run "
-                      "resumed on another machine mixes two machines' speeds.", ""]
+                      "Each run's solver wall time: OpenFOAM's ClockTime summed over the run's sittings (the time "
+                      "between them left out, but not a pause within one, e.g. by SIGSTOP, nor the time the "
+                      "cores were shared with other work), per simulated second, and the first process's CPU "
+                      "time (ExecutionTime, summed the same way; a pause adds nothing to it). A wall time holds "
+                      "for the machine it ran on; a run resumed on another machine mixes two machines' speeds.",
+                      ""]
             lines += markdown_table(["run", "processes", "solver wall time (s)", "(h)", "per simulated second (s/s)",
                                      "solver CPU time (s)"], _wall_rows(table)) + [""]
         lines += figure_links(path / "figures", path)

@@ -145,6 +145,10 @@ SUMMARY_COLUMNS = [
 ]
 
 
+# summary.csv's columns that name the particles' models (empty for water alone)
+PARTICLE_MODEL_COLUMNS = ("lift", "lift_slip", "loth_spin", "turbulence_modulation", "modulation_slip")
+
+
 def shape_of(directory: Path, summary: dict) -> dict:
     """A finished run's alpha_p shape (post.results.alpha_p_shape) and its
     wall-to-pair collision ratio, from its profiles.csv and summary; empty
@@ -190,6 +194,8 @@ def summary_rows(results: list[RunResult], by_row: bool) -> list[dict]:
             "n_procs": cfg.n_procs, "solver_wall_s": wall.get("solver_clock_time_s"),
             "solver_cpu_s": wall.get("solver_execution_time_s"),
         }
+        if cfg.cv == 0:  # water alone: no particle for the lift and modulation models to act on
+            base.update({name: "" for name in PARTICLE_MODEL_COLUMNS})
         for row in (res.run.rows if by_row else ("",)):
             lines.append(dict(base, row=row))
     return sorted(lines, key=lambda line: (line["row"] == "", line["row"] or 0, line["run"]))

@@ -266,7 +266,7 @@ def test_lift_study_cli(tmp_path, fake, capsys):
     assert [(line["run"], line["lift"], line["lift_slip"]) for line in lines] == [  # sorted by run name
         ("lift-loth", "loth", "instantaneous"), ("lift-loth-mean-slip", "loth", "mean"),
         ("lift-none", "none", "instantaneous"), ("lift-saffman-magnus", "saffman-magnus", "instantaneous"),
-        ("water", "loth", "instantaneous")]
+        ("water", "", "")]
     assert float(lines[-1]["cv"]) == 0
     assert (out / "figures" / "lift-study-profiles.png").exists()
     assert "5 of 5 runs finished" in capsys.readouterr().out
@@ -668,7 +668,7 @@ def test_modulation_study_runs_each_reading_and_water_and_reports_the_difference
             for line in lines] == [("modulation-off", "off", "instantaneous", 0.05),
                                    ("modulation-on", "on", "instantaneous", 0.05),
                                    ("modulation-on-mean-slip", "on", "mean", 0.05),
-                                   ("water", "on", "instantaneous", 0.0)]
+                                   ("water", "", "", 0.0)]  # no particle for the models to act on
     assert casegen.read_config(folder / "modulation-off").turbulence_modulation is False
     assert casegen.read_config(folder / "modulation-on-mean-slip").modulation_slip == "mean"
     assert (folder / "figures" / "modulation-study-profiles.png").exists()
