@@ -42,6 +42,7 @@ from foamlib import FoamFile
 from scipy.spatial import cKDTree
 
 from . import casegen, foamenv
+from .logs import FLUID_PARTS, FLUID_SPLIT, P_SOLVE
 from .atomic import atomic_write
 from .config import make_config
 from .mesh import INSERTION_GAP, insertion_radius, ogrid
@@ -126,28 +127,22 @@ _EXEC = re.compile(r"^ExecutionTime = ([0-9.eE+-]+) s")
 _FRACTION = re.compile(r"^Fluid fraction \(64 parts\): ([0-9.eE+-]+) s CPU this step")
 _SUBCYCLES = re.compile(r"^\s*(\d+) move-collide subCycles")
 _PARCELS = re.compile(r"^\s*Current number of parcels\s*=\s*(\d+)")
-# the solver's pressure solves: "GAMG:  Solving for p, ... No Iterations 9"
 _COURANT = re.compile(r"^Courant Number mean: \S+ max: ([0-9.eE+-]+)")
-_P_SOLVE = re.compile(r"^\w+:\s+Solving for p,.*No Iterations (\d+)")
 _SPLIT = re.compile(r"^Step CPU split \(s\): cloud (\S+) sources (\S+) fluidFraction (\S+) fluid (\S+)")
 # the flat DEM loop's parts of its cloud step (docs/models.md, The DEM loop)
 _FLAT_SPLIT = re.compile(r"^Flat DEM split \(s\): forces (\S+) motion (\S+) contacts (\S+) handBack (\S+) track (\S+)")
 FLAT_PARTS = ("forces", "motion", "contacts", "hand_back", "track")
 SPLIT_PARTS = ("cloud", "sources", "fluid_fraction", "fluid")
-# the fluid's parts (denseParticleFoamLoth.C): momentum matrix and predictor,
-# the pressure correctors, k-epsilon
-_FLUID_SPLIT = re.compile(r"^Fluid CPU split \(s\): momentum (\S+) pressure (\S+) turbulence (\S+)")
-FLUID_PARTS = ("momentum", "pressure", "turbulence")
 
 
-def _per_step(lines: list[str], pattern: re.Pattern) -> list[int]:
-    """Sum of pattern's integer over each CFD step ("Time = " starts one)."""
+def _per_step(lines: list[str], pattern: re.Pattern, group: int = 1) -> list[int]:
+    """Sum of pattern's integer (its group) over each CFD step ("Time = " starts one)."""
     steps: list[int] = []
     for line in lines:
         if line.startswith("Time = "):
             steps.append(0)
         elif steps and (m := pattern.match(line)):
-            steps[-1] += int(m.group(1))
+            steps[-1] += int(m.group(group))
     return steps
 
 
@@ -199,11 +194,11 @@ def run_timed(case: Path, solver: str, n_procs: int = 1) -> dict:
         if subcycles and len(parcels) > WARMUP_STEPS:
             split["cloud_us_per_parcel_substep"] = (1e6 * split["cloud_s"]
                                                     / (parcels[WARMUP_STEPS] * statistics.median(subcycles)))
-    fluid = np.array([[float(v) for v in m.groups()] for line in lines if (m := _FLUID_SPLIT.match(line))])
+    fluid = np.array([[float(v) for v in m.groups()] for line in lines if (m := FLUID_SPLIT.match(line))])
     fluid_split = None
     if len(fluid) > WARMUP_STEPS:
         fluid_split = {f"{part}_s": float(v) for part, v in zip(FLUID_PARTS, np.median(fluid[WARMUP_STEPS:], axis=0))}
-    p_iterations = _per_step(lines, _P_SOLVE)[WARMUP_STEPS:]
+    p_iterations = _per_step(lines, P_SOLVE, group=2)[WARMUP_STEPS:]
     courant = [float(m.group(1)) for line in lines if (m := _COURANT.match(line))]
     flat = np.array([[float(v) for v in m.groups()] for line in lines if (m := _FLAT_SPLIT.match(line))])
     flat_split = None

@@ -6,7 +6,9 @@ finished run.  The runner's divergence watch, its progress bar and status
 lines, and the post-processing all read the log through this module."""
 from __future__ import annotations
 
+import math
 import re
+import statistics
 from pathlib import Path
 
 from PyFoam.LogAnalysis.FoamLogAnalyzer import FoamLogAnalyzer
@@ -21,6 +23,12 @@ KINETIC = re.compile(rf"^ *Linear kinetic energy *= *{_NUMBER}")
 TIME = re.compile(rf"^Time = {_NUMBER}$")
 CLOCK = re.compile(rf"^ExecutionTime = {_NUMBER} s +ClockTime = {_NUMBER} s")
 PARCELS = re.compile(r"^ *Current number of parcels *= *(\d+)")
+# a pressure solve: "GAMG:  Solving for p, ... No Iterations 9" (V-cycles for GAMG)
+P_SOLVE = re.compile(rf"^\w+:\s+Solving for p, Initial residual = {_NUMBER},.*No Iterations (\d+)")
+# the fluid's parts of a step (denseParticleFoamLoth.C): momentum matrix and
+# predictor, the pressure correctors, k-epsilon
+FLUID_SPLIT = re.compile(r"^Fluid CPU split \(s\): momentum (\S+) pressure (\S+) turbulence (\S+)")
+FLUID_PARTS = ("momentum", "pressure", "turbulence")
 
 # The end of the solver log read for a run's rate: about 800 steps on the
 # paper mesh (50 lines a step), the last few minutes of wall time
@@ -101,3 +109,48 @@ def solver_log(run_dir: Path, solver: str) -> dict:
     return {"time": float(analyzer.getTime() or 0.0), "particles_in_pipe": in_pipe or 0,
             "particles_injected": injected or 0, "particles_escaped": escaped,
             "execution_time_s": earlier_runs + cpu, "clock_time_s": earlier_clocks + clock}
+
+
+def fluid_cost(log: Path, last_s: float = 0.5) -> dict:
+    """What the fluid's step costs over the last `last_s` simulated seconds
+    of a solver log (developed flow, where a run spends most of its time):
+    the steps counted, the pressure solves' iterations per step (V-cycles
+    for GAMG), the mean initial residual of a step's first and last pressure
+    solve, the median of each part of the fluid's CPU split (FLUID_SPLIT)
+    and the median CPU seconds of a step (ExecutionTime's steps within one
+    start of the solver)."""
+    steps = []  # per step: time, p iterations, p initial residuals, fluid split, ExecutionTime
+    with open(log, errors="replace") as f:
+        for line in f:
+            if m := TIME.match(line.rstrip("\n")):
+                steps.append({"t": float(m[1]), "iterations": 0, "initial": [], "split": None, "cpu": None})
+            elif not steps:
+                continue
+            elif m := P_SOLVE.match(line):
+                steps[-1]["iterations"] += int(m[2])
+                steps[-1]["initial"].append(float(m[1]))
+            elif m := FLUID_SPLIT.match(line):
+                steps[-1]["split"] = [float(v) for v in m.groups()]
+            elif m := CLOCK.match(line):
+                steps[-1]["cpu"] = float(m[1])
+            elif line.startswith("Create time"):  # a restart: ExecutionTime counts from 0 again
+                steps.append({"t": math.nan, "restart": True})
+    end = max((s["t"] for s in steps if not s.get("restart")), default=math.nan)
+    # a step's CPU seconds: its ExecutionTime less the one before it, within one start
+    for before, step in zip(steps, steps[1:]):
+        step["dcpu"] = (step["cpu"] - before["cpu"]) if not step.get("restart") and not before.get("restart") \
+            and step["cpu"] is not None and before["cpu"] is not None else None
+    late = [s for s in steps if not s.get("restart") and s["t"] > end - last_s and s["initial"]]
+    if not late:
+        raise ValueError(f"{log}: no pressure solve in the last {last_s:g} s of simulated time")
+    splits = [s["split"] for s in late if s["split"] is not None]
+    cpu = [s["dcpu"] for s in late if s.get("dcpu") is not None]
+    return {
+        "from_s": end - last_s, "to_s": end, "steps": len(late),
+        "p_iterations_per_step": sum(s["iterations"] for s in late) / len(late),
+        "p_first_initial_residual": sum(s["initial"][0] for s in late) / len(late),
+        "p_last_initial_residual": sum(s["initial"][-1] for s in late) / len(late),
+        **{f"{part}_s": statistics.median(v[i] for v in splits) if splits else None
+           for i, part in enumerate(FLUID_PARTS)},
+        "step_cpu_s": statistics.median(cpu) if cpu else None,
+    }

@@ -184,6 +184,8 @@ BAD_CONFIGS = [
     (lambda c: setattr(c, "modulation_slip", "mean-square"), "modulation_slip"),
     (lambda c: setattr(c, "flat_wall", "round"), "flat_wall"),
     (lambda c: setattr(c.fluid_solver, "p_final_rel_tol", 1.0), "fluid_solver.p_final_rel_tol"),
+    (lambda c: setattr(c.fluid_solver, "p_rel_tol", 1.0), "fluid_solver.p_rel_tol"),
+    (lambda c: setattr(c.fluid_solver, "p_rel_tol", -0.1), "fluid_solver.p_rel_tol"),
     (lambda c: setattr(c.fluid_solver, "p_final_rel_tol", -0.01), "fluid_solver.p_final_rel_tol"),
     (lambda c: setattr(c.fluid_solver, "momentum_predictor", "no"), "fluid_solver.momentum_predictor"),
 ]

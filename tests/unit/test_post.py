@@ -9,7 +9,7 @@ from foamlib import FoamFieldFile
 from pycase import casegen, foamenv
 from pycase.atomic import atomic_write
 from pycase.config import make_config
-from pycase.logs import solver_log
+from pycase.logs import fluid_cost, solver_log
 from pycase.post.readers import surface_field_value
 from pycase.post.results import area_mean, batch_mean, equal_area_edges, pressure_drop, radial_profiles, ring_means
 
@@ -288,3 +288,30 @@ def test_momentum_balance_summary_hand_numbers(tmp_path):
     assert out["frictional_gradient_from_tau_w_Pa_m"] == pytest.approx(39.7 * 4.78291515e-2 / area_length)
     assert out["frictional_gradient_from_tau_w_Pa_m"] == pytest.approx(5232.2, rel=1e-4)
     assert momentum_balance_summary(tmp_path / "none", cfg) is None  # a run without the function object
+
+
+def test_fluid_cost_reads_the_last_steps_pressure_solves_split_and_cpu(tmp_path):
+    # Three steps at t = 0.1, 0.2, 0.3, the solver restarted before the last;
+    # the last 0.15 s holds the steps at 0.2 and 0.3.  By hand: p iterations
+    # (3 + 6) and (2 + 4) -> 7.5 a step; first solves' initial residuals 0.5
+    # and 0.3 -> 0.4, last ones 0.004 and 0.002 -> 0.003; pressure split
+    # 0.25 and 0.35 -> median 0.3; a step's CPU only within one start: the
+    # step at 0.2 took 21.5 - 20 = 1.5 s, the one at 0.3 follows a restart
+    # (its ExecutionTime counts from 0) and is not counted.
+    def step(t, solves, split, cpu):
+        return [f"Time = {t}", *(f"GAMG:  Solving for p, Initial residual = {r}, Final residual = 1e-06, "
+                                 f"No Iterations {n}" for r, n in solves),
+                f"Fluid CPU split (s): momentum 0.05 pressure {split} turbulence 0.02",
+                f"ExecutionTime = {cpu} s  ClockTime = {int(cpu) + 1} s"]
+    (tmp_path / "log.solver").write_text("\n".join(
+        ["Create time"] + step(0.1, [(0.9, 9)], 0.5, 20) + step(0.2, [(0.5, 3), (0.004, 6)], 0.25, 21.5)
+        + ["Create time"] + step(0.3, [(0.3, 2), (0.002, 4)], 0.35, 1.25)) + "\n")
+    c = fluid_cost(tmp_path / "log.solver", last_s=0.15)
+    assert c["steps"] == 2 and c["to_s"] == pytest.approx(0.3)
+    assert c["p_iterations_per_step"] == pytest.approx(7.5)
+    assert (c["p_first_initial_residual"], c["p_last_initial_residual"]) == pytest.approx((0.4, 0.003))
+    assert (c["momentum_s"], c["pressure_s"], c["turbulence_s"]) == pytest.approx((0.05, 0.3, 0.02))
+    assert c["step_cpu_s"] == pytest.approx(1.5)
+    with pytest.raises(ValueError, match="no pressure solve"):
+        (tmp_path / "empty.log").write_text("Create time\nTime = 0.1\n")
+        fluid_cost(tmp_path / "empty.log")
