@@ -65,11 +65,12 @@ def _cost_rows(table: list[dict]) -> list[list[str]]:
     rows = []
     for line in table:
         cpu = seconds(line)
+        iterations = f"{float(line['p_iterations_per_step']):.1f}" if line.get("p_iterations_per_step") else ""
         if not math.isfinite(cpu):
-            rows.append([line["run"], "", "", ""])
+            rows.append([line["run"], "", "", "", iterations])
             continue
         ratio = f"{cpu / reference:.3f}" if math.isfinite(reference) and reference > 0 else ""
-        rows.append([line["run"], f"{cpu:.0f}", f"{cpu / float(line['end_time_s']):.0f}", ratio])
+        rows.append([line["run"], f"{cpu:.0f}", f"{cpu / float(line['end_time_s']):.0f}", ratio, iterations])
     return rows
 
 
@@ -244,9 +245,10 @@ def report(path: Path) -> Path:
                       "Each run's solver time: OpenFOAM's ExecutionTime (CPU seconds of the solver process, summed "
                       "over the run's starts), per simulated second, and against the reference run's. It compares "
                       "runs that ran alike (one process each, on the same machine); a run resumed on another "
-                      "machine mixes two machines' speeds.", ""]
-            lines += markdown_table(["run", "solver CPU time (s)", "per simulated second (s/s)", "against the reference"],
-                                    _cost_rows(table)) + [""]
+                      "machine mixes two machines' speeds. The pressure solves' iterations a step over the "
+                      "averaging window (V-cycles for GAMG) are the solver's work whatever the machine's speed.", ""]
+            lines += markdown_table(["run", "solver CPU time (s)", "per simulated second (s/s)", "against the reference",
+                                     "pressure iterations a step"], _cost_rows(table)) + [""]
         lines += ["The full numbers are in convergence.csv.", ""]
         lines += figure_links(path / "figures", path)
         out = path / "report.md"

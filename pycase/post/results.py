@@ -18,7 +18,7 @@ from foamlib import FoamFile
 from .. import foamenv, plots, render
 from ..atomic import atomic_write
 from ..casegen import case_parameters, read_config
-from ..logs import solver_log
+from ..logs import fluid_cost, solver_log
 from ..timedirs import latest_time
 from .readers import cloud_at_times, collision_counts, momentum_balance, plane_samples, slab_samples, surface_field_value
 
@@ -290,6 +290,16 @@ def write_plane_particles(run_dir: Path, cfg, dest: Path) -> Path | None:
     return path
 
 
+def _window_fluid_cost(run_dir: Path, cfg) -> dict | None:
+    """What the fluid's step cost over the averaging window (logs.fluid_cost:
+    pressure iterations a step, initial residuals, the fluid split); None
+    when the log has no pressure solve there."""
+    try:
+        return fluid_cost(run_dir / f"log.{foamenv.SOLVER}", cfg.timing.average_end - cfg.timing.average_start)
+    except ValueError:
+        return None
+
+
 def post_process(run_dir: Path, timings: dict | None = None) -> dict:
     """Write results/summary.json and results/profiles.csv; return the summary."""
     run_dir = Path(run_dir)
@@ -333,6 +343,7 @@ def post_process(run_dir: Path, timings: dict | None = None) -> dict:
         "momentum_residual_fraction": balance["residual_fraction_of_pressure"] if balance else None,
         "wall_time_s": dict(timings or {}, solver_execution_time_s=log["execution_time_s"],
                             solver_clock_time_s=log["clock_time_s"]),
+        "fluid_cost": _window_fluid_cost(run_dir, cfg),
     }
     _write_profiles(run_dir / "results" / "profiles.csv", header, rows)
     if collisions is not None:

@@ -83,7 +83,7 @@ CONVERGENCE_COLUMNS = ["run", "status", "reason", "n_cells", "dt_cfd_s", "end_ti
                        "d_Uz_fluid_m_s_stderr", "d_Uz_particle_m_s", "d_Uz_particle_m_s_stderr", "d_u_rms_m_s",
                        "d_u_rms_m_s_stderr", "d_pp_window_per_s", "d_pp_window_per_s_stderr",
                        "d_pw_window_per_s", "d_pw_window_per_s_stderr", "p_alpha_p", "p_Uz_fluid_m_s",
-                       "p_Uz_particle_m_s", "p_u_rms_m_s", *MOMENTUM_COLUMNS, "solver_cpu_s",
+                       "p_Uz_particle_m_s", "p_u_rms_m_s", *MOMENTUM_COLUMNS, "solver_cpu_s", "p_iterations_per_step",
                        "within_paper_3_percent", "verdict"]
 
 
@@ -140,6 +140,9 @@ def convergence_lines(entries: list[tuple[str, str, str, dict]], reference: tupl
             line.update(momentum_columns(s))
             # the solver's own ExecutionTime (CPU seconds) summed over the run's starts
             line["solver_cpu_s"] = (s.get("wall_time_s") or {}).get("solver_execution_time_s")
+            # the pressure solves' iterations a step over the window: the solver's work, whatever
+            # the machine's speed when the run ran (runs post-processed before it have none)
+            line["p_iterations_per_step"] = (s.get("fluid_cost") or {}).get("p_iterations_per_step")
             if reference is None:
                 line["verdict"] = f"no reference yet: {entries[-1][0]} has not finished"
         if results and reference is not None and s is reference[0]:

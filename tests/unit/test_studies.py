@@ -120,7 +120,9 @@ class FakeSolver:
                                        - 20 * (not cfg.fluid_solver.momentum_predictor)
                                        - 10 * (cfg.fluid_solver.p_final_rel_tol > 0)
                                        - 5 * (cfg.fluid_solver.p_rel_tol > 0.01),
-                                       solver_clock_time_s=3600.0)}
+                                       solver_clock_time_s=3600.0),
+                   # the pressure's work: in this fake the lean final solve saves 3 V-cycles a step
+                   "fluid_cost": {"p_iterations_per_step": 17.0 - 3 * (cfg.fluid_solver.p_final_rel_tol > 0)}}
         if cfg.pressure_gradient == "full":
             summary["mean_slip_velocity_m_s"] = 0.15
         results = run_dir / "results"
@@ -913,7 +915,8 @@ def test_fluid_solver_study_cli_and_report(tmp_path, fake, capsys):
     text = (out / "report.md").read_text()
     assert "# Fluid-solver study" in text and "against the last (the case's fluid-solver settings)" in text
     # smoke runs to 0.2 s: 80 CPU s is 400 s a simulated second
-    assert "| fluid-no-predictor | 80 | 400 | 0.800 |" in text and "| fluid-case | 100 | 500 | 1.000 |" in text
+    assert "| fluid-no-predictor | 80 | 400 | 0.800 | 17.0 |" in text and "| fluid-case | 100 | 500 | 1.000 | 17.0 |" \
+        in text and "| fluid-both | 70 | 350 | 0.700 | 14.0 |" in text
     # a study written before the solver-time column has no cost table
     old = tmp_path / "old"
     old.mkdir()
