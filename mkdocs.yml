@@ -38,6 +38,8 @@ nav:
       - Coupling interval, quick row 2: results/coupling-study-quick-2/README.md
       - Coupling interval, the report: results/coupling-study-quick-2/report.md
       - DEM loops, quick row 1: results/loop-study-quick-1/README.md
+      - Fluid solver, quick row 1: results/fluid-solver-quick-1/README.md
+      - Fluid solver, the report: results/fluid-solver-quick-1/report.md
       - Lift study, 2.32 mm, quick: results/lift-study-quick-2.32mm/README.md
       - Lift study, the report: results/lift-study-quick-2.32mm/report.md
       - DEM loops, the report: results/loop-study-quick-1/report.md
