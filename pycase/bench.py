@@ -227,7 +227,7 @@ def run_timed(case: Path, solver: str, n_procs: int = 1) -> dict:
         "flat_dem_split_median_s": flat_split,
         # wait4's maximum resident set: the largest single process (one rank on np > 1)
         "max_rss_mb": usage.ru_maxrss / 1024, "wall_s": wall,
-        "log": str(log_path.relative_to(case.parent.parent.parent)),
+        "log": str(log_path),  # made relative to the record's folder by benchmark()
     }
 
 
@@ -329,6 +329,9 @@ def benchmark(out: Path, small: bool = False, log=print, command: str = "python 
                 split = e["split_median_s"]
                 if split and water_fluid_s and solver != "denseParticleFoamLoth_water" and e["n_procs"] == 1:
                     e["fluid_vs_water"] = split["fluid_s"] / water_fluid_s
+        for figures in entry.values():  # each solver's log, from the record's folder
+            if isinstance(figures, dict) and "log" in figures:
+                figures["log"] = str(Path(figures["log"]).relative_to(out))
         record["cases"][name] = entry
     out.mkdir(parents=True, exist_ok=True)
     atomic_write(out / ("smoke.json" if small else "latest.json"), json.dumps(record, indent=2) + "\n")

@@ -36,6 +36,7 @@ def test_small_benchmark_record(tmp_path, built, capsys):
         e = entry[solver]
         assert e["measured_steps"] == 5 and e["s_per_step_median"] > 0 and e["max_rss_mb"] > 10
         assert e["parcels_start"] <= 300 and e["parcels_start"] > 250  # a few may leave through the ends
+        assert (tmp_path / e["log"]).is_file(), f"{solver}: its log {e['log']} is not under the record's folder"
     # Ours sub-steps at the DEM step (2e-4 / 2e-5 = 10); stock follows the fastest parcel
     assert entry["denseParticleFoamLoth"]["dem_substeps_per_step_median"] == 10
     assert entry["denseParticleFoamLoth_flat"]["dem_substeps_per_step_median"] == 10
