@@ -42,9 +42,9 @@ from foamlib import FoamFile
 from scipy.spatial import cKDTree
 
 from . import casegen, foamenv
-from .logs import FLUID_PARTS, FLUID_SPLIT, P_SOLVE
 from .atomic import atomic_write
 from .config import make_config
+from .logs import FLUID_PARTS, FLUID_SPLIT, P_SOLVE
 from .mesh import INSERTION_GAP, insertion_radius, ogrid
 
 WARMUP_STEPS = 3  # the first steps: parcels injected, contact lists built, solvers settling
