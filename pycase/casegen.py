@@ -73,6 +73,7 @@ def case_parameters(cfg: CaseConfig) -> dict:
         "keepTimes": t.keep_times,
         "pCoarsestCells": coarsest_cells(m, cfg.n_procs),
         "momentumPredictor": cfg.fluid_solver.momentum_predictor,
+        "nCorrectors": cfg.fluid_solver.n_correctors,
         "pRelTol": cfg.fluid_solver.p_rel_tol,
         "pFinalRelTol": cfg.fluid_solver.p_final_rel_tol,
         "momentumBalanceSteps": MOMENTUM_BALANCE_STEPS,

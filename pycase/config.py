@@ -235,6 +235,8 @@ class FluidSolver(_Schema):
 
     momentum_predictor: bool = _field(True, "solve the momentum equation before the pressure correctors "
                                             "(PIMPLE momentumPredictor)")
+    n_correctors: int = _field(3, "pressure correctors a CFD step (PIMPLE nCorrectors)",
+                               "corrector count out of range", "integer 1-5", ge=1, le=5)
     p_rel_tol: float = _field(0.01, "relative tolerance of each pressure corrector's solve but the last",
                               "relative tolerance out of range", "0 <= relTol < 1", ge=0, lt=1)
     p_final_rel_tol: float = _field(0.0, "relative tolerance of the last pressure corrector's solve (0: to the "

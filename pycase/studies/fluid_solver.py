@@ -1,7 +1,8 @@
 """The fluid-solver study: one case with the water's PIMPLE step made
 cheaper, each way alone and two together, against the case's settings (the
 reference, last): no momentum predictor, the last pressure corrector solved
-to a relative tolerance of 0.01, and the correctors before it to 0.1.  The
+to a relative tolerance of 0.01, the correctors before it to 0.1, and two
+correctors a step instead of three.  The
 first two were measured per step on the paper mesh (docs/performance.md);
 the third is where a real run's pressure solve goes (the particles' moving
 volume starts every corrector at an initial residual of about 0.5, water
@@ -31,6 +32,7 @@ FLUID_SOLVER_VARIANTS = (
      f"both (no predictor, relTol {LEAN_P_FINAL_REL_TOL:g})"),
     ("fluid-p-0.1", {"p_rel_tol": LEAN_P_REL_TOL},
      f"pressure correctors before the last to relTol {LEAN_P_REL_TOL:g}"),
+    ("fluid-2-correctors", {"n_correctors": 2}, "two pressure correctors a step instead of three"),
     ("fluid-case", {}, "the case's settings"),
 )
 
@@ -49,8 +51,8 @@ def fluid_solver_plan(preset: str, **case) -> list[PlannedRun]:
 
 AGAINST = AgainstTheLast(
     "fluid-solver-study", "fluid-solver", "one case without the momentum predictor, with the final pressure "
-    "solve to relTol 0.01, with both, and with the correctors before it to relTol 0.1: each against the case's "
-    "settings, with each run's momentum balance and solver time", "Fluid-solver", "the case's fluid-solver settings", fluid_solver_plan,
+    "solve to relTol 0.01, with both, with the correctors before it to relTol 0.1, and with two correctors: each "
+    "against the case's settings, with each run's momentum balance and solver time", "Fluid-solver", "the case's fluid-solver settings", fluid_solver_plan,
     examples="""  run-case fluid-solver-study --preset quick --case 1 --end-time 1 --window 0.4 --jobs 2 --np 1
   run-case report runs/fluid-solver-study-quick-row1-1s-w0.4s
 """)

@@ -186,6 +186,8 @@ BAD_CONFIGS = [
     (lambda c: setattr(c.fluid_solver, "p_final_rel_tol", 1.0), "fluid_solver.p_final_rel_tol"),
     (lambda c: setattr(c.fluid_solver, "p_rel_tol", 1.0), "fluid_solver.p_rel_tol"),
     (lambda c: setattr(c.fluid_solver, "p_rel_tol", -0.1), "fluid_solver.p_rel_tol"),
+    (lambda c: setattr(c.fluid_solver, "n_correctors", 0), "fluid_solver.n_correctors"),
+    (lambda c: setattr(c.fluid_solver, "n_correctors", 2.5), "fluid_solver.n_correctors"),
     (lambda c: setattr(c.fluid_solver, "p_final_rel_tol", -0.01), "fluid_solver.p_final_rel_tol"),
     (lambda c: setattr(c.fluid_solver, "momentum_predictor", "no"), "fluid_solver.momentum_predictor"),
 ]

@@ -890,26 +890,29 @@ def test_coupling_study_cli_and_report(tmp_path, fake, capsys):
 def test_fluid_solver_study_cli_and_report(tmp_path, fake, capsys):
     """run-case fluid-solver-study: the case without the momentum predictor,
     with the final pressure solve to relTol 0.01, with both, with the
-    correctors before the last to relTol 0.1, and with the case's settings
-    (the reference, last); each run's settings reach its fvSolution (through
-    caseParameters), and the report adds each run's solver time against the
-    reference's (the fake's CPU seconds above)."""
+    correctors before the last to relTol 0.1, with two correctors, and with
+    the case's settings (the reference, last); each run's settings reach its
+    fvSolution (through caseParameters), and the report adds each run's
+    solver time against the reference's (the fake's CPU seconds above)."""
     fake()
     out = tmp_path / "fluid"
     lines = run_convergence_study("fluid-solver-study", out)
     assert [line["run"] for line in lines] == ["fluid-no-predictor", "fluid-p-final-0.01", "fluid-both", "fluid-p-0.1",
-                                               "fluid-case"]
+                                               "fluid-2-correctors", "fluid-case"]
     settings = [casegen.read_config(out / line["run"]).fluid_solver for line in lines]
-    assert [(s.momentum_predictor, s.p_final_rel_tol, s.p_rel_tol) for s in settings] == \
-        [(False, 0.0, 0.01), (True, 0.01, 0.01), (False, 0.01, 0.01), (True, 0.0, 0.1), (True, 0.0, 0.01)]
+    assert [(s.momentum_predictor, s.p_final_rel_tol, s.p_rel_tol, s.n_correctors) for s in settings] == \
+        [(False, 0.0, 0.01, 3), (True, 0.01, 0.01, 3), (False, 0.01, 0.01, 3), (True, 0.0, 0.1, 3),
+         (True, 0.0, 0.01, 2), (True, 0.0, 0.01, 3)]
     parameters = FoamFile(out / "fluid-both" / "system" / "caseParameters")
-    assert (parameters["momentumPredictor"], parameters["pFinalRelTol"], parameters["pRelTol"]) == (False, 0.01, 0.01)
+    assert (parameters["momentumPredictor"], parameters["pFinalRelTol"], parameters["pRelTol"],
+            parameters["nCorrectors"]) == (False, 0.01, 0.01, 3)
     assert FoamFile(out / "fluid-p-0.1" / "system" / "caseParameters")["pRelTol"] == 0.1
+    assert FoamFile(out / "fluid-2-correctors" / "system" / "caseParameters")["nCorrectors"] == 2
     solution = (out / "fluid-both" / "system" / "fvSolution").read_text()
     assert "momentumPredictor $momentumPredictor;" in solution and "relTol          $pFinalRelTol;" in solution
-    assert "relTol          $pRelTol;" in solution
+    assert "relTol          $pRelTol;" in solution and "nCorrectors     $nCorrectors;" in solution
     assert lines[-1]["verdict"] == "reference" and \
-        [float(line["solver_cpu_s"]) for line in lines] == [80, 90, 70, 95, 100]
+        [float(line["solver_cpu_s"]) for line in lines] == [80, 90, 70, 95, 100, 100]
     assert "run-case: fluid-case (" in capsys.readouterr().out
     assert cli.main(["report", str(out)]) == 0
     text = (out / "report.md").read_text()
