@@ -44,7 +44,7 @@ from scipy.spatial import cKDTree
 from . import casegen, foamenv
 from .atomic import atomic_write
 from .config import make_config
-from .logs import FLUID_PARTS, FLUID_SPLIT, P_SOLVE
+from .logs import FLUID_PARTS, FLUID_SPLIT, P_SOLVE, solver_log
 from .mesh import INSERTION_GAP, insertion_radius, ogrid
 
 WARMUP_STEPS = 3  # the first steps: parcels injected, contact lists built, solvers settling
@@ -333,9 +333,67 @@ def benchmark(out: Path, small: bool = False, log=print, command: str = "python 
             if isinstance(figures, dict) and "log" in figures:
                 figures["log"] = str(Path(figures["log"]).relative_to(out))
         record["cases"][name] = entry
-    out.mkdir(parents=True, exist_ok=True)
-    atomic_write(out / ("smoke.json" if small else "latest.json"), json.dumps(record, indent=2) + "\n")
+    write_record(out / ("smoke.json" if small else "latest.json"), record)
     return record
+
+
+def write_record(path: Path, record: dict) -> None:
+    """Write the bench's record, keeping the real runs of the one it
+    replaces: they are measured apart from the bench (record_run)."""
+    path = Path(path)
+    if path.exists() and REAL_RUNS not in record:
+        real = json.loads(path.read_text()).get(REAL_RUNS)
+        if real:
+            record = dict(record, **{REAL_RUNS: real})
+    path.parent.mkdir(parents=True, exist_ok=True)
+    atomic_write(path, json.dumps(record, indent=2) + "\n")
+
+
+# bench/latest.json's section of whole real runs' measured wall times (issue 21
+# item 4: the paper preset's row 2 to 4 s on two cores), beside the bench's steps
+REAL_RUNS = "real_runs"
+
+
+def real_run_entry(run_dir: Path, command: str) -> dict:
+    """A finished run's measured cost for bench/latest.json: the solver's
+    wall (ClockTime) and CPU (ExecutionTime) seconds summed over its
+    sittings (logs.solver_log), per simulated second, the fluid's cost over
+    the averaging window (summary.json's fluid_cost), and what the run was.
+    The machine is the recorder's: record a run on the machine that ran it."""
+    run_dir = Path(run_dir)
+    summary_path = run_dir / "results" / "summary.json"
+    if not summary_path.exists():
+        raise ValueError(f"{run_dir} has no results/summary.json: record a finished run")
+    summary = json.loads(summary_path.read_text())
+    cfg = json.loads((run_dir / "case.json").read_text())["config"]
+    log = solver_log(run_dir, foamenv.SOLVER)
+    simulated = summary["simulated_time_s"]
+    return {
+        "run": str(run_dir), "command": command, "recorded": time.strftime("%Y-%m-%dT%H:%M:%S"),
+        "machine": machine(), "git_commit": summary.get("git_commit"), "build_id": summary.get("build_id"),
+        "preset": cfg["preset"], "table2_row": cfg["table2_row"], "cv": cfg["cv"], "uf_m_s": cfg["uf"],
+        "dp_m": cfg["dp"], "n_procs": cfg["n_procs"], "dem_loop": cfg["dem_loop"],
+        "dt_cfd_s": cfg["timing"]["dt_cfd"], "dt_dem_s": cfg["timing"]["dt_dem"], "simulated_time_s": simulated,
+        "particles_in_pipe": summary["particles"]["in_pipe"],
+        "solver_starts": log["starts"], "solver_wall_s": log["clock_time_s"], "solver_cpu_s": log["execution_time_s"],
+        "solver_wall_h": log["clock_time_s"] / 3600,
+        "wall_s_per_simulated_s": log["clock_time_s"] / simulated,
+        "window_fluid_cost": summary.get("fluid_cost"),
+    }
+
+
+def record_run(run_dir: Path, out: Path, command: str) -> dict:
+    """Add (or replace) a finished run's entry in out/latest.json's real
+    runs, keeping the rest of the record; return the entry."""
+    run_dir = Path(run_dir)
+    entry = real_run_entry(run_dir, command)
+    path = Path(out) / "latest.json"
+    record = json.loads(path.read_text()) if path.exists() else {}
+    name = f"{entry['preset']}-" + (f"row{entry['table2_row']}" if entry["table2_row"] else run_dir.name) + \
+        f"-np{entry['n_procs']}"
+    record.setdefault(REAL_RUNS, {})[name] = entry
+    write_record(path, record)
+    return entry
 
 
 SOLVER_ENTRIES = ("DPMFoam", "denseParticleFoamLoth", "denseParticleFoamLoth_flat", "denseParticleFoamLoth_np2",
@@ -349,9 +407,21 @@ def main(argv: list[str] | None = None) -> int:
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--out", type=Path, default=foamenv.ROOT / "bench")
     p.add_argument("--small", action="store_true", help="the smoke pipe, a few hundred parcels (a quick check)")
+    p.add_argument("--record-run", type=Path, metavar="RUN_DIR",
+                   help="instead of benchmarking, add a finished run's measured wall time to the record's real runs")
     args = p.parse_args(argv)
-    record = benchmark(args.out, small=args.small,
-                       command=" ".join(["python -m pycase.bench", *(argv if argv is not None else sys.argv[1:])]))
+    command = " ".join(["python -m pycase.bench", *(argv if argv is not None else sys.argv[1:])])
+    if args.record_run:
+        try:
+            e = record_run(args.record_run, args.out, command)
+        except (ValueError, OSError, KeyError) as err:
+            print(f"bench: {err}", file=sys.stderr)
+            return 2
+        print(f"bench: {e['run']}: {e['simulated_time_s']:g} s simulated in {e['solver_wall_h']:.2f} h of wall "
+              f"({e['solver_starts']} sittings, {e['n_procs']} processes, CPU {e['solver_cpu_s']:.0f} s): "
+              f"{args.out / 'latest.json'}")
+        return 0
+    record = benchmark(args.out, small=args.small, command=command)
     for name, entry in record["cases"].items():
         for solver in SOLVER_ENTRIES:
             if solver in entry:

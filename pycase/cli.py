@@ -157,6 +157,9 @@ def _parser() -> argparse.ArgumentParser:
                                          "(make bench): bench/latest.json")
     bench.add_argument("--out", type=Path, help="folder of the record (default bench/ in the checkout)")
     bench.add_argument("--small", action="store_true", help="the smoke pipe, a few hundred parcels (a quick check)")
+    bench.add_argument("--record-run", type=Path, metavar="RUN_DIR",
+                       help="instead of benchmarking, add a finished run's measured wall time (summed over its "
+                            "sittings) to the record's real runs (e.g. the paper preset's row 2 at np 2)")
 
     post = sub.add_parser("post", help="post-process a run directory again")
     post.add_argument("run_dir", type=Path)
@@ -398,7 +401,8 @@ def cmd_post(args) -> int:
 
 
 def cmd_bench(args) -> int:
-    argv = (["--out", str(args.out)] if args.out else []) + (["--small"] if args.small else [])
+    argv = (["--out", str(args.out)] if args.out else []) + (["--small"] if args.small else []) + \
+        (["--record-run", str(args.record_run)] if args.record_run else [])
     return bench.main(argv)
 
 

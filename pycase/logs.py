@@ -79,7 +79,7 @@ def solver_log(run_dir: Path, solver: str) -> dict:
     the log's runs (a resumed run appends to the log, and each start counts
     its ExecutionTime and ClockTime from 0).  The summed clock time is a
     run's wall time even when it ran in several sittings, without the
-    pauses between them."""
+    pauses between them; `starts` counts the sittings."""
     log = run_dir / f"log.{solver}"
     analyzer = solver_analyzer()
     injected = in_pipe = None
@@ -87,6 +87,7 @@ def solver_log(run_dir: Path, solver: str) -> dict:
     patch = None
     earlier_runs = cpu = 0.0  # ExecutionTime: earlier starts', this start's
     earlier_clocks = clock = 0.0  # ClockTime
+    starts = 0
     with open(log, errors="replace") as f:
         for line in f:
             analyzer.analyzeLine(line.rstrip("\n"))
@@ -104,11 +105,12 @@ def solver_log(run_dir: Path, solver: str) -> dict:
             elif m := CLOCK.match(s):
                 cpu, clock = float(m[1]), float(m[2])
             elif s == "Create time":  # a (re)start of the solver
+                starts += 1
                 earlier_runs, cpu = earlier_runs + cpu, 0.0
                 earlier_clocks, clock = earlier_clocks + clock, 0.0
     return {"time": float(analyzer.getTime() or 0.0), "particles_in_pipe": in_pipe or 0,
             "particles_injected": injected or 0, "particles_escaped": escaped,
-            "execution_time_s": earlier_runs + cpu, "clock_time_s": earlier_clocks + clock}
+            "execution_time_s": earlier_runs + cpu, "clock_time_s": earlier_clocks + clock, "starts": starts}
 
 
 def fluid_cost(log: Path, last_s: float = 0.5) -> dict:

@@ -137,6 +137,7 @@ def test_solver_log_sums_the_execution_and_clock_time_of_a_resumed_run(tmp_path)
     assert log["execution_time_s"] == pytest.approx(23.0)
     assert log["clock_time_s"] == pytest.approx(25.0)
     assert log["time"] == pytest.approx(0.3) and log["particles_in_pipe"] == 9
+    assert log["starts"] == 2
 
 
 def test_surface_field_value_merges_restarts(tmp_path):
