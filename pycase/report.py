@@ -126,6 +126,12 @@ def _momentum_row(line: dict) -> list[str]:
             pm(number("in_situ_solids_fraction"), None), pm(number("mean_slip_velocity_m_s"), None)]
 
 
+def _table_section(heading: str, text: str, header: list[str], rows: list[list[str]]) -> list[str]:
+    """A report section: its heading, the paragraph that says what the table
+    holds, and the table."""
+    return [f"## {heading}", "", text, ""] + markdown_table(header, rows) + [""]
+
+
 def report(path: Path) -> Path:
     """Write report.md for a run directory or a study folder; return its path."""
     path = Path(path)
@@ -196,15 +202,14 @@ def report(path: Path) -> Path:
         if verdicts.beside is not None:
             lines += verdicts.beside(path)
         if any(line.get("solver_wall_s") for line in table):  # studies written before the column have none
-            lines += ["## Cost", "",
-                      "Each run's solver wall time: OpenFOAM's ClockTime summed over the run's sittings (the time "
-                      "between them left out, but not a pause within one, e.g. by SIGSTOP, nor the time the "
-                      "cores were shared with other work), per simulated second, and the first process's CPU "
-                      "time (ExecutionTime, summed the same way; a pause adds nothing to it). A wall time holds "
-                      "for the machine it ran on; a run resumed on another machine mixes two machines' speeds.",
-                      ""]
-            lines += markdown_table(["run", "processes", "solver wall time (s)", "(h)", "per simulated second (s/s)",
-                                     "solver CPU time (s)"], _wall_rows(table)) + [""]
+            lines += _table_section(
+                "Cost", "Each run's solver wall time: OpenFOAM's ClockTime summed over the run's sittings (the time "
+                "between them left out, but not a pause within one, e.g. by SIGSTOP, nor the time the "
+                "cores were shared with other work), per simulated second, and the first process's CPU "
+                "time (ExecutionTime, summed the same way; a pause adds nothing to it). A wall time holds "
+                "for the machine it ran on; a run resumed on another machine mixes two machines' speeds.",
+                ["run", "processes", "solver wall time (s)", "(h)", "per simulated second (s/s)", "solver CPU time (s)"],
+                _wall_rows(table))
         lines += figure_links(path / "figures", path)
         out = path / "report.md"
     elif (path / "convergence.csv").exists():
@@ -232,23 +237,23 @@ def report(path: Path) -> Path:
                   "the paper's < 3 %", "verdict"]
         lines += markdown_table(header, [_convergence_row(line) for line in table]) + [""]
         if any(line.get("tau_w_Pa") for line in table):  # studies written before the momentum columns have none
-            lines += ["## Momentum", "",
-                      "Each run's momentum balance over its window (docs/models.md, Momentum coupling and the "
-                      "pressure drop): the frictional gradient, (pressure force − water column − the solids' "
-                      "buoyant weight)/(A L), the wall shear τ_w, the balance's residual as a fraction of the "
-                      "pressure force, the in-situ solids fraction at the profile plane and the mean slip "
-                      "(the area mean of water less particle U_z over the rings).", ""]
-            lines += markdown_table(["run", "frictional gradient (Pa/m)", "τ_w (Pa)", "residual / pressure force",
-                             "in-situ α_p", "mean slip (m/s)"], [_momentum_row(line) for line in table]) + [""]
+            lines += _table_section(
+                "Momentum", "Each run's momentum balance over its window (docs/models.md, Momentum coupling and the "
+                "pressure drop): the frictional gradient, (pressure force − water column − the solids' "
+                "buoyant weight)/(A L), the wall shear τ_w, the balance's residual as a fraction of the "
+                "pressure force, the in-situ solids fraction at the profile plane and the mean slip "
+                "(the area mean of water less particle U_z over the rings).",
+                ["run", "frictional gradient (Pa/m)", "τ_w (Pa)", "residual / pressure force", "in-situ α_p",
+                 "mean slip (m/s)"], [_momentum_row(line) for line in table])
         if any(line.get("solver_cpu_s") for line in table):  # studies written before the column have none
-            lines += ["## Cost", "",
-                      "Each run's solver time: OpenFOAM's ExecutionTime (CPU seconds of the solver process, summed "
-                      "over the run's starts), per simulated second, and against the reference run's. It compares "
-                      "runs that ran alike (one process each, on the same machine); a run resumed on another "
-                      "machine mixes two machines' speeds. The pressure solves' iterations a step over the "
-                      "averaging window (V-cycles for GAMG) are the solver's work whatever the machine's speed.", ""]
-            lines += markdown_table(["run", "solver CPU time (s)", "per simulated second (s/s)", "against the reference",
-                                     "pressure iterations a step"], _cost_rows(table)) + [""]
+            lines += _table_section(
+                "Cost", "Each run's solver time: OpenFOAM's ExecutionTime (CPU seconds of the solver process, summed "
+                "over the run's starts), per simulated second, and against the reference run's. It compares "
+                "runs that ran alike (one process each, on the same machine); a run resumed on another "
+                "machine mixes two machines' speeds. The pressure solves' iterations a step over the "
+                "averaging window (V-cycles for GAMG) are the solver's work whatever the machine's speed.",
+                ["run", "solver CPU time (s)", "per simulated second (s/s)", "against the reference",
+                 "pressure iterations a step"], _cost_rows(table))
         lines += ["The full numbers are in convergence.csv.", ""]
         lines += figure_links(path / "figures", path)
         out = path / "report.md"
