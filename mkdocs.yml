@@ -30,6 +30,8 @@ nav:
   - Parallel runs and clusters: clusters.md
   - Results:
       - results/index.md
+      - Table 2, paper mesh (paper preset), 4 s: results/paper/README.md
+      - "Table 2, paper mesh: the report": results/paper/report.md
       - Table 2 row 1, paper mesh, 4 s: results/paper-row1-4s/README.md
       - "paper mesh, row 1: the run": results/paper-row1-4s/results/report.md
       - Lift map, quick water run: results/lift-map-quick-water/README.md
