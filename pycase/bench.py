@@ -44,7 +44,7 @@ from scipy.spatial import cKDTree
 from . import casegen, foamenv
 from .atomic import atomic_write
 from .config import make_config
-from .logs import FLUID_PARTS, FLUID_SPLIT, P_SOLVE, solver_log
+from .logs import FLUID_PARTS, FLUID_SPLIT, P_SOLVE
 from .mesh import INSERTION_GAP, insertion_radius, ogrid
 
 WARMUP_STEPS = 3  # the first steps: parcels injected, contact lists built, solvers settling
@@ -357,7 +357,7 @@ REAL_RUNS = "real_runs"
 def real_run_entry(run_dir: Path, command: str) -> dict:
     """A finished run's measured cost for bench/latest.json: the solver's
     wall (ClockTime) and CPU (ExecutionTime) seconds summed over its
-    sittings (logs.solver_log), per simulated second, the fluid's cost over
+    sittings (summary.json's wall_time_s), per simulated second, the fluid's cost over
     the averaging window (summary.json's fluid_cost), and what the run was.
     The machine is the recorder's: record a run on the machine that ran it."""
     run_dir = Path(run_dir)
@@ -365,19 +365,19 @@ def real_run_entry(run_dir: Path, command: str) -> dict:
     if not summary_path.exists():
         raise ValueError(f"{run_dir} has no results/summary.json: record a finished run")
     summary = json.loads(summary_path.read_text())
-    cfg = json.loads((run_dir / "case.json").read_text())["config"]
-    log = solver_log(run_dir, foamenv.SOLVER)
+    cfg = casegen.read_config(run_dir)
+    wall = summary["wall_time_s"]  # the solver log's sums over the sittings (post.results.post_process)
     simulated = summary["simulated_time_s"]
     return {
         "run": str(run_dir), "command": command, "recorded": time.strftime("%Y-%m-%dT%H:%M:%S"),
         "machine": machine(), "git_commit": summary.get("git_commit"), "build_id": summary.get("build_id"),
-        "preset": cfg["preset"], "table2_row": cfg["table2_row"], "cv": cfg["cv"], "uf_m_s": cfg["uf"],
-        "dp_m": cfg["dp"], "n_procs": cfg["n_procs"], "dem_loop": cfg["dem_loop"],
-        "dt_cfd_s": cfg["timing"]["dt_cfd"], "dt_dem_s": cfg["timing"]["dt_dem"], "simulated_time_s": simulated,
+        "preset": cfg.preset, "table2_row": cfg.table2_row, "cv": cfg.cv, "uf_m_s": cfg.uf, "dp_m": cfg.dp,
+        "n_procs": cfg.n_procs, "dem_loop": cfg.dem_loop, "dt_cfd_s": cfg.timing.dt_cfd,
+        "dt_dem_s": cfg.timing.dt_dem, "simulated_time_s": simulated,
         "particles_in_pipe": summary["particles"]["in_pipe"],
-        "solver_starts": log["starts"], "solver_wall_s": log["clock_time_s"], "solver_cpu_s": log["execution_time_s"],
-        "solver_wall_h": log["clock_time_s"] / 3600,
-        "wall_s_per_simulated_s": log["clock_time_s"] / simulated,
+        "solver_starts": wall.get("solver_starts"), "solver_wall_s": wall["solver_clock_time_s"],
+        "solver_cpu_s": wall["solver_execution_time_s"], "solver_wall_h": wall["solver_clock_time_s"] / 3600,
+        "wall_s_per_simulated_s": wall["solver_clock_time_s"] / simulated,
         "window_fluid_cost": summary.get("fluid_cost"),
     }
 

@@ -309,7 +309,7 @@ def post_process(run_dir: Path, timings: dict | None = None) -> dict:
     if timings is None and previous.exists():
         # post-processed again (`run-case post`): keep the runner's timings of the run
         timings = {key: value for key, value in json.loads(previous.read_text()).get("wall_time_s", {}).items()
-                   if key not in ("solver_execution_time_s", "solver_clock_time_s")}
+                   if key not in ("solver_execution_time_s", "solver_clock_time_s", "solver_starts")}
     log = solver_log(run_dir, foamenv.SOLVER)
     header, rows = radial_profiles(run_dir, cfg)
     pressure = pressure_drop(run_dir, cfg)
@@ -342,7 +342,7 @@ def post_process(run_dir: Path, timings: dict | None = None) -> dict:
         "tau_w_Pa_stderr": balance["tau_w_Pa_stderr"] if balance else None,
         "momentum_residual_fraction": balance["residual_fraction_of_pressure"] if balance else None,
         "wall_time_s": dict(timings or {}, solver_execution_time_s=log["execution_time_s"],
-                            solver_clock_time_s=log["clock_time_s"]),
+                            solver_clock_time_s=log["clock_time_s"], solver_starts=log["starts"]),
         "fluid_cost": _window_fluid_cost(run_dir, cfg),
     }
     _write_profiles(run_dir / "results" / "profiles.csv", header, rows)

@@ -5,24 +5,22 @@ import json
 
 import pytest
 
-from pycase import bench, cli, foamenv
+from pycase import bench, casegen, cli
 from pycase.config import make_config
 
 
 def _finished_run(folder):
     """A run directory as a finished paper-preset row 2 at np 2 leaves it:
-    case.json, results/summary.json and a solver log of two sittings."""
+    case.json and results/summary.json, its wall time summed over two sittings."""
     cfg = make_config("paper", table2_row=2, n_procs=2)
     folder.mkdir(parents=True)
-    (folder / "case.json").write_text(json.dumps({"config": cfg.model_dump(mode="json"), "git_commit": "abc"}))
+    (folder / "case.json").write_text(json.dumps(casegen.case_record(cfg)))
     (folder / "results").mkdir()
     (folder / "results" / "summary.json").write_text(json.dumps({
         "git_commit": "abc", "build_id": "b1", "simulated_time_s": 4.0, "particles": {"in_pipe": 10838},
-        "fluid_cost": {"p_iterations_per_step": 9.6}}))
-    # sittings of 3,000 s and 4,200 s of ClockTime: 7,200 s of wall, 2 h
-    (folder / f"log.{foamenv.SOLVER}").write_text("\n".join([
-        "Create time", "Time = 0.0002", "ExecutionTime = 2900 s  ClockTime = 3000 s",
-        "Create time", "Time = 4", "ExecutionTime = 4000 s  ClockTime = 4200 s", ""]))
+        "fluid_cost": {"p_iterations_per_step": 9.6},
+        # sittings of 3,000 s and 4,200 s of ClockTime (2,900 and 4,000 s of CPU): 7,200 s of wall, 2 h
+        "wall_time_s": {"solver_clock_time_s": 7200.0, "solver_execution_time_s": 6900.0, "solver_starts": 2}}))
     return folder
 
 
