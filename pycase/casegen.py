@@ -39,6 +39,7 @@ def case_parameters(cfg: CaseConfig) -> dict:
         "modulationSlip": cfg.modulation_slip,
         "pressureGradientForce": cfg.pressure_gradient,
         "volumeSpread": VOLUME_SPREADS[cfg.volume_spread],
+        "volumeSmoothingWidth": cfg.smoothing_width * cfg.dp,
         "injectionModel": "inletPatch",
         "manualInjectionUz": 0.0,  # m/s, the manual injection's particle velocity
         "collisionModel": "pipePairCollision",

@@ -105,6 +105,10 @@ def _parser() -> argparse.ArgumentParser:
                      help="how a particle's volume reaches the cells: axial-spline, its 64 parts each shared with "
                           "the axial neighbours by a quadratic B-spline (default); divided, each part in the cell "
                           "holding it (the paper's)")
+    run.add_argument("--smoothing-width", type=float, metavar="D_P",
+                     help="smooth the solids fraction and the exchange fields after the spread by one implicit "
+                          "diffusion step of this kernel width (standard deviation) in particle diameters "
+                          "(default 0: none)")
     run.add_argument("--np", type=int, dest="n_procs", help="MPI processes, axial decomposition (default: the preset's)")
     timing_options(run)
     run.add_argument("--dt-dem", type=float, metavar="S",
@@ -230,7 +234,8 @@ def help_pages(width: int = 100) -> list[tuple[str, str]]:
 
 
 # Options that describe the case (not allowed with --config or --resume)
-CASE_OPTIONS = ("case", "cv", "uf", "dp", "preset", "lift", "pressure_gradient", "volume_spread", "n_procs", "end_time", "window", "dt_dem", "seed",
+CASE_OPTIONS = ("case", "cv", "uf", "dp", "preset", "lift", "pressure_gradient", "volume_spread",
+                "smoothing_width", "n_procs", "end_time", "window", "dt_dem", "seed",
                 "turbulence_modulation", "wall_function", "lift_slip", "loth_spin", "modulation_slip", "dem_loop",
                 "flat_wall")
 
@@ -273,7 +278,7 @@ def _config_from_args(args):
         end_time=args.end_time, window=args.window, n_procs=args.n_procs, lift=args.lift, dt_dem=args.dt_dem, seed=args.seed,
         turbulence_modulation=None if args.turbulence_modulation is None else args.turbulence_modulation == "on",
         wall_function=args.wall_function, pressure_gradient=args.pressure_gradient,
-        volume_spread=args.volume_spread, lift_slip=args.lift_slip, loth_spin=args.loth_spin,
+        volume_spread=args.volume_spread, smoothing_width=args.smoothing_width, lift_slip=args.lift_slip, loth_spin=args.loth_spin,
         modulation_slip=args.modulation_slip, dem_loop=args.dem_loop, flat_wall=args.flat_wall)
 
 
@@ -284,6 +289,7 @@ def _default_out(cfg) -> Path:
     wall = "" if cfg.wall_function == "standard" else f"_wall-{cfg.wall_function}"
     pressure = "" if cfg.pressure_gradient == "full" else f"_pg-{cfg.pressure_gradient}"
     spread = "" if cfg.volume_spread == "axial-spline" else f"_spread-{cfg.volume_spread}"
+    spread += f"_smooth-{cfg.smoothing_width:g}dp" if cfg.smoothing_width else ""
     loop = f"_dem-{cfg.dem_loop}" if cfg.dem_loop != "flat" else (
         "" if cfg.flat_wall == "cylinder" else f"_{cfg.flat_wall}-wall")
     return Path("runs") / f"{cfg.preset}-{name}{lift}{pressure}{spread}{modulation}{wall}{loop}"

@@ -278,6 +278,11 @@ class CaseConfig(_Schema):
         "full", PRESSURE_GRADIENT_FORCES, "pressure-gradient force", "unknown pressure-gradient force")
     volume_spread: Literal[tuple(VOLUME_SPREADS)] = _choice(
         "axial-spline", VOLUME_SPREADS, "how a particle's volume reaches the cells", "unknown volume spread")
+    smoothing_width: float = _field(0.0, "width of the diffusion smoothing of the solids fraction and the exchange "
+                                         "fields after the spread: the kernel's standard deviation in particle "
+                                         "diameters (0: none; docs/models.md, The fluid fraction)",
+                                    "smoothing width out of range", "0 (none) or up to 10 particle diameters",
+                                    ge=0, le=10)
     # Readings the paper leaves open (docs/models.md, Readings of the lift, and
     # Turbulence modulation)
     lift_slip: Literal[SLIP_READINGS] = _choice("instantaneous", SLIP_READINGS, "the slip the lift models see",
@@ -518,7 +523,8 @@ def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: flo
                 dt_cfd: float | None = None, window: float | None = None,
                 seed: int | None = None, turbulence_modulation: bool | None = None,
                 wall_function: str | None = None, pressure_gradient: str | None = None,
-                volume_spread: str | None = None, lift_slip: str | None = None, loth_spin: str | None = None,
+                volume_spread: str | None = None, smoothing_width: float | None = None,
+                lift_slip: str | None = None, loth_spin: str | None = None,
                 modulation_slip: str | None = None, dem_loop: str | None = None,
                 flat_wall: str | None = None) -> CaseConfig:
     """A validated config from a preset, optionally a Table 2 row, and overrides (SI)."""
@@ -543,7 +549,8 @@ def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: flo
         data["cv"], data["uf"], data["dp"] = TABLE2[table2_row]
         data["table2_row"] = table2_row
     for name, value in (("cv", cv), ("uf", uf), ("dp", dp), ("lift", lift), ("pressure_gradient", pressure_gradient),
-                        ("volume_spread", volume_spread), ("lift_slip", lift_slip), ("loth_spin", loth_spin),
+                        ("volume_spread", volume_spread), ("smoothing_width", smoothing_width),
+                        ("lift_slip", lift_slip), ("loth_spin", loth_spin),
                         ("modulation_slip", modulation_slip), ("dem_loop", dem_loop), ("flat_wall", flat_wall)):
         if value is not None:
             data[name] = value

@@ -36,7 +36,8 @@ def hertz_time(m_star, r_star, v):
 
 
 def dem_case(tmp, *, dt_cfd=FINE, dt_dem=FINE, e=0.85, mu_pp=0.1, mu_pw=0.2, mu_roll=0.0, gravity=None, cv=0.01,
-             uf=4.5, injection=False, n_procs=1, volume_spread=None, dem_loop="openfoam", flat_wall=None):
+             uf=4.5, injection=False, n_procs=1, volume_spread=None, dem_loop="openfoam", flat_wall=None,
+             smoothing_width=0.0):
     """The smoke case's mesh and cloud with only the contact models (no fluid
     forces, no dispersion, no fluid torque), optionally gravity and injection,
     with either DEM loop (the flat loop's wall is the round pipe unless
@@ -48,6 +49,7 @@ def dem_case(tmp, *, dt_cfd=FINE, dt_dem=FINE, e=0.85, mu_pp=0.1, mu_pw=0.2, mu_
     cfg.material.friction_pp, cfg.material.friction_pw = mu_pp, mu_pw
     cfg.material.rolling_friction_pp = cfg.material.rolling_friction_pw = mu_roll
     cfg.sampling.collision_z_min, cfg.sampling.collision_z_max = WINDOW
+    cfg.smoothing_width = smoothing_width
     cfg.validate()
     case = casegen.generate(cfg, tmp / "case")
     with FoamFile(case / "constant" / "kinematicCloudProperties") as f:

@@ -74,6 +74,57 @@ def test_solid_volume_is_conserved(tmp_path, built, n_procs, spread):
     assert state.cells[:, 4].sum() == pytest.approx(state.particle_volume, rel=1e-10)
 
 
+@pytest.mark.parametrize("n_procs", [1, 2])
+def test_volume_smoothing_keeps_the_solids_and_widens_them_by_sigma(tmp_path, built, n_procs):
+    """The volume smoothing (docs/models.md, The fluid fraction) solves
+    phi - l^2 lap(phi) = phi0 with zero-gradient boundaries, l^2 = sigma^2/2.
+    Independent numbers:
+    - the total is kept (the Laplacian's face fluxes cancel and vanish at
+      the boundary): the particles' volume, to the solver's 1e-12;
+    - summing z^2 times the equation over the cells, the discrete Laplacian
+      of z^2 on the uniform axial spacing is exactly 2 per unit volume and
+      the cross-section's faces have no axial offset, so a bead far from the
+      inlet and outlet gains exactly sigma^2 = 2 l^2 of axial second moment
+      and keeps its axial centre;
+    - at the wall the kernel is cut off and what it would have put outside
+      stays inside: a bead touching the wall has its solids' mean radius
+      moved towards the axis.
+    The bead at the axis straddles the processor cut (z = 0.3 m) on 2
+    processes."""
+    sigma_d = 2.0
+    pts = [particle((0.0, 0.0, Z0 + 1.3e-3))]
+    case, cfg = dem_case(tmp_path / "plain", n_procs=n_procs, volume_spread="divided")
+    sigma = sigma_d * cfg.dp
+    plain = contacts.evolve(case, pts, steps=0, n_procs=n_procs, cells=True)[0]
+    case, _ = dem_case(tmp_path / "smoothed", n_procs=n_procs, volume_spread="divided", smoothing_width=sigma_d)
+    smoothed = contacts.evolve(case, pts, steps=0, n_procs=n_procs, cells=True)[0]
+    assert len(smoothed.cells) > 4 * len(plain.cells)
+    assert smoothed.solid == pytest.approx(VP, rel=1e-10)
+    assert smoothed.cells[:, 4].sum() == pytest.approx(VP, rel=1e-10)
+
+    def axial_moments(cells):
+        w = cells[:, 4] / cells[:, 4].sum()
+        mean = (w * cells[:, 2]).sum()
+        return mean, (w * (cells[:, 2] - mean) ** 2).sum()
+
+    mean0, var0 = axial_moments(plain.cells)
+    mean1, var1 = axial_moments(smoothed.cells)
+    assert mean1 == pytest.approx(mean0, abs=1e-9)
+    assert var1 - var0 == pytest.approx(sigma**2, rel=1e-6)
+
+    # A bead touching the wall (facet 0's middle): all of it stays inside,
+    # its solids' centre moves towards the axis
+    w = facet_normal(0)
+    at_wall = [particle((inscribed(cfg) - D / 2) * w + [0, 0, Z0 - 0.02])]
+    radius = {}
+    for name, width in (("plain", 0.0), ("smoothed", sigma_d)):
+        case, _ = dem_case(tmp_path / f"wall-{name}", n_procs=n_procs, volume_spread="divided", smoothing_width=width)
+        cells = contacts.evolve(case, at_wall, steps=0, n_procs=n_procs, cells=True)[0].cells
+        assert cells[:, 4].sum() == pytest.approx(VP, rel=1e-10)
+        radius[name] = (cells[:, 4] * np.hypot(cells[:, 0], cells[:, 1])).sum() / cells[:, 4].sum()
+    assert radius["smoothed"] < radius["plain"] - 0.05 * D
+
+
 def test_uniform_particles_give_a_flat_solid_fraction(tmp_path, built):
     """72,000 beads of 1 mm with centres uniformly random (a Poisson process,
     so beads may overlap: only their volume counts here, nothing moves) in
@@ -203,12 +254,13 @@ def test_axial_spline_centre_of_mass_and_continuity(tmp_path, built, offset):
         assert below == pytest.approx(0.5, abs=1e-4)  # the same from either side: continuous
 
 
-@pytest.mark.parametrize("n_procs", [1, 2])
-def test_momentum_balance(tmp_path, built, n_procs):
+@pytest.mark.parametrize("n_procs, smoothing", [(1, 0.0), (2, 0.0), (2, 2.0)])
+def test_momentum_balance(tmp_path, built, n_procs, smoothing):
     """Drag only, particles moving through still water (some across the
     processor cut): what the water gains each step is what the particles lose,
-    sum UTrans = -sum m (v_new - v_old), to round-off."""
-    case, cfg = dem_case(tmp_path, dt_cfd=PAPER_CFD, dt_dem=PAPER_DEM, n_procs=n_procs)
+    sum UTrans = -sum m (v_new - v_old), to round-off (with the volume
+    smoothing, to its solver's 1e-12)."""
+    case, cfg = dem_case(tmp_path, dt_cfd=PAPER_CFD, dt_dem=PAPER_DEM, n_procs=n_procs, smoothing_width=smoothing)
     with_forces(case, {"DiFeliceDrag": {"alphac": "alpha.water"}})
     rng = np.random.default_rng(3)
     pts = []  # 2.1 mm apart on a grid round the cut: some collide, none reach the wall
@@ -226,7 +278,7 @@ def test_momentum_balance(tmp_path, built, n_procs):
         np.testing.assert_allclose(after.momentum_source, -lost, atol=1e-10 * scale)
 
 
-@pytest.mark.parametrize("spread", ["divided", "axial-spline"])
+@pytest.mark.parametrize("spread", ["divided", "axial-spline", "divided-smoothed"])
 def test_crowe_sources_of_one_particle(tmp_path, built, spread):
     """A 0.5 mm bead at 0.5 m/s in still water, inside one core cell, no
     forces (its velocity stays): Re = 0.5*5e-4/nu = 249.5,
@@ -237,12 +289,18 @@ def test_crowe_sources_of_one_particle(tmp_path, built, spread):
     totals (S V_cell summed), spread as the bead's volume is but from where
     the bead was during the step: the sources' axial centre of mass lies
     below the volume's (the bead's end position) by at most the step's
-    travel, v dt = 0.1 mm."""
+    travel, v dt = 0.1 mm.  With the volume smoothing (a kernel of 4 d) the
+    totals are kept and reach beyond the bead's cell."""
     d, v = 0.5e-3, 0.5
-    case, cfg = dem_case(tmp_path, dt_cfd=PAPER_CFD, dt_dem=PAPER_DEM, volume_spread=spread)
+    smoothed = spread == "divided-smoothed"
+    case, cfg = dem_case(tmp_path, dt_cfd=PAPER_CFD, dt_dem=PAPER_DEM, volume_spread=spread.removesuffix("-smoothed"),
+                         smoothing_width=4.0 if smoothed else 0.0)
     state = contacts.evolve(case, [particle((0.8e-3, 0.8e-3, 0.3048), (0, 0, v), d=d)], steps=1, cells=True)[-1]
     sources = state.cells[state.cells[:, 5] > 0]
-    assert len(sources) == (1 if spread == "divided" else 3)
+    if smoothed:
+        assert len(sources) > 1
+    else:
+        assert len(sources) == (1 if spread == "divided" else 3)
     volume = sources[:, 3]
     mu, rho = WATER_VISCOSITY, RHO_DEMEVAL
     nu = mu / rho
@@ -253,8 +311,8 @@ def test_crowe_sources_of_one_particle(tmp_path, built, spread):
     assert (sources[:, 6] * volume).sum() == pytest.approx(rho * ceps3 * nu**2 * fp * v**2 / d, rel=1e-9)
     # Both sources sit where the particle's volume is, in its shares
     vp = math.pi * d**3 / 6
-    assert sources[:, 4].sum() == pytest.approx(vp, rel=1e-12)
-    if spread == "divided":
+    assert sources[:, 4].sum() == pytest.approx(vp, rel=1e-10 if smoothed else 1e-12)
+    if spread != "axial-spline":
         return
     z_volume = (sources[:, 4] * sources[:, 2]).sum() / vp
     assert z_volume == pytest.approx(0.3048 + v * PAPER_CFD, abs=1e-9)  # its end position, exactly

@@ -179,6 +179,8 @@ BAD_CONFIGS = [
     (lambda c: setattr(c, "seed", 1.5), "seed"),
     (lambda c: setattr(c, "pressure_gradient", "openfoam"), "pressure_gradient"),
     (lambda c: setattr(c, "volume_spread", "gaussian"), "volume_spread"),
+    (lambda c: setattr(c, "smoothing_width", -1.0), "smoothing_width"),
+    (lambda c: setattr(c, "smoothing_width", 11.0), "smoothing_width"),
     (lambda c: setattr(c, "lift_slip", "average"), "lift_slip"),
     (lambda c: setattr(c, "loth_spin", "free"), "loth_spin"),
     (lambda c: setattr(c, "modulation_slip", "mean-square"), "modulation_slip"),
@@ -263,6 +265,33 @@ def test_volume_spread_default_and_older_runs(tmp_path):
     assert casegen.read_config(case).volume_spread == "divided"
     old = make_config("smoke", volume_spread="divided")
     assert FoamFile(casegen.generate(old, tmp_path / "old") / "system" / "caseParameters")["volumeSpread"] == "divided"
+
+
+def test_smoothing_width_reaches_the_cloud_in_metres(tmp_path):
+    """No volume smoothing by default (every run before the option had none,
+    and a case.json without the field reads as none); a width in particle
+    diameters reaches the cloud's volumeSmoothing as sigma in m: 2 d_p of a
+    2 mm bead is 4 mm.  The run's default folder says so."""
+    import json
+
+    from foamlib import FoamFile
+
+    from pycase import casegen
+    from pycase.cli import _default_out
+    cfg = make_config("smoke")
+    assert cfg.smoothing_width == 0
+    case = casegen.generate(cfg, tmp_path / "none")
+    assert FoamFile(case / "system" / "caseParameters")["volumeSmoothingWidth"] == 0
+    assert "$volumeSmoothingWidth" in (case / "constant" / "kinematicCloudProperties").read_text()
+    record = json.loads((case / "case.json").read_text())
+    del record["config"]["smoothing_width"]
+    (case / "case.json").write_text(json.dumps(record))
+    assert casegen.read_config(case).smoothing_width == 0
+    wide = make_config("smoke", dp=2e-3, smoothing_width=2.0)
+    assert FoamFile(casegen.generate(wide, tmp_path / "wide") / "system" / "caseParameters")[
+        "volumeSmoothingWidth"] == pytest.approx(4e-3, rel=1e-12)
+    assert _default_out(wide).name.endswith("_smooth-2dp")
+    assert "_smooth" not in _default_out(cfg).name
 
 
 def test_readings_default_and_reach_the_dictionaries(tmp_path):

@@ -8,6 +8,9 @@
 #include "PstreamBuffers.H"
 #include "syncTools.H"
 #include "readChoice.H"
+#include "fvm.H"
+#include "fvMatrices.H"
+#include "zeroGradientFvPatchFields.H"
 
 namespace Foam
 {
@@ -93,6 +96,7 @@ Foam::pipeCfdDem::dividedCoupling::dividedCoupling
     ),
     mesh_(mesh),
     axialSpline_(false),
+    smoothingLengthSqr_(0),
     modulationMeanSlip_
     (
         readModulationMeanSlip(cloudProperties.subOrEmptyDict("solution"))
@@ -127,6 +131,7 @@ Foam::pipeCfdDem::dividedCoupling::dividedCoupling
     }
     setPlanes();
     setSpread(cloudProperties);
+    setSmoothing(cloudProperties);
 }
 
 
@@ -631,6 +636,77 @@ void Foam::pipeCfdDem::dividedCoupling::exchange
 }
 
 
+void Foam::pipeCfdDem::dividedCoupling::setSmoothing
+(
+    const dictionary& cloudProperties
+)
+{
+    const dictionary& dict = cloudProperties.subOrEmptyDict("volumeSmoothing");
+    const scalar width = dict.getOrDefault<scalar>("width", 0);
+    if (!(width >= 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "volumeSmoothing width " << width << " is not allowed; "
+            << "allowed: 0 (no smoothing) or the kernel's standard deviation "
+            << "in m, > 0" << exit(FatalIOError);
+    }
+    smoothingLengthSqr_ = sqr(width)/2;
+    if (width > 0)
+    {
+        Info<< "dividedCoupling: volumeSmoothing by implicit diffusion, "
+            << "sigma " << width << " m" << endl;
+    }
+}
+
+
+template<class Type>
+void Foam::pipeCfdDem::dividedCoupling::smooth
+(
+    const word& name,
+    Field<Type>& amount
+) const
+{
+    if (smoothingLengthSqr_ <= 0)
+    {
+        return;
+    }
+    // The amount's density, zero-gradient on every patch (processor patches
+    // take their own constraint type), so that the diffusion keeps the total
+    GeometricField<Type, fvPatchField, volMesh> density
+    (
+        IOobject
+        (
+            name,
+            mesh_.time().timeName(),
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh_,
+        dimensioned<Type>("zero", dimless, Zero),
+        zeroGradientFvPatchField<Type>::typeName
+    );
+    density.primitiveFieldRef() = amount/mesh_.V().field();
+    density.correctBoundaryConditions();
+    const DimensionedField<Type, volMesh> unsmoothed(density.internalField());
+
+    fvMatrix<Type> smoothingEqn
+    (
+        fvm::Sp(dimensionedScalar("one", dimless, 1), density)
+      - fvm::laplacian
+        (
+            dimensionedScalar("smoothingLengthSqr", dimArea, smoothingLengthSqr_),
+            density
+        )
+     ==
+        unsmoothed
+    );
+    smoothingEqn.solve(mesh_.solverDict("volumeSmoothing"));
+    amount = density.primitiveField()*mesh_.V().field();
+}
+
+
 void Foam::pipeCfdDem::dividedCoupling::beginSolid()
 {
     solidVolume_ = 0;
@@ -655,6 +731,7 @@ void Foam::pipeCfdDem::dividedCoupling::addSolid
 void Foam::pipeCfdDem::dividedCoupling::finishSolid()
 {
     exchange(remoteSolid_, solidVolume_);
+    smooth("solidFractionSmoothing", solidVolume_);
 }
 
 
@@ -702,6 +779,10 @@ void Foam::pipeCfdDem::dividedCoupling::finishSources
     exchange(remoteUCoeff_, UCoeff);
     exchange(remoteK_, kEnergy_);
     exchange(remoteEps_, epsEnergy_);
+    smooth("momentumTransferSmoothing", UTrans);
+    smooth("dragCoefficientSmoothing", UCoeff);
+    smooth("kSourceSmoothing", kEnergy_);
+    smooth("epsilonSourceSmoothing", epsEnergy_);
 }
 
 

@@ -43,6 +43,23 @@ Description
     method divided (the default when the entry is absent) is the plain
     divided method.
 
+    After the parts have been placed, the per-cell amounts (solid volume,
+    momentum transfer and its coefficient, Crowe's energies) can be smoothed
+    over a kernel wider than the cells (volumeSmoothing { width sigma; } in
+    the cloud's properties, sigma in m; absent or 0: none).  Each amount's
+    density phi0 = amount/V is replaced by the solution of one implicit
+    diffusion step,
+        phi - l^2 lap(phi) = phi0,   l^2 = sigma^2/2,
+    with zero-gradient walls, inlet and outlet, so that the amounts are kept
+    (the Laplacian's fluxes cancel between cells and vanish at the
+    boundary) and a point amount far from the boundary spreads with the
+    second moment 2 l^2 = sigma^2 in each direction (the operator's Fourier
+    symbol 1/(1 + l^2 k^2)).  Why: near the wall the cells are smaller than
+    the beads, so a bead's volume and forces fill a few thin cells; kernels
+    of 1.5-2 d_p are what CFD-DEM codes use there (Sun and Xiao, Int. J.
+    Multiphase Flow 72, 2015; docs/models.md, The fluid fraction).  The
+    solver of the step is fvSolution's volumeSmoothing.
+
     One object per mesh, registered under objectName; dividedCoupling::New
     finds or creates it.
 \*---------------------------------------------------------------------------*/
@@ -76,6 +93,9 @@ private:
     //- Spread parts along the axis by the quadratic B-spline
     //  (volumeSpread method axialSpline)
     bool axialSpline_;
+
+    //- l^2 of the volume smoothing (sigma^2/2, m^2); 0: none
+    scalar smoothingLengthSqr_;
 
     //- The cloud's solution entries, read once (the parcels ask every step)
     bool modulationMeanSlip_;
@@ -137,6 +157,15 @@ private:
 
     //- Read volumeSpread; for the spline, the cells' axial neighbours
     void setSpread(const dictionary& cloudProperties);
+
+    //- Read volumeSmoothing's width
+    void setSmoothing(const dictionary& cloudProperties);
+
+    //- Smooth a per-cell amount (this processor's cells, after the
+    //  processor exchange) by the implicit diffusion step; nothing
+    //  without volume smoothing
+    template<class Type>
+    void smooth(const word& name, Field<Type>& amount) const;
 
     //- Add weight w at location at (merged with an existing entry)
     static void append
@@ -214,6 +243,12 @@ public:
 
     //- The mesh's object, which must exist (created by the solver)
     static dividedCoupling& New(const fvMesh& mesh);
+
+    //- The volume smoothing's kernel width sigma (m); 0: none
+    scalar smoothingWidth() const
+    {
+        return Foam::sqrt(2*smoothingLengthSqr_);
+    }
 
     //- Whether parts are spread along the axis
     bool axialSpline() const
