@@ -34,6 +34,9 @@ nav:
       - "Table 2, paper mesh: the report": results/paper/report.md
       - Table 2 row 1, paper mesh, 4 s: results/paper-row1-4s/README.md
       - "paper mesh, row 1: the run": results/paper-row1-4s/results/report.md
+      - Volume smoothing, row 2: results/smoothing-row2/README.md
+      - "smoothing, quick, none: the run": results/smoothing-row2/quick-smooth0dp/results/report.md
+      - "smoothing, quick, 2 d_p: the run": results/smoothing-row2/quick-smooth2dp/results/report.md
       - Lift map, quick water run: results/lift-map-quick-water/README.md
       - Coupling interval, quick row 1: results/coupling-study-quick-1/README.md
       - Coupling interval, quick row 1, the report: results/coupling-study-quick-1/report.md

@@ -266,6 +266,30 @@ def profile_plane_particles(run_dir: Path, cfg) -> dict | None:
             "present_throughout_window": bool(window) and min(window.values()) > 0}
 
 
+def bead_centre_profile(run_dir: Path, cfg) -> dict | None:
+    """Where the beads are, by their centres: the bead centres in the slab
+    round the profile plane (slabSampler) counted in the profiles' equal-area
+    rings at each sample of the averaging window, each ring's count over the
+    mean ring's (1 everywhere for beads spread evenly over the section), with
+    its batch-means error.  The Eulerian alpha_p of profiles.csv is each
+    cell's share of bead volume and depends on how volume reaches the cells
+    (the spread, the smoothing); this does not.  None without slab samples
+    in the window or without beads in them."""
+    t_lo, t_hi = cfg.timing.average_start, cfg.timing.average_end
+    samples = {t: c for t, c in slab_samples(run_dir).items() if t_lo - 1e-9 <= t <= t_hi + 1e-9}
+    edges = equal_area_edges(cfg.sampling.n_bins)
+    radius = cfg.mesh.diameter / 2.0
+    counts = np.array([np.histogram(np.hypot(c["points"][:, 0], c["points"][:, 1]) / radius, bins=edges)[0]
+                       for c in samples.values()], dtype=float).reshape(-1, len(edges) - 1)
+    if not counts.sum():
+        return None
+    relative = counts / (counts.sum() / (len(samples) * counts.shape[1]))
+    stats = [batch_mean(relative[:, i]) for i in range(counts.shape[1])]
+    return {"r_over_R": np.sqrt(0.5 * (edges[1:] ** 2 + edges[:-1] ** 2)).tolist(),
+            "relative_density": [m for m, _ in stats], "relative_density_stderr": [e for _, e in stats],
+            "samples": len(samples), "beads_per_sample": float(counts.sum() / len(samples))}
+
+
 PLANE_PARTICLES_FILE = plots.PLANE_PARTICLES_FILE
 PLANE_PARTICLES_COLUMNS = ("t_s", "x_m", "y_m", "z_m", "Ux_m_s", "Uy_m_s", "Uz_m_s", "d_m")
 
@@ -336,6 +360,7 @@ def post_process(run_dir: Path, timings: dict | None = None) -> dict:
         },
         "in_situ_solids_fraction_profile_plane": area_mean(prof["alpha_p"])[0],
         "profile_plane_particles": profile_plane_particles(run_dir, cfg) if cfg.cv > 0 else None,
+        "bead_centres": bead_centre_profile(run_dir, cfg) if cfg.cv > 0 else None,
         "mean_slip_velocity_m_s": area_mean(np.array(prof["Uz_fluid_m_s"]) - np.array(prof["Uz_particle_m_s"]))[0],
         "collisions": collision_rates(steps, cfg) if steps is not None else None,
         "momentum_balance": balance,
@@ -431,7 +456,8 @@ def window_results(run_dir: Path, cfg, dest: Path) -> Path:
     summary = {"source_run": str(run_dir), "averaging_window_s": [cfg.timing.average_start, cfg.timing.average_end],
                "pressure": pressure,
                "collisions": collision_rates(collision_counts(run_dir), cfg) if cfg.cv > 0 else None,
-               "profile_plane_particles": profile_plane_particles(run_dir, cfg) if cfg.cv > 0 else None}
+               "profile_plane_particles": profile_plane_particles(run_dir, cfg) if cfg.cv > 0 else None,
+               "bead_centres": bead_centre_profile(run_dir, cfg) if cfg.cv > 0 else None}
     if cfg.cv > 0:
         write_plane_particles(run_dir, cfg, dest)
     atomic_write(Path(dest) / "results" / "summary.json", json.dumps(_clean(summary), indent=2) + "\n")

@@ -130,6 +130,36 @@ def test_profile_plane_particles_says_whether_the_window_had_particles(tmp_path)
     assert profile_plane_particles(tmp_path / "nothing", cfg) is None
 
 
+def test_bead_centre_profile_counts_centres_by_ring_against_the_mean_ring(tmp_path):
+    """Two equal-area rings (edges 0, R/sqrt(2), R; the smoke pipe's R):
+    samples with 3 beads in the inner ring and 1 in the outer, then 1 and 1,
+    then 2 and 0, within the window; one outside it with 4 outer beads.  The
+    mean ring holds 8/6 beads a sample, so the inner ring's relative density
+    is (3, 1, 2)/(4/3) = (2.25, 0.75, 1.5), mean 1.5, and the outer's
+    (0.75, 0.75, 0), mean 0.5.  None without beads."""
+    from pycase.post.results import bead_centre_profile
+
+    cfg = make_config("smoke")
+    cfg.sampling.n_bins = 2
+    cfg.timing.average_start, cfg.timing.average_end = 0.1, 0.2
+    radius = cfg.mesh.diameter / 2
+    inner, outer = 0.3 * radius, 0.9 * radius
+    folder = tmp_path / "postProcessing" / "lagrangian" / "kinematicCloud" / "slabSampler"
+    for t, radii in (("0.1", [inner] * 3 + [outer]), ("0.15", [inner, -outer]), ("0.2", [inner, -inner]),
+                     ("0.25", [outer] * 4)):
+        (folder / t).mkdir(parents=True)
+        rows = "".join(f"{r} 0 0.3 0 0 4.5 0.002\n" for r in radii)
+        (folder / t / "particles.dat").write_text("# x y z Ux Uy Uz d\n" + rows)
+    profile = bead_centre_profile(tmp_path, cfg)
+    assert profile["samples"] == 3 and profile["beads_per_sample"] == pytest.approx(8 / 3)
+    assert profile["r_over_R"] == pytest.approx([0.5, math.sqrt(0.75)])
+    assert profile["relative_density"] == pytest.approx([1.5, 0.5])
+    for t in ("0.1", "0.15", "0.2"):
+        (folder / t / "particles.dat").write_text("# x y z Ux Uy Uz d\n")
+    assert bead_centre_profile(tmp_path, cfg) is None
+    assert bead_centre_profile(tmp_path / "nothing", cfg) is None
+
+
 def test_ring_means():
     r = np.array([0.1, 0.2, 0.8, 0.9, 0.95])
     v = np.array([1.0, 3.0, 10.0, 20.0, 30.0])
