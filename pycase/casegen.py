@@ -245,10 +245,12 @@ def stored_config(record: dict) -> CaseConfig:
     """The case of a case.json record.  A run written before an option
     existed ran with what it had: OpenFOAM's rho_f V DU_f/Dt before the
     pressure-gradient option, the plain divided method before the volume
-    spread; its case says so, and resuming it keeps them."""
+    spread, OpenFOAM's DEM loop before the flat one; its case says so, and
+    resuming it keeps them."""
     data = dict(record["config"])
     data.setdefault("pressure_gradient", "carrier-acceleration")
     data.setdefault("volume_spread", "divided")
+    data.setdefault("dem_loop", "openfoam")
     return CaseConfig.from_dict(data)
 
 

@@ -15,6 +15,7 @@ import math
 from pathlib import Path
 
 from .atomic import atomic_write
+from .casegen import read_config
 from .post.results import IMPACT_BANDS_M_S, MID_RADIUS
 from .studies import AGAINST_THE_LAST, STUDIES
 from .verdicts import (P_SIGMAS, SIGMAS, figure_links, impact_table, markdown_table, pm, pm_of, quantity, shape_table,
@@ -132,6 +133,17 @@ def _table_section(heading: str, text: str, header: list[str], rows: list[list[s
     return [f"## {heading}", "", text, ""] + markdown_table(header, rows) + [""]
 
 
+def models_line(cfg) -> str:
+    """The run's model choices and readings (docs/models.md), so that runs
+    differing in them are told apart from their reports."""
+    smoothing = f"{cfg.smoothing_width:g} d_p" if cfg.smoothing_width else "none"
+    loop = f"{cfg.dem_loop} (wall {cfg.flat_wall})" if cfg.dem_loop == "flat" else cfg.dem_loop
+    modulation = f"on (slip {cfg.modulation_slip})" if cfg.turbulence_modulation else "off"
+    return (f"Models: lift {cfg.lift} (slip {cfg.lift_slip}, Loth spin {cfg.loth_spin}); modulation {modulation}; "
+            f"pressure-gradient force {cfg.pressure_gradient}; volume spread {cfg.volume_spread}, smoothing "
+            f"{smoothing}; DEM loop {loop}; wall function {cfg.wall_function}")
+
+
 def report(path: Path) -> Path:
     """Write report.md for a run directory or a study folder; return its path."""
     path = Path(path)
@@ -142,7 +154,8 @@ def report(path: Path) -> Path:
         lines += [f"# Run {path.name}", "",
                   f"C_v {inputs['cv'] * 100:g} %, U_f {inputs['uf_m_s']:g} m/s, d {inputs['dp_m'] * 1e3:g} mm, "
                   f"preset {inputs['preset']}; simulated {s['simulated_time_s']:g} s, averaged over "
-                  f"{s['averaging_window_s'][0]:g}–{s['averaging_window_s'][1]:g} s; commit {s.get('git_commit')}", ""]
+                  f"{s['averaging_window_s'][0]:g}–{s['averaging_window_s'][1]:g} s; commit {s.get('git_commit')}", "",
+                  models_line(read_config(path)), ""]
         c = s.get("collisions") or {}
         m = s.get("momentum_balance") or {}
 

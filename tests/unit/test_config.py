@@ -263,6 +263,9 @@ def test_volume_spread_default_and_older_runs(tmp_path):
     del record["config"]["volume_spread"]
     (case / "case.json").write_text(json.dumps(record))
     assert casegen.read_config(case).volume_spread == "divided"
+    del record["config"]["dem_loop"]  # before the flat loop: OpenFOAM's was the only one
+    (case / "case.json").write_text(json.dumps(record))
+    assert casegen.read_config(case).dem_loop == "openfoam"
     old = make_config("smoke", volume_spread="divided")
     assert FoamFile(casegen.generate(old, tmp_path / "old") / "system" / "caseParameters")["volumeSpread"] == "divided"
 
