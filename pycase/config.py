@@ -280,7 +280,7 @@ class CaseConfig(_Schema):
         "axial-spline", VOLUME_SPREADS, "how a particle's volume reaches the cells", "unknown volume spread")
     smoothing_width: float = _field(0.0, "width of the diffusion smoothing of the solids fraction and the exchange "
                                          "fields after the spread: the kernel's standard deviation in particle "
-                                         "diameters (0: none; docs/models.md, The fluid fraction)",
+                                         "diameters (0: none; docs/models.md, The volume smoothing)",
                                     "smoothing width out of range", "0 (none) or up to 10 particle diameters",
                                     ge=0, le=10)
     # Readings the paper leaves open (docs/models.md, Readings of the lift, and
