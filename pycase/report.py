@@ -18,7 +18,7 @@ from .atomic import atomic_write
 from .casegen import read_config
 from .post.results import IMPACT_BANDS_M_S, MID_RADIUS
 from .studies import AGAINST_THE_LAST, STUDIES
-from .verdicts import (P_SIGMAS, SIGMAS, figure_links, impact_table, markdown_table, pm, pm_of, quantity, shape_table,
+from .verdicts import (P_SIGMAS, SIGMAS, bead_centre_table, figure_links, impact_table, markdown_table, pm, pm_of, quantity, shape_table,
                        status_words, study_record, summary_of)
 
 # A convergence study's heading and the reference its runs are set against
@@ -210,6 +210,14 @@ def report(path: Path) -> Path:
                       "errors. u_RMS = √(2k/3) on the rings; in brackets its change against water alone at the same "
                       f"U_f. The mid-radius ring is the one nearest r/R = {MID_RADIUS:g}.", ""]
             lines += shape_table(path) + [""]
+            beads = bead_centre_table(path)
+            if beads:
+                lines += ["### Where the bead centres are", "",
+                          "The bead centres in the slab round the profile plane at each sample of the averaging "
+                          "window, counted in the same equal-area rings, each ring's count over the mean ring's: 1 "
+                          "everywhere for beads spread evenly over the section (docs/run-directory.md, "
+                          "bead_centres). Unlike α_p it does not depend on how a bead's volume reaches the cells. "
+                          "No centre lies in the wall ring when it is thinner than a bead radius.", ""] + beads + [""]
             impacts = impact_table(path)
             if impacts:
                 lines += ["### Contacts by normal impact speed", "",

@@ -283,6 +283,22 @@ def impact_table(folder: Path) -> list[str]:
     return markdown_table(["run", "contacts"] + heads, rows) if rows else []
 
 
+def bead_centre_table(folder: Path) -> list[str]:
+    """The per-run table of where the bead centres are (summary.json
+    bead_centres, post.results.bead_centre_profile): each ring's count of
+    bead centres in the profile slab over the mean ring's; empty when no run
+    has them (runs post-processed before they were counted)."""
+    rows, rings = [], None
+    for name in finished_runs(folder):
+        beads = summary_of(folder / name).get("bead_centres")
+        if not beads:
+            continue
+        rings = rings or beads["r_over_R"]
+        rows.append([name, f"{beads['beads_per_sample']:.0f}"] +
+                    [pm(m, e) for m, e in zip(beads["relative_density"], beads["relative_density_stderr"])])
+    return markdown_table(["run", "beads a sample"] + [f"r/R {r:.2f}" for r in rings], rows) if rows else []
+
+
 def figure_links(folder: Path, base: Path) -> list[str]:
     """Markdown links to the PNG figures in `folder`, relative to `base` (where report.md lies)."""
     return [f"![{p.stem}]({p.relative_to(base).as_posix()})" for p in sorted(folder.glob("*.png"))]
