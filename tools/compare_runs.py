@@ -24,7 +24,7 @@ RINGS = (("centre ring", 0), ("ring inside the wall ring", -2), ("wall ring", -1
 
 
 def _run(spec: str) -> tuple[str, Path]:
-    label, sep, path = spec.partition("=")
+    label, sep, path = spec.rpartition("=")  # the label may hold "=", the path not
     if not sep:
         raise argparse.ArgumentTypeError(f"{spec!r}: expected LABEL=RUN_DIR")
     return label, Path(path)
