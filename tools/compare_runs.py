@@ -10,14 +10,12 @@ and pw in the collision window, and pw by normal impact speed band
 (pycase.post.results.impact_bands) over --window (default: each run's own
 averaging window).  Numbers are the files' own, rounded by pycase.verdicts.pm."""
 import argparse
-import csv
-import json
 import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from pycase.post.results import impact_bands  # noqa: E402
-from pycase.verdicts import pm  # noqa: E402
+from pycase.verdicts import pm, profiles_of, summary_of  # noqa: E402
 
 
 RINGS = (("centre ring", 0), ("ring inside the wall ring", -2), ("wall ring", -1))
@@ -31,7 +29,7 @@ def _run(spec: str) -> tuple[str, Path]:
 
 
 def rows_of(run: Path, window: tuple[float, float] | None) -> dict[str, str]:
-    summary = json.loads((run / "results" / "summary.json").read_text())
+    summary = summary_of(run)
     out = {}
     p = summary["pressure"]
     out["I_total (–)"] = pm(p["I_total"], p["I_total_stderr"])
@@ -42,15 +40,13 @@ def rows_of(run: Path, window: tuple[float, float] | None) -> dict[str, str]:
                                     m["frictional_gradient_from_tau_w_Pa_m_stderr"])
     if "in_situ_solids_fraction_profile_plane" in summary:
         out["in-situ α_p at the profile plane (–)"] = f"{summary['in_situ_solids_fraction_profile_plane']:.4g}"
-    with open(run / "results" / "profiles.csv") as f:
-        profile = list(csv.DictReader(f))
+    profile = profiles_of(run)
     # The meshes' presets differ in their number of rings: the centre ring,
     # the one inside the wall ring (the outermost that bead centres reach)
     # and the wall ring, each with its r/R
     for name, i in RINGS:
-        ring = profile[i]
-        out[f"α_p, {name} (–)"] = f"{pm(float(ring['alpha_p']), float(ring['alpha_p_stderr']))} " \
-                                  f"(r/R {float(ring['r_over_R']):.2f})"
+        out[f"α_p, {name} (–)"] = f"{pm(profile['alpha_p'][i], profile['alpha_p_stderr'][i])} " \
+                                  f"(r/R {profile['r_over_R'][i]:.2f})"
     beads = summary.get("bead_centres")
     for name, i in RINGS[:2] if beads else ():
         out[f"bead centres, {name} (–)"] = f"{pm(beads['relative_density'][i], beads['relative_density_stderr'][i])}"
