@@ -171,6 +171,66 @@ def not_at_the_plane(runs: dict[str, dict]) -> str | None:
     return "no particles at the profile plane for the whole averaging window: " + ", ".join(missing)
 
 
+# How far the profile plane's bead count must rise from the averaging
+# window's first half to its second to call the pipe still filling there:
+# 3 combined standard errors, not SIGMAS, because the check runs on every run
+# of a study and a steady run would be flagged at 2 in one case of 44
+# (one-sided), at 3 in one of 740; a pipe filling during the window rises by
+# far more (quick's 0.6 s runs: 136 -> 172 beads over 0.1 s at C_v 5 %)
+FILLING_SIGMAS = 3.0
+
+
+def plane_filling(record: dict) -> tuple[Quantity, Quantity] | None:
+    """The mean bead count at the profile plane over the first and the
+    second half of the averaging window (profile_plane_particles'
+    window_counts), each with its standard error: the larger of the samples'
+    own scatter and a Poisson count's (the square root of the mean over the
+    samples; it stands in where a half has too few samples for its scatter
+    to say anything).  None with fewer than two samples."""
+    counts = np.asarray(record.get("window_counts") or [], dtype=float)
+    half = len(counts) // 2
+    if half < 1:
+        return None
+
+    def mean_of(part: np.ndarray) -> Quantity:
+        scatter = part.std(ddof=1) / math.sqrt(len(part)) if len(part) > 1 else 0.0
+        return Quantity(float(part.mean()), max(scatter, math.sqrt(part.mean() / len(part))))
+
+    return mean_of(counts[:half]), mean_of(counts[-half:])
+
+
+def still_filling(runs: dict[str, dict]) -> str | None:
+    """Which runs ({label: summary}) were still filling at the profile plane
+    during the averaging window (its bead count rising from the window's
+    first half to its second by more than FILLING_SIGMAS combined errors), so
+    that their window averages part of the pipe's filling; None when none
+    was.  The paper's U_f 1.5 m/s run is the one at risk: its first beads
+    reach the plane at about 1.6 s, against a window from 2 s."""
+    rising = []
+    for label, summary in runs.items():
+        halves = plane_filling(summary.get("profile_plane_particles") or {})
+        if halves is None:
+            continue
+        first, second = halves
+        step = second.minus(first)
+        if step.value > FILLING_SIGMAS * step.error:
+            rising.append(f"{label} ({pm_of(first)} beads in the window's first half, {pm_of(second)} "
+                          f"in its second)")
+    if not rising:
+        return None
+    return ("still filling at the profile plane during the averaging window, to be extended with "
+            "run-case run --resume RUN_DIR --end-time S: " + ", ".join(rising))
+
+
+def window_problems(runs: dict[str, dict]) -> str | None:
+    """Why the averaging window of some of `runs` ({label: summary}) does not
+    describe the developed flow (no particles at the plane for part of it,
+    or the pipe still filling there), as a report's evidence; None when
+    every run's does."""
+    found = [why for why in (not_at_the_plane(runs), still_filling(runs)) if why]
+    return "; ".join(found) or None
+
+
 def finished_runs(folder: Path) -> dict[str, dict]:
     """summary.csv's lines of the runs with results, by run name (failed,
     interrupted or not started ones have none)."""

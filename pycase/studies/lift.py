@@ -9,7 +9,7 @@ import numpy as np
 
 from .. import plots
 from ..config import make_config
-from ..verdicts import (finished_runs, greater, is_water_run, labelled, not_at_the_plane, profile_q, profiles_of,
+from ..verdicts import (finished_runs, greater, is_water_run, labelled, window_problems, profile_q, profiles_of,
                         summary_of, without_results)
 from .base import PAPER_CONCLUSIONS, PlannedRun, RunResult, Study, Verdicts, case_of, case_options, finished, \
     run_plan, timing_options, water_run, write_study_record, write_summary
@@ -76,10 +76,10 @@ def lift_checks(folder: Path) -> list[tuple[str, str, str]]:
         return [("lift comparison", without_results(folder, ["lift-none", "lift-saffman-magnus", "lift-loth"]),
                  "inconclusive")]
     prof = {name: profiles_of(folder / name) for name in lines}
-    absent = not_at_the_plane({f"run {name}": summary_of(folder / name) for name in lines
+    problems = window_problems({f"run {name}": summary_of(folder / name) for name in lines
                                if not is_water_run(name)})
-    if absent:
-        return [("lift comparison", absent, "inconclusive")]
+    if problems:
+        return [("lift comparison", problems, "inconclusive")]
 
     def centre(name):
         return profile_q(prof[name], "alpha_p", 0)

@@ -8,7 +8,7 @@ from pathlib import Path
 from .. import plots
 from ..config import TABLE2, ConfigError, make_config
 from ..verdicts import (U_RMS_RINGS, WATER_RUN, area_mean_q, change, collision_q, finished_runs, greater, is_water_run,
-                        not_at_the_plane, pm_of, pressure_q, profile_q, profiles_of, study_record, summary_of, trend,
+                        window_problems, pm_of, pressure_q, profile_q, profiles_of, study_record, summary_of, trend,
                         water_of, without_results)
 from .base import PlannedRun, RunResult, Study, Verdicts, case_of, case_options, finished, rows_of, \
     run_plan, timing_options, water_run, write_study_record, write_summary
@@ -101,9 +101,9 @@ def modulation_checks(folder: Path) -> list[tuple[str, str, str]]:
     lines = finished_runs(folder)
     checks = []
     data = {name: (summary_of(folder / name), profiles_of(folder / name)) for name in lines}
-    absent = not_at_the_plane({f"run {name}": s for name, (s, _) in data.items() if not is_water_run(name)})
-    if absent:
-        return [("modulation comparison", absent, "inconclusive")]
+    problems = window_problems({f"run {name}": s for name, (s, _) in data.items() if not is_water_run(name)})
+    if problems:
+        return [("modulation comparison", problems, "inconclusive")]
 
     def compare(what, a_name, b_name, get, unit="", words=("higher", "lower")):
         a, b = get(*data[a_name]), get(*data[b_name])

@@ -8,7 +8,7 @@ from pathlib import Path
 
 from .. import plots
 from ..config import TABLE2, ConfigError, make_config
-from ..verdicts import (Quantity, area_mean_q, collision_onset, collision_q, greater, markdown_table, not_at_the_plane,
+from ..verdicts import (Quantity, area_mean_q, collision_onset, collision_q, greater, markdown_table, window_problems,
                         pm, pm_of, pressure_q, profile_q, profiles_of, slurry_estimate, summary_of, trend,
                         without_results)
 from .base import PAPER_CONCLUSIONS, PlannedRun, RunResult, Study, Verdicts, as_found, finished, rows_of, run_plan, \
@@ -91,16 +91,16 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
     def evidence(values: list[Quantity], unit="") -> str:
         return " → ".join(pm_of(q, unit) for q in values)
 
-    judged = {}  # the groups whose runs all have results with particles at the plane
+    judged = {}  # the groups whose runs all have results over a developed window
     for name, what in (("cv", "C_v 1 → 2.5 → 5 %"), ("uf", "U_f 1.5 → 3 → 4.5 m/s"), ("dp", "d 1 → 1.5 → 2 mm")):
         data = group(name)
         if data is None:
             names = [lines[row]["run"] if row in lines else f"row{row}" for row in TABLE2_GROUPS[name][0]]
             checks.append((f"{what}: trends", without_results(folder, names), "inconclusive"))
             continue
-        absent = not_at_the_plane({f"row {row}": s for row, (s, _) in zip(TABLE2_GROUPS[name][0], data)})
-        if absent:
-            checks.append((f"{what}: trends", absent, "inconclusive"))
+        problems = window_problems({f"row {row}": s for row, (s, _) in zip(TABLE2_GROUPS[name][0], data)})
+        if problems:
+            checks.append((f"{what}: trends", problems, "inconclusive"))
             continue
         judged[name] = data
         i_total = [pressure_q(s, "I_total") for s, _ in data]
@@ -145,8 +145,8 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
         checks.append((what, ", ".join(f"{k}: {pm_of(q)}" for k, q in ranges.items()),
                        trend(order)))
     else:
-        checks.append((what, "a group has runs missing, failed or without particles at the profile plane",
-                       "inconclusive"))
+        checks.append((what, "a group has runs missing, failed, without particles at the profile plane or "
+                       "still filling there", "inconclusive"))
     return checks
 
 

@@ -468,6 +468,51 @@ def test_a_group_whose_particles_had_not_reached_the_plane_is_inconclusive(tmp_p
     assert "| I changes most with U_f, least with d (range of I over each group) | a group has runs missing" in text
 
 
+def test_plane_filling_hand_numbers():
+    """The window's halves of the profile plane's bead count, each mean with
+    the larger of its scatter's error and a Poisson count's (hand numbers)."""
+    # Scatter beats Poisson: 10, 20 -> mean 15, std 7.071, error 7.071/sqrt 2 = 5;
+    # Poisson sqrt(15/2) = 2.74.  Second half 30, 30: scatter 0, Poisson sqrt(30/2) = 3.873
+    first, second = verdicts.plane_filling({"window_counts": [10, 20, 30, 30]})
+    assert (first.value, first.error) == pytest.approx((15.0, 5.0))
+    assert (second.value, second.error) == pytest.approx((30.0, math.sqrt(15.0)))
+    # An odd count leaves the middle sample out; one sample tells nothing
+    first, second = verdicts.plane_filling({"window_counts": [4, 100, 9]})
+    assert (first.value, first.error, second.value, second.error) == pytest.approx((4, 2, 9, 3))
+    assert verdicts.plane_filling({"window_counts": [7]}) is None
+    assert verdicts.plane_filling({}) is None
+
+
+def test_a_run_still_filling_at_the_plane_is_named_and_a_steady_one_is_not():
+    """The paper row 1 run's published counts (2-4 s, 41 samples: 35.8 then
+    34.6 beads) are steady; quick's C_v 5 % at 0.6 s (136 -> 172 beads in
+    0.1 s, the pipe filling) rises by 36 against a combined Poisson error of
+    hypot(sqrt 136, sqrt 172) = 17.6: 2.05 errors, below FILLING_SIGMAS (3),
+    so two samples cannot call it; a rise of 100 -> 200 over ten samples a
+    half can (100 against hypot(sqrt 10, sqrt 20) = 5.5)."""
+    published = Path(__file__).parents[2] / "docs" / "results" / "paper" / "row1" / "results" / "summary.json"
+    steady = json.loads(published.read_text())
+    assert verdicts.still_filling({"row 1": steady}) is None
+    few = {"profile_plane_particles": {"window_counts": [136, 150, 172]}}
+    assert verdicts.still_filling({"quick C_v 5 %": few}) is None
+    filling = {"profile_plane_particles": {"window_counts": [100] * 10 + [200] * 10,
+                                           "present_throughout_window": True}}
+    why = verdicts.still_filling({"row 1": steady, "row 4": filling})
+    assert why.startswith("still filling at the profile plane during the averaging window")
+    assert "row 4 (100.0 ± 3.2 beads in the window's first half, 200.0 ± 4.5 in its second)" in why
+    assert "row 1" not in why
+    # A falling count is not a filling pipe
+    assert verdicts.still_filling({"row 4": {"profile_plane_particles": {"window_counts": [200] * 10 + [100] * 10}}}) \
+        is None
+    # Both reasons together, as the reports give them
+    absent = {"profile_plane_particles": {"window_counts": [0, 0], "present_throughout_window": False,
+                                          "first_sample_with_particles_s": None}}
+    both = verdicts.window_problems({"row 4": filling, "row 5": absent})
+    assert both.startswith("no particles at the profile plane for the whole averaging window: row 5 (none by the end); "
+                           "still filling")
+    assert verdicts.window_problems({"row 1": steady}) is None
+
+
 def test_mesh_study_meshes_are_the_papers():
     # The paper's meshes: about 6e4, 9e4 and 1.1e5 cells
     from pycase.mesh import ogrid
