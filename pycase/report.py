@@ -75,6 +75,27 @@ def _cost_rows(table: list[dict]) -> list[list[str]]:
     return rows
 
 
+def _windows_line(folder: Path, table: list[dict]) -> list[str]:
+    """Which window each finished run of a study is averaged over: one
+    sentence when all share it, each window with its runs when a run was
+    continued to a later end time (Run.finished takes such a run as the
+    study's own)."""
+    windows: dict[tuple, list[str]] = {}
+    for name in dict.fromkeys(line["run"] for line in table if line["status"] in ("done", "skipped")):
+        summary = summary_of(folder / name)
+        key = (*summary["averaging_window_s"], summary["simulated_time_s"])
+        windows.setdefault(key, []).append(name)
+    if not windows:
+        return []
+    if len(windows) == 1:
+        (lo, hi, end), = windows
+        return [f"Every run is averaged over {lo:g}–{hi:g} s of its {end:g} s.", ""]
+    parts = [f"{', '.join(names)} over {lo:g}–{hi:g} s of {end:g} s" for (lo, hi, end), names in windows.items()]
+    return ["The runs' averaging windows differ: " + "; ".join(parts) + ". A run continued to a later end time "
+            "(`run-case run --resume RUN_DIR --end-time S`, e.g. one still filling at the profile plane over its "
+            "planned window) is averaged over its own window.", ""]
+
+
 def _wall_rows(table: list[dict]) -> list[list[str]]:
     """summary.csv's solver times as the report's cost table: one line per
     run (a run shared by Table 2 rows once)."""
@@ -202,6 +223,7 @@ def report(path: Path) -> Path:
         lines += [f"# {title}: {path.name}", "",
                   f"SIGMAS = {SIGMAS:g}: a step of a trend counts when it exceeds {SIGMAS:g} combined standard "
                   "errors (batch means).", ""]
+        lines += _windows_line(path, table)
         lines += markdown_table(*_summary_table(table)) + [""]
         if verdicts.shapes:
             lines += ["## Where the solids sit, how they collide, how turbulent the water is", "",

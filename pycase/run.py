@@ -36,6 +36,15 @@ def same_case(a: CaseConfig, b: CaseConfig) -> bool:
     return identity(a) == identity(b)
 
 
+def same_but_timing(a: CaseConfig, b: CaseConfig) -> bool:
+    """The same case but for its end time and averaging window (RETIMING)."""
+    untimed = [CaseConfig.from_dict(c.to_dict()) for c in (a, b)]
+    for c in untimed:
+        for group, key in RETIMING:
+            setattr(getattr(c, group), key, 0.0)
+    return same_case(*untimed)
+
+
 class Run:
     """A run directory, with the case it holds or is to hold.
 
@@ -74,9 +83,27 @@ class Run:
 
     @property
     def finished(self) -> bool:
-        """Its results are written and its latest time is the case's end time."""
+        """Its results are written and its latest time is the case's end time,
+        or the directory holds the case continued to a later end time and
+        finished there (`run-case run --resume DIR --end-time S`, e.g. a study's
+        run still filling at the profile plane over its planned window): a
+        study takes that run as its own, averaged over the run's window."""
         stored = self.stored_config
-        return stored is not None and same_case(stored, self.config) and is_finished(self.path, self.config)
+        if stored is None:
+            return False
+        if same_case(stored, self.config):
+            return is_finished(self.path, self.config)
+        return self.continued is not None and is_finished(self.path, stored)
+
+    @property
+    def continued(self) -> CaseConfig | None:
+        """The directory's case when it is this case continued to a later end
+        time (`run-case run --resume DIR --end-time S`), else None: a study
+        resumes such a run to that end time, not back to its own."""
+        stored = self.stored_config
+        if stored is None or same_case(stored, self.config) or not same_but_timing(stored, self.config):
+            return None
+        return stored if stored.timing.end_time > self.config.timing.end_time else None
 
     def retimes(self) -> bool:
         """Whether the case continues the directory's run to another end time
@@ -91,11 +118,7 @@ class Run:
                               "a new directory, or the same inputs to resume this one")
         if same_case(existing, self.config):
             return False
-        untimed = [CaseConfig.from_dict(c.to_dict()) for c in (existing, self.config)]
-        for c in untimed:
-            for group, key in RETIMING:
-                setattr(getattr(c, group), key, 0.0)
-        if not same_case(*untimed):
+        if not same_but_timing(existing, self.config):
             raise ConfigError("out", str(self.path), "directory exists and holds another case",
                               "a new directory, or the same inputs to resume this one")
         written = self.latest_time

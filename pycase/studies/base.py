@@ -101,7 +101,9 @@ def run_plan(plan: list[PlannedRun], folder: Path, jobs: int = 1, quiet: bool = 
         _update_study_json(folder, **_options.get())
     how = slurm.dispatch()
     if isinstance(how, slurm.Submission):  # run-case <study> --slurm: batch jobs run them (raises Submitted)
-        slurm.submit_plan(plan, folder, how, prepare=lambda run, out: Run(out, run.cfg).prepare(),
+        # a run continued to a later end time is prepared as it is (Run.continued)
+        slurm.submit_plan(plan, folder, how,
+                          prepare=lambda run, out: Run(out, Run(out, run.cfg).continued or run.cfg).prepare(),
                           finished=lambda run, out: Run(out, run.cfg).finished, log=log)
 
     def one(run: PlannedRun) -> RunResult:
@@ -116,8 +118,10 @@ def run_plan(plan: list[PlannedRun], folder: Path, jobs: int = 1, quiet: bool = 
             log(f"run-case: {run.name}: not finished ({state})")
             return RunResult(run, out, "failed", f"not finished: {state}")
         try:
-            log(f"run-case: {run.name}: {run.label} ({'resuming' if out.exists() else 'starting'})")
-            summary = Run(out, run.cfg).run(quiet=quiet, log=log, status_log=log)
+            continued = Run(out, run.cfg).continued  # the run continued to a later end time: resumed to that
+            log(f"run-case: {run.name}: {run.label} ({'resuming' if out.exists() else 'starting'}"
+                + (f" to its continued end time {continued.timing.end_time:g} s)" if continued else ")"))
+            summary = Run(out, continued or run.cfg).run(quiet=quiet, log=log, status_log=log)
         except runner.Interrupted as e:
             log(f"run-case: {run.name}: interrupted: {e}")
             return RunResult(run, out, "interrupted", str(e).splitlines()[0])

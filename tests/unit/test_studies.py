@@ -728,6 +728,42 @@ def test_a_run_continues_to_a_later_end_time_and_keeps_its_old_results(tmp_path,
     assert cli.main(["run", "--preset", "smoke", "--quiet", "--out", str(other), "--end-time", "0.3"]) == 2
 
 
+def test_a_study_takes_its_run_continued_to_a_later_end_time(tmp_path, fake, capsys):
+    """A study's run continued past the study's end time (run-case run --resume
+    RUN --end-time S, as a run still filling at the profile plane is) is the
+    study's run, finished, over its own window; the report says which window
+    each run is averaged over.  Continued only part way, it is not finished,
+    and the study resumes it to its continued end time, not back to its own."""
+    from pycase.run import Run
+    solver = fake()
+    folder = tmp_path / "t2"
+    assert cli.main(["table2", "--preset", "smoke", "--rows", "1,4", "--out", str(folder)]) == 0
+    assert cli.main(["report", str(folder)]) == 0
+    assert "Every run is averaged over 0.1–0.2 s of its 0.2 s." in (folder / "report.md").read_text()
+    planned = next(run for run in studies.table2_plan("smoke") if run.name == "row4").cfg
+    assert cli.main(["run", "--resume", str(folder / "row4"), "--quiet", "--end-time", "0.3", "--window", "0.1"]) == 0
+    assert Run(folder / "row4", planned).finished
+    solver.calls.clear()
+    assert cli.main(["table2", "--resume", str(folder), "--rows", "4"]) == 0
+    assert solver.calls == []  # nothing ran again
+    lines = {line["row"]: line for line in read_summary(folder)}
+    assert (lines["4"]["status"], lines["4"]["simulated_time_s"]) == ("skipped", "0.3")
+    assert cli.main(["report", str(folder)]) == 0
+    text = (folder / "report.md").read_text()
+    assert "The runs' averaging windows differ: row1 over 0.1–0.2 s of 0.2 s; row4 over 0.2–0.3 s of 0.3 s." in text
+    # Another case in the directory is not the study's run, however long it ran
+    other = make_config("smoke", table2_row=5)
+    assert not Run(folder / "row4", other).finished
+    # A continuation not yet finished is not the study's run either
+    (folder / "row4" / "0.3").rmdir()
+    assert not Run(folder / "row4", planned).finished
+    capsys.readouterr()
+    assert cli.main(["table2", "--resume", str(folder), "--rows", "4"]) == 0
+    assert "row4: C_v 2.5 %, U_f 1.5 m/s, d 2 mm (resuming to its continued end time 0.3 s)" in capsys.readouterr().out
+    assert solver.calls == ["row4"] and (folder / "row4" / "0.3").is_dir()
+    assert casegen.read_config(folder / "row4").timing.end_time == pytest.approx(0.3)
+
+
 def test_resume_warns_when_the_case_files_or_the_build_changed(tmp_path):
     """A resumed run keeps the dictionaries it was generated with: a template
     change since then (here fvSchemes edited) or another solver build is said."""
