@@ -107,6 +107,8 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
         centre = [profile_q(p, "alpha_p", 0) for _, p in data]
         pp = [collision_q(s, "pp_window") for s, _ in data]
         pw = [collision_q(s, "pw_window") for s, _ in data]
+        core_water = [profile_q(p, "Uz_fluid_m_s", 0) for _, p in data]
+        core_beads = [profile_q(p, "Uz_particle_m_s", 0) for _, p in data]
         if name == "cv":
             checks += [
                 (f"{what}: I rises", evidence(i_total), trend(i_total)),
@@ -114,6 +116,12 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
                 (f"{what}: u_RMS falls (area mean)", evidence([area_mean_q(p, "u_rms_m_s") for _, p in data], " m/s"),
                  trend([area_mean_q(p, "u_rms_m_s") for _, p in data], rising=False)),
                 (f"{what}: particle-particle collisions rise", evidence(pp, " /s"), trend(pp)),
+                (f"{what}: particle-wall collisions rise", evidence(pw, " /s"), trend(pw)),
+                # "in the core, not at the wall": the centre ring's
+                (f"{what}: water axial velocity in the core falls (centre ring)", evidence(core_water, " m/s"),
+                 trend(core_water, rising=False)),
+                (f"{what}: particle axial velocity in the core falls (centre ring)", evidence(core_beads, " m/s"),
+                 trend(core_beads, rising=False)),
             ]
         elif name == "uf":
             near_wall = [profile_q(p, "u_rms_m_s", -1) for _, p in data]

@@ -422,6 +422,14 @@ def test_report_of_matrix_and_run(tmp_path, fake):
     # (shown); its range over C_v (0.4) exceeds that over U_f (0.18): the paper's
     # "I changes most with U_f" is contradicted by these numbers
     assert "| C_v 1 → 2.5 → 5 %: I rises | 1.303 ± 0.010 → 1.453 ± 0.010 → 1.703 ± 0.010 | shown |" in text
+    # The fake's pw is 50 +- 3 /s in every run (no trend), and its profiles are
+    # all C_v (1 - r^2) +- 0.001: the centre ring's water velocity 0.91 C_v rises
+    # with C_v (0.0091 -> 0.0228 -> 0.0455), so "falls in the core" is contradicted
+    assert "| C_v 1 → 2.5 → 5 %: particle-wall collisions rise | 50.0 ± 3.0 /s → 50.0 ± 3.0 /s → 50.0 ± 3.0 /s " \
+           "| inconclusive |" in text
+    assert "| C_v 1 → 2.5 → 5 %: water axial velocity in the core falls (centre ring) | 0.0091 ± 0.0010 m/s → " \
+           "0.0228 ± 0.0010 m/s → 0.0455 ± 0.0010 m/s | contradicted |" in text
+    assert "| C_v 1 → 2.5 → 5 %: particle axial velocity in the core falls (centre ring) |" in text
     assert "| I changes most with U_f, least with d (range of I over each group) | cv: 0.400 ± 0.014, " \
            "uf: 0.180 ± 0.014, dp: 0.000 ± 0.014 | contradicted |" in text
     assert text.count("![") == 9
