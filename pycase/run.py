@@ -27,22 +27,17 @@ NOT_THE_CASE = (("timing", "keep_times"),)
 RETIMING = (("timing", "end_time"), ("timing", "average_start"), ("timing", "average_end"))
 
 
-def same_case(a: CaseConfig, b: CaseConfig) -> bool:
+def same_case(a: CaseConfig, b: CaseConfig, but_timing: bool = False) -> bool:
+    """The same case, whatever its NOT_THE_CASE settings; but_timing: and
+    whatever its end time and averaging window (RETIMING)."""
+    ignored = NOT_THE_CASE + (RETIMING if but_timing else ())
+
     def identity(cfg):
         data = cfg.to_dict()
-        for group, key in NOT_THE_CASE:
+        for group, key in ignored:
             data[group].pop(key, None)
         return data
     return identity(a) == identity(b)
-
-
-def same_but_timing(a: CaseConfig, b: CaseConfig) -> bool:
-    """The same case but for its end time and averaging window (RETIMING)."""
-    untimed = [CaseConfig.from_dict(c.to_dict()) for c in (a, b)]
-    for c in untimed:
-        for group, key in RETIMING:
-            setattr(getattr(c, group), key, 0.0)
-    return same_case(*untimed)
 
 
 class Run:
@@ -93,7 +88,7 @@ class Run:
             return False
         if same_case(stored, self.config):
             return is_finished(self.path, self.config)
-        return self.continued is not None and is_finished(self.path, stored)
+        return self._continues(stored) and is_finished(self.path, stored)
 
     @property
     def continued(self) -> CaseConfig | None:
@@ -101,9 +96,12 @@ class Run:
         time (`run-case run --resume DIR --end-time S`), else None: a study
         resumes such a run to that end time, not back to its own."""
         stored = self.stored_config
-        if stored is None or same_case(stored, self.config) or not same_but_timing(stored, self.config):
-            return None
-        return stored if stored.timing.end_time > self.config.timing.end_time else None
+        return stored if stored is not None and self._continues(stored) else None
+
+    def _continues(self, stored: CaseConfig) -> bool:
+        """Whether the directory's case `stored` is this case with a later end time."""
+        return (same_case(stored, self.config, but_timing=True)
+                and stored.timing.end_time > self.config.timing.end_time + 1e-12)
 
     def retimes(self) -> bool:
         """Whether the case continues the directory's run to another end time
@@ -118,7 +116,7 @@ class Run:
                               "a new directory, or the same inputs to resume this one")
         if same_case(existing, self.config):
             return False
-        if not same_but_timing(existing, self.config):
+        if not same_case(existing, self.config, but_timing=True):
             raise ConfigError("out", str(self.path), "directory exists and holds another case",
                               "a new directory, or the same inputs to resume this one")
         written = self.latest_time
