@@ -395,7 +395,13 @@ def _study_command(command):
     command run with the options it was made with recorded (study.json)."""
     def run(args) -> int:
         folder = _study_folder(args)
-        with studies.recording_options(args.command, _study_options(args)):
+        options = _study_options(args)
+        if "rows" in options and not studies.STUDIES[args.command].named_by_rows:
+            # --rows chooses runs of the folder (table2): it records every row asked for so far
+            _, recorded = studies.recorded_options(folder)
+            if "rows" in recorded:
+                options["rows"] = studies.rows_union(recorded["rows"], options["rows"])
+        with studies.recording_options(args.command, options):
             return command(args, folder)
     return run
 

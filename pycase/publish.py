@@ -18,6 +18,7 @@ import shutil
 from pathlib import Path
 
 from . import plots, report, studies
+from .atomic import atomic_write
 from .casegen import read_config
 from .run import same_case
 
@@ -123,9 +124,15 @@ def publish(source: Path, dest: Path) -> Path:
         raise ValueError(f"{source} is neither a run directory (case.json) nor a study folder "
                          "(summary.csv or convergence.csv)")
     kept, published = _kept_runs(source, dest)
+    published_options = studies.recorded_options(dest)[1] if kept else {}
     for name in STUDY_FILES:
         if (source / name).exists():
             _copy(source / name, dest / name)
+    if "rows" in published_options:  # study.json names the rows of the runs kept too
+        options = studies.recorded_options(dest)[1]
+        options["rows"] = studies.rows_union(published_options["rows"], options.get("rows"))
+        record = json.loads((dest / "study.json").read_text())
+        atomic_write(dest / "study.json", json.dumps(dict(record, options=options), indent=2) + "\n")
     for png in sorted((source / "figures").glob("*.png")):
         _copy(png, dest / "figures" / png.name)
     for run in sorted(p for p in source.iterdir() if (p / "case.json").exists()):

@@ -23,8 +23,8 @@ from . import (convergence, coupling, fluid_solver, lift, loop, mesh, modulation
 # re-export their functions, some of which share a module's name)
 _STUDY_MODULES = (table2, lift, modulation, single_phase, mesh, time_study, coupling, loop, pressure_gradient,
                   fluid_solver)
-from .base import (PlannedRun, RunResult, Study, recorded_options, recording_options, run_plan, summary_rows,
-                   write_csv, write_study_record, write_summary)
+from .base import (PlannedRun, RunResult, Study, recorded_options, recording_options, rows_union, run_plan,
+                   summary_rows, write_csv, write_study_record, write_summary)
 from .convergence import (COLLISION_RATES, MOMENTUM_COLUMNS, P_SIGMAS, PAPER_DIFFERENCE, PROFILES,
                           SIGMAS, AgainstTheLast, convergence_verdict, relative_differences)
 from .coupling import COUPLING_STUDY_STEPS, coupling_plan
@@ -47,7 +47,7 @@ __all__ = [
     "TABLE2_GROUPS", "TIME_STUDY_FACTORS", "WATER_RUN", "against_the_last", "convergence_verdict",
     "coupling_plan", "fluid_solver_plan", "lift_plan", "lift_study", "loop_plan", "mesh_plan", "modulation_plan",
     "modulation_study", "post_results", "pressure_gradient_plan", "recorded_options", "recording_options",
-    "relative_differences", "run_plan", "runner", "single_phase", "single_phase_plan", "study_figures",
+    "relative_differences", "rows_union", "run_plan", "runner", "single_phase", "single_phase_plan", "study_figures",
     "summary_rows", "table2", "table2_plan", "time_study", "write_csv", "write_study_record", "write_summary"
 ]
 

@@ -355,6 +355,15 @@ def rows_of(text: str | None) -> list[int] | None:
         raise ConfigError("rows", text, "not a comma-separated list of row numbers", "e.g. 4,5,6") from None
 
 
+def rows_union(*rows: str | None) -> str | None:
+    """The Table 2 rows a matrix folder has been asked for, over several
+    calls with --rows: "1,2" and "4" give "1,2,4"; None (every row) in any
+    call gives None."""
+    if any(text is None for text in rows):
+        return None
+    return ",".join(str(row) for row in sorted({row for text in rows for row in rows_of(text)}))
+
+
 def finished(results: list[RunResult], paths: list[Path]) -> int:
     """Say how many runs finished and what was written; the exit code."""
     unfinished = [r for r in results if not r.ok]

@@ -204,6 +204,7 @@ def test_a_matrix_published_one_run_at_a_time_keeps_what_was_published(tmp_path,
     # the fake's I = 1 + 10 C_v + 0.01 U_f^2: row 3's C_v 5 % at 4.5 m/s gives 1 + 0.5 + 0.2025
     assert float(next(line for line in lines if line["row"] == "3")["I_total"]) == pytest.approx(1.7025)
     assert all((published / name / "results" / "summary.json").exists() for name in ("row1", "row2", "row3"))
+    assert json.loads((published / "study.json").read_text())["options"]["rows"] == "1,2,3"  # the kept too
     text = (published / "report.md").read_text()
     assert "C_v 1 → 2.5 → 5 %: I rises" in text  # the C_v group judged: all three runs are published
     assert not list((second / "figures").glob("table2-uf-*.png"))  # the new folder has no U_f run
@@ -277,6 +278,8 @@ def test_rows_run_part_of_the_matrix_and_the_summary_keeps_the_rest(tmp_path, fa
     solver.calls.clear()  # resuming the folder with yet other rows is no conflict: they choose runs in it
     assert cli.main(["table2", "--resume", str(folder), "--rows", "7"]) == 0
     assert solver.calls == ["row7"]
+    # study.json names every row asked for in the folder, not the last call's
+    assert json.loads((folder / "study.json").read_text())["options"]["rows"] == "1,3,4,5,6,7"
     assert cli.main(["report", str(folder)]) == 0
     text = (folder / "report.md").read_text()
     assert "| C_v 1 → 2.5 → 5 %: I rises |" in text and "| d 1 → 1.5 → 2 mm: trends | no results: row8 not run |" in text
