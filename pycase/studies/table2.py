@@ -166,6 +166,13 @@ PAPER_COLLISION_TIMES = {4.5: (0.37, 0.5), 1.5: (1.1, 1.5)}
 COLLISION_TIME_TOLERANCE = 0.1
 
 
+def _near_in_time(ours: float, paper: float) -> bool:
+    """Within COLLISION_TIME_TOLERANCE, two intervals off included (1.6 - 1.5
+    is 0.10000000000000009 in floating point; the times are multiples of the
+    0.05 s interval, so 1e-9 s separates nothing else)."""
+    return abs(ours - paper) <= COLLISION_TIME_TOLERANCE + 1e-9
+
+
 def table2_beside(folder: Path) -> list[str]:
     """The report's "Beside the paper": each run's collision onset against the
     paper's times, and its I_total against the vertical-slurry engineering
@@ -202,8 +209,7 @@ def table2_beside(folder: Path) -> list[str]:
                 f"first at {first:g} s; no rate over the averaging window to rise to"
             statements.append([what, f"{line['run']}: {found}", "inconclusive"])
             continue
-        near = abs(first - first_paper) <= COLLISION_TIME_TOLERANCE and \
-            abs(steady - steady_paper) <= COLLISION_TIME_TOLERANCE
+        near = _near_in_time(first, first_paper) and _near_in_time(steady, steady_paper)
         statements.append([what, f"{line['run']}: first at {first:g} s, 80 % of the steady rate at {steady:g} s",
                            "agrees" if near else "disagrees"])
     return ["## Beside the paper", "",

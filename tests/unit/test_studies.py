@@ -1195,3 +1195,15 @@ def test_matrix_report_sets_the_collision_times_beside_the_papers(tmp_path, fake
            "80 % of the steady rate at 0.7 s | disagrees |" in text
     beside = text[text.index("## Beside the paper"):text.index("## Cost")]
     assert beside.count("| row2 |") == 1
+    # exactly two intervals off is within (the paper row 4's 1.15 and 1.6 s against 1.1 and 1.5:
+    # 1.6 - 1.5 is 0.10000000000000009 in floating point)
+    with open(folder / "row4" / "results" / "collisions.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["t_start_s", "t_end_s", "pp_window", "pw_window", "pp_all", "pw_all"])
+        for i, n in enumerate([0] * 23 + [20] * 9 + [100] * 8):  # first 1.15 s, 80 % of 100 at 1.6 s
+            w.writerow([round(0.05 * i, 2), round(0.05 * (i + 1), 2), n, 0, n, 0])
+    path = folder / "row4" / "results" / "summary.json"
+    path.write_text(json.dumps(dict(json.loads(path.read_text()), averaging_window_s=[1.6, 2.0])))
+    assert cli.main(["report", str(folder)]) == 0
+    assert "| U_f 1.5 m/s: pp collisions start at about 1.1 s, steady after 1.5 s | row4: first at 1.15 s, " \
+           "80 % of the steady rate at 1.6 s | agrees |" in (folder / "report.md").read_text()
