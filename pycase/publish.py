@@ -129,10 +129,11 @@ def publish(source: Path, dest: Path) -> Path:
         if (source / name).exists():
             _copy(source / name, dest / name)
     if "rows" in published_options:  # study.json names the rows of the runs kept too
-        options = studies.recorded_options(dest)[1]
-        options["rows"] = studies.rows_union(published_options["rows"], options.get("rows"))
         record = json.loads((dest / "study.json").read_text())
-        atomic_write(dest / "study.json", json.dumps(dict(record, options=options), indent=2) + "\n")
+        options = record.get("options", {})
+        rows = studies.rows_union(published_options["rows"], options["rows"]) if "rows" in options \
+            else published_options["rows"]
+        atomic_write(dest / "study.json", json.dumps(dict(record, options=dict(options, rows=rows)), indent=2) + "\n")
     for png in sorted((source / "figures").glob("*.png")):
         _copy(png, dest / "figures" / png.name)
     for run in sorted(p for p in source.iterdir() if (p / "case.json").exists()):
