@@ -33,6 +33,11 @@ FLUID_PARTS = ("momentum", "pressure", "turbulence")
 # The end of the solver log read for a run's rate: about 800 steps on the
 # paper mesh (50 lines a step), the last few minutes of wall time
 STATUS_TAIL_BYTES = 2_000_000
+# A step of this project's cases takes seconds (a 1 mm paper step about 1 s,
+# writing a time a few): longer between two steps, or between two lines of
+# the solver's output, the job was suspended (SIGSTOP, a scheduler), and a
+# rate leaves that gap out
+SUSPENDED_GAP_S = 120.0
 
 
 def solver_analyzer() -> FoamLogAnalyzer:
@@ -51,8 +56,8 @@ def latest_parcels(analyzer: FoamLogAnalyzer) -> int | None:
 def log_progress(log: Path) -> dict:
     """From the end of a solver log: the last time and parcel count, and the
     rate in simulated seconds per wall-clock second (OpenFOAM's ClockTime)
-    over the steps of the tail since the solver's last start (None with fewer
-    than two steps)."""
+    over the steps of the tail since the solver's last start, a suspended
+    job's gaps (SUSPENDED_GAP_S) left out (None with fewer than two steps)."""
     size = log.stat().st_size
     with open(log, "rb") as f:
         f.seek(max(0, size - STATUS_TAIL_BYTES))
@@ -69,8 +74,9 @@ def log_progress(log: Path) -> dict:
             steps.append((float(m[2]), t))
         elif m := PARCELS.match(line):
             parcels = int(m[1])
-    (c0, t0), (c1, t1) = (steps[0], steps[-1]) if len(steps) >= 2 else ((0.0, 0.0), (0.0, 0.0))
-    return {"time": t, "parcels": parcels, "rate": (t1 - t0) / (c1 - c0) if c1 > c0 and t1 > t0 else None}
+    wall = sum(c1 - c0 for (c0, _), (c1, _) in zip(steps, steps[1:]) if c1 - c0 <= SUSPENDED_GAP_S)
+    simulated = steps[-1][1] - steps[0][1] if len(steps) >= 2 else 0.0
+    return {"time": t, "parcels": parcels, "rate": simulated / wall if wall > 0 and simulated > 0 else None}
 
 
 def solver_log(run_dir: Path, solver: str) -> dict:

@@ -11,7 +11,7 @@ from pathlib import Path
 from . import foamenv
 from .casegen import read_config
 from .locks import lock_holders, lock_host
-from .logs import log_progress
+from .logs import SUSPENDED_GAP_S, log_progress
 from .timedirs import is_finished, latest_time
 
 
@@ -29,8 +29,10 @@ class StatusLines:
     """Progress as plain lines: the first once the solver reports a time, then
     one every `every` seconds of wall time.  The ETA is the remaining
     simulated time at the rate over the last RATE_LINES lines (about 10 min):
-    a step costs more as the pipe fills, and a pause (a suspended job) leaves
-    the rate once it is that far back.  None before a minute of it."""
+    a step costs more as the pipe fills.  The solver prints every step, so a
+    gap of more than SUSPENDED_GAP_S between two of its lines is a suspended
+    job, and the rate's clock leaves it out (the elapsed time keeps it).
+    None before a minute of it."""
 
     RATE_LINES = 10
 
@@ -38,11 +40,14 @@ class StatusLines:
                  clock=time.monotonic):
         self.name, self.start_time, self.end_time, self.log = name, start_time, end_time, log
         self.every, self.clock, self.t0, self.last = every, clock, clock(), None
+        self.called, self.suspended = self.t0, 0.0  # the last call's clock; the gaps' sum
+        # (running clock: the clock less the suspended gaps, simulated time)
         self.history = collections.deque([(self.t0, start_time)], maxlen=self.RATE_LINES)
 
     def line(self, t: float, parcels: int | None) -> str:
         now = self.clock()
         (then, t_then), elapsed = self.history[0], now - self.t0
+        now -= self.suspended
         eta = (f"ETA {_minutes((self.end_time - t) * (now - then) / (t - t_then))}"
                if t > t_then and now - then >= self.every else "ETA not yet known")
         count = "particles not yet counted" if parcels is None else f"{parcels} particles in the pipe"
@@ -50,14 +55,17 @@ class StatusLines:
 
     def update(self, t: float | None, parcels: int | None) -> bool:
         """Log a line if one is due; returns whether it did."""
+        now = self.clock()
+        if now - self.called > SUSPENDED_GAP_S:
+            self.suspended += now - self.called
+        self.called = now
         if t is None:
             return False
-        now = self.clock()
         if self.last is not None and now - self.last < self.every:
             return False
         self.last = now
         self.log(self.line(t, parcels))
-        self.history.append((now, t))
+        self.history.append((now - self.suspended, t))
         return True
 
 

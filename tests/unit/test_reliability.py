@@ -175,49 +175,52 @@ def test_a_parallel_run_is_reconstructed_only_when_it_wrote_a_new_time(tmp_path,
     assert calls == (["reconstructPar"] if written else [])
 
 
+def _solver_prints(status, now, seconds, t, rate, parcels=10):
+    """The solver's output as the runner sees it: a line a second of wall time
+    (a step's lines), simulated time advancing at `rate` s per s; returns t."""
+    for _ in range(seconds):
+        now[0] += 1.0
+        t += rate
+        status.update(t, parcels)
+    return t
+
+
 def test_status_lines_come_a_minute_apart_with_the_eta_of_the_rate_so_far():
     # A run resumed at 1.0 s to 3.0 s.  By hand: at 600 s of wall time it is
     # at 1.5 s, so 0.5 s of simulated time took 10 min and the remaining
-    # 1.5 s take 30 min; at 1200 s it is at 2.5 s: 1.5 s in 20 min, 0.5 s left
-    # takes 6.7 min (printed as 7).
+    # 1.5 s take 30 min.  Then twice as fast: at 1200 s it is at 2.5 s, and
+    # the last RATE_LINES lines (from 600 s, 1.5 s) give 1.0 s in 10 min: the
+    # 0.5 s left take 5 min.
     now = [0.0]
     lines = []
     status = StatusLines("runs/x", 1.0, 3.0, lines.append, every=60.0, clock=lambda: now[0])
     assert not status.update(None, 0)  # the solver has not reported a time yet
     assert status.update(1.0, None)  # the first time at once, before the cloud's first count
     assert lines[-1] == "run-case: runs/x: t = 1.0000 / 3 s, particles not yet counted, 0 s elapsed, ETA not yet known"
-    now[0] = 59.0
-    assert not status.update(1.05, 100)  # less than a minute after the last line
-    now[0] = 600.0
-    assert status.update(1.5, 4300)
+    t = _solver_prints(status, now, 59, 1.0, 0.5 / 600)
+    assert len(lines) == 1  # less than a minute after the last line
+    t = _solver_prints(status, now, 541, t, 0.5 / 600, parcels=4300)
+    assert t == pytest.approx(1.5) and len(lines) == 11  # a line a minute
     assert lines[-1] == "run-case: runs/x: t = 1.5000 / 3 s, 4300 particles in the pipe, 10 min elapsed, ETA 30 min"
-    now[0] = 1200.0
-    assert status.update(2.5, 4310)
-    assert lines[-1].endswith("20 min elapsed, ETA 7 min")
-    assert len(lines) == 3
+    t = _solver_prints(status, now, 600, t, 1.0 / 600)
+    assert t == pytest.approx(2.5) and len(lines) == 21
+    assert lines[-1].endswith("20 min elapsed, ETA 5 min")
 
 
 def test_status_line_eta_forgets_a_pause():
-    # A line a minute at 0.001 s of simulated time per second of wall time
-    # (0.3 s in 5 min), then the job is suspended for 12 min, then the same
-    # rate again.  The first line after the pause has it in its rate: 0.36 s
-    # in 18 min, 0.64 s left take 32 min.  Once the pause is more than
-    # RATE_LINES lines back the ETA is the rate's alone: at 0.96 s, 40 s.
+    # 0.001 s of simulated time per second of wall time for 5 min (0.3 s of
+    # 1.0), then the job is suspended for 12 min (no solver line), then the
+    # same rate again.  By hand, the first line after the pause: 0.301 s in
+    # 301 s of running, the 0.699 s left take 699 s, 12 min; elapsed is the
+    # wall time, 1021 s, 17 min.  Counting the pause it would say 40 min.
     now, lines = [0.0], []
     status = StatusLines("runs/x", 0.0, 1.0, lines.append, every=60.0, clock=lambda: now[0])
-    t = 0.0
-    for _ in range(5):
-        now[0] += 60.0
-        t += 0.06
-        status.update(t, 10)
-    now[0] += 720.0  # suspended
-    for _ in range(StatusLines.RATE_LINES + 1):
-        now[0] += 60.0
-        t += 0.06
-        status.update(t, 10)
-    assert len(lines) == 5 + StatusLines.RATE_LINES + 1
-    assert lines[5].endswith("18 min elapsed, ETA 32 min")
-    assert lines[-1].endswith("ETA 40 s")
+    t = _solver_prints(status, now, 300, 0.0, 0.001)
+    assert len(lines) == 5
+    now[0] += 720.0  # suspended: neither the solver nor run-case prints
+    _solver_prints(status, now, 1, t, 0.001)
+    assert len(lines) == 6
+    assert lines[-1].endswith("17 min elapsed, ETA 12 min")
 
 
 def _status_run(tmp_path):
@@ -269,6 +272,19 @@ def test_status_of_a_stopped_and_a_running_run(tmp_path):
         with locks.run_lock(run_dir):
             pass
     assert (run_dir / LOCK_NAME).exists()
+
+
+def test_the_rate_from_the_log_leaves_a_suspended_gap_out(tmp_path):
+    # Steps at ClockTime 100, 160 s (0.04, 0.05 s), the job suspended 14 min,
+    # then 1000, 1060 s (0.06, 0.07 s).  By hand: 0.03 s of simulated time in
+    # the 60 + 60 s of running (the 840 s gap left out), 0.015 s a minute;
+    # with the gap it would be 0.03 s in 960 s.
+    log = tmp_path / "log"
+    log.write_text("Create time\n" + "".join(
+        f"\nTime = {t}\nExecutionTime = {c - 10} s  ClockTime = {c} s\n"
+        for t, c in ((0.04, 100), (0.05, 160), (0.06, 1000), (0.07, 1060))))
+    assert 840 > logs.SUSPENDED_GAP_S
+    assert logs.log_progress(log)["rate"] == pytest.approx(0.03 / 120)
 
 
 def test_a_requeued_slurm_job_takes_over_its_own_lock_from_another_node(tmp_path, monkeypatch):
