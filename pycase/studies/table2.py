@@ -9,7 +9,7 @@ from pathlib import Path
 from .. import plots
 from ..config import TABLE2, ConfigError, make_config
 from ..verdicts import (Quantity, area_mean_q, collision_onset, collision_q, greater, markdown_table, window_problems,
-                        pm, pm_of, pressure_q, profile_q, profiles_of, slurry_estimate, summary_of, trend,
+                        pm, pm_of, pressure_q, profile_q, profiles_of, quantity, slurry_estimate, summary_of, trend,
                         without_results)
 from .base import PAPER_CONCLUSIONS, PlannedRun, RunResult, Study, Verdicts, as_found, finished, rows_of, run_plan, \
     timing_options, write_study_record, write_summary
@@ -138,9 +138,16 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
                 (f"{what}: particle axial velocity falls (area mean)", evidence(up, " m/s"), trend(up, rising=False)),
                 (f"{what}: higher centre peak of the solids fraction", evidence(centre), trend(centre)),
             ]
-        checks.append((f"{what}: wall collisions ≪ particle-particle (largest case)",
-                       f"pw {pm_of(pw[-1], ' /s')}, pp {pm_of(pp[-1], ' /s')}",
-                       greater(pp[-1], pw[-1])))
+        # The paper's "wall ≪ particle-particle" in two readings: below, and
+        # far below, taken as an order of magnitude (docs/models.md)
+        largest = lines[TABLE2_GROUPS[name][0][-1]]
+        ratio = quantity(largest.get("pw_over_pp"), largest.get("pw_over_pp_stderr"))
+        checks += [
+            (f"{what}: wall collisions below particle-particle (largest case)",
+             f"pw {pm_of(pw[-1], ' /s')}, pp {pm_of(pp[-1], ' /s')}", greater(pp[-1], pw[-1])),
+            (f"{what}: wall collisions far below particle-particle, pw/pp under {FAR_BELOW:g} (largest case)",
+             f"pw/pp {pm_of(ratio)}", greater(Quantity(FAR_BELOW, 0.0), ratio)),
+        ]
     ranges = {}
     for name, data in judged.items():
         values = [pressure_q(s, "I_total") for s, _ in data]
@@ -156,6 +163,12 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
         checks.append((what, "a group has runs missing, failed, without particles at the profile plane or "
                        "still filling there", "inconclusive"))
     return checks
+
+
+# "Far below" in the paper's "wall collisions ≪ particle-particle" (its
+# conclusion 2): an order of magnitude, the usual sense of ≪; the paper
+# gives no number
+FAR_BELOW = 0.1
 
 
 # The paper's Section 3 on when particle-particle collisions begin in the

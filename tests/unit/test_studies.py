@@ -433,6 +433,24 @@ def test_report_of_matrix_and_run(tmp_path, fake):
     assert "| C_v 1 → 2.5 → 5 %: water axial velocity in the core falls (centre ring) | 0.0091 ± 0.0010 m/s → " \
            "0.0228 ± 0.0010 m/s → 0.0455 ± 0.0010 m/s | contradicted |" in text
     assert "| C_v 1 → 2.5 → 5 %: particle axial velocity in the core falls (centre ring) |" in text
+    # The paper's "wall ≪ particle-particle" in its two readings: pw 50 +- 3
+    # below pp 100 +- 5 (shown), but pw/pp 0.5 +- 0.039 (0.5 hypot(3/50, 5/100))
+    # is not under a tenth (contradicted); at 0.05 +- 0.01 it is (shown)
+    assert "| C_v 1 → 2.5 → 5 %: wall collisions below particle-particle (largest case) | pw 50.0 ± 3.0 /s, " \
+           "pp 100.0 ± 5.0 /s | shown |" in text
+    assert "| C_v 1 → 2.5 → 5 %: wall collisions far below particle-particle, pw/pp under 0.1 (largest case) " \
+           "| pw/pp 0.500 ± 0.039 | contradicted |" in text
+    with open(folder / "summary.csv") as f:
+        lines = list(csv.DictReader(f))
+    for line in lines:
+        if line["row"] == "3":
+            line.update(pw_over_pp="0.05", pw_over_pp_stderr="0.01")
+    studies.write_csv(folder / "summary.csv", list(lines[0]), lines)
+    from pycase.studies.table2 import table2_checks
+    far = [c for c in table2_checks(folder) if c[0].startswith("C_v 1 → 2.5 → 5 %: wall collisions far below")]
+    assert far == [(far[0][0], "pw/pp 0.050 ± 0.010", "shown")]
+    assert cli.main(["report", str(folder)]) == 0
+    text = (folder / "report.md").read_text()
     assert "| I changes most with U_f, least with d (range of I over each group) | cv: 0.400 ± 0.014, " \
            "uf: 0.180 ± 0.014, dp: 0.000 ± 0.014 | contradicted |" in text
     assert text.count("![") == 9
