@@ -154,14 +154,20 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
         high = max(values, key=lambda q: q.value)
         low = min(values, key=lambda q: q.value)
         ranges[name] = high.minus(low)
-    what = "I changes most with U_f, least with d (range of I over each group)"
-    if len(ranges) == 3:
-        order = [ranges["dp"], ranges["cv"], ranges["uf"]]
-        checks.append((what, ", ".join(f"{k}: {pm_of(q)}" for k, q in ranges.items()),
-                       trend(order)))
-    else:
-        checks.append((what, "a group has runs missing, failed, without particles at the profile plane or "
-                       "still filling there", "inconclusive"))
+    # The paper's "I rises sharply (more than with C_v)" and "I changes
+    # least" with d: each judged once the groups it compares are
+    missing = ("a group has runs missing, failed, without particles at the profile plane or still filling "
+               "there")
+    for what, groups in (("I changes more with U_f than with C_v (range of I over each group)", ("cv", "uf")),
+                         ("I changes least with d (range of I over each group)", ("dp", "cv", "uf"))):
+        if not all(g in ranges for g in groups):
+            checks.append((what, missing, "inconclusive"))
+            continue
+        low, *others = (ranges[g] for g in groups)
+        verdicts = [greater(other, low) for other in others]
+        verdict = "shown" if all(v == "shown" for v in verdicts) else \
+            "contradicted" if "contradicted" in verdicts else "inconclusive"
+        checks.append((what, ", ".join(f"{g}: {pm_of(ranges[g])}" for g in groups), verdict))
     return checks
 
 

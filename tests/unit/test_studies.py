@@ -423,7 +423,7 @@ def test_report_of_matrix_and_run(tmp_path, fake):
     assert "## The paper's conclusions" in text
     # The fake's I = 1 + 10 C_v + 0.01 U_f^2 (+- 0.01): 1.3025, 1.4525, 1.7025 over C_v
     # (shown); its range over C_v (0.4) exceeds that over U_f (0.18): the paper's
-    # "I changes most with U_f" is contradicted by these numbers
+    # "I changes more with U_f" is contradicted by these numbers
     assert "| C_v 1 → 2.5 → 5 %: I rises | 1.303 ± 0.010 → 1.453 ± 0.010 → 1.703 ± 0.010 | shown |" in text
     # The fake's pw is 50 +- 3 /s in every run (no trend), and its profiles are
     # all C_v (1 - r^2) +- 0.001: the centre ring's water velocity 0.91 C_v rises
@@ -451,8 +451,11 @@ def test_report_of_matrix_and_run(tmp_path, fake):
     assert far == [(far[0][0], "pw/pp 0.050 ± 0.010", "shown")]
     assert cli.main(["report", str(folder)]) == 0
     text = (folder / "report.md").read_text()
-    assert "| I changes most with U_f, least with d (range of I over each group) | cv: 0.400 ± 0.014, " \
-           "uf: 0.180 ± 0.014, dp: 0.000 ± 0.014 | contradicted |" in text
+    assert "| I changes more with U_f than with C_v (range of I over each group) | cv: 0.400 ± 0.014, " \
+           "uf: 0.180 ± 0.014 | contradicted |" in text
+    # its range over d is nil (no d in the fake's I): least, shown
+    assert "| I changes least with d (range of I over each group) | dp: 0.000 ± 0.014, cv: 0.400 ± 0.014, " \
+           "uf: 0.180 ± 0.014 | shown |" in text
     assert text.count("![") == 9
     # the cost: the fake's 3600 s of wall time and 100 s of CPU a run, over the
     # smoke preset's simulated time; the run of rows 2, 6 and 9 once
@@ -494,7 +497,9 @@ def test_a_group_whose_particles_had_not_reached_the_plane_is_inconclusive(tmp_p
     assert "| U_f 1.5 → 3 → 4.5 m/s: trends | no particles at the profile plane for the whole averaging window: " \
            "row 4 (none by the end) | inconclusive |" in text
     assert "| C_v 1 → 2.5 → 5 %: I rises | " in text  # the other groups are judged
-    assert "| I changes most with U_f, least with d (range of I over each group) | a group has runs missing" in text
+    # U_f's group has no verdicts, so neither comparison of I's ranges has
+    for what in ("more with U_f than with C_v", "least with d"):
+        assert f"| I changes {what} (range of I over each group) | a group has runs missing" in text
 
 
 def test_plane_filling_hand_numbers():
