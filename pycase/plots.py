@@ -235,6 +235,7 @@ def cross_sections_figure(path: Path, title: str, runs: list[tuple[str, Path]]) 
     fig, axes = plt.subplots(rows, columns, figsize=(3.6 * columns + 1.6, 3.6 * rows + 0.3), squeeze=False,
                              layout="constrained")
     scatter = None
+    same_slab = len({(d[3].slab_half_width, d[3].z_profile) for d in data}) == 1
     for ax, (label, col, radius, sampling) in zip(axes.flat, data):
         ax.add_patch(plt.Circle((0, 0), radius * 1e3, fill=False, color="k"))
         count = len(col["x_m"]) if col else 0
@@ -250,13 +251,18 @@ def cross_sections_figure(path: Path, title: str, runs: list[tuple[str, Path]]) 
         t = f", t = {col['t_s'][0]:g} s" if count else ""
         ax.set(aspect="equal", xlim=(-1.1e3 * radius, 1.1e3 * radius), ylim=(-1.1e3 * radius, 1.1e3 * radius),
                xlabel="x (mm)", ylabel="y (mm)")
-        ax.set_title(f"{label}\n{count} particles in the ±{sampling.slab_half_width * 1e3:g} mm slab at "
-                     f"the profile plane (z ≈ {sampling.z_profile:g} m){t}", fontsize=7)
+        # short enough for four sections side by side; the slab and plane
+        # are the figure's title when every run has the same
+        where = "" if same_slab else f" within ±{sampling.slab_half_width * 1e3:g} mm of z = {sampling.z_profile:g} m"
+        ax.set_title(f"{label}\n{count} particles{where}{t}", fontsize=8)
     for ax in list(axes.flat)[n:]:
         ax.axis("off")
     if scatter is not None:
         fig.colorbar(scatter, ax=axes, shrink=0.8, label="axial velocity u_p,z (m/s)")
-    fig.suptitle(f"Particles at the profile plane: {title}", fontsize=9)
+    slab = data[0][3]
+    where = (f" within ±{slab.slab_half_width * 1e3:g} mm of the profile plane (z ≈ {slab.z_profile:g} m)"
+             if same_slab else " at the profile plane")
+    fig.suptitle(f"Particles{where}: {title}", fontsize=9)
     _save(fig, path)
     return path
 
