@@ -43,6 +43,15 @@ SUMMARY_TABLE = (
 )
 
 
+# What the table's collision columns count, and which of them the paper's
+# figures do (docs/models.md, What a collision is)
+COLLISION_COLUMNS = (
+    "pp, pw: the contacts that begin in the collision window (z = 1.7–2.2 m) per second, between two beads "
+    "and between a bead and the wall, whatever their speed: what the paper's collision figures count (EDEM's "
+    "collisions, one for each complete impact however long it lasts). pp impacts, pw impacts: those of them "
+    "faster than a bead rebounding in water (normal speed at an impact Stokes number of 10).")
+
+
 def _summary_table(table: list[dict]) -> tuple[list[str], list[list[str]]]:
     def cell(line, key, how):
         v = line.get(key, "")
@@ -225,6 +234,7 @@ def report(path: Path) -> Path:
                   "errors (batch means).", ""]
         lines += _windows_line(path, table)
         lines += markdown_table(*_summary_table(table)) + [""]
+        lines += [COLLISION_COLUMNS, ""]
         if verdicts.shapes:
             lines += ["## Where the solids sit, how they collide, how turbulent the water is", "",
                       "α_p centre / wall: the centre ring's solids fraction over the wall ring's (> 1: a centre "

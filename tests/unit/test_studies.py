@@ -421,6 +421,8 @@ def test_report_of_matrix_and_run(tmp_path, fake):
     assert cli.main(["report", str(folder)]) == 0
     text = (folder / "report.md").read_text()
     assert "## The paper's conclusions" in text
+    # the report says which collision count stands beside the paper's figures
+    assert "whatever their speed: what the paper's collision figures count" in text
     # The fake's I = 1 + 10 C_v + 0.01 U_f^2 (+- 0.01): 1.3025, 1.4525, 1.7025 over C_v
     # (shown); its range over C_v (0.4) exceeds that over U_f (0.18): the paper's
     # "I changes more with U_f" is contradicted by these numbers
