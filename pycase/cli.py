@@ -16,6 +16,7 @@ from .casegen import disk_estimate, git_commit, read_config
 from .config import LIFT_MODELS, LOTH_SPIN_READINGS, PRESETS, SLIP_READINGS, DEM_LOOPS, FLAT_WALLS, PRESSURE_GRADIENT_FORCES, TABLE2, VOLUME_SPREADS, WALL_FUNCTIONS, ConfigError, load_config_file, make_config, retimed
 from .models import MODELS
 from .run import Run
+from .timedirs import is_finished
 from .studies.base import timing_options
 
 
@@ -418,18 +419,35 @@ def cmd_bench(args) -> int:
     return bench.main(argv)
 
 
+def _planned_runs(folder: Path) -> list[dict]:
+    """The runs a study folder's study.json plans (name and label), none for a
+    run directory or a folder without one."""
+    path = folder / "study.json"
+    return json.loads(path.read_text()).get("runs", []) if path.exists() and not (folder / "case.json").exists() \
+        else []
+
+
 def cmd_status(args) -> int:
-    runs = []
+    folders = []  # (path, its run directories, its planned runs)
     for path in args.paths:
         found = [path] if (path / "case.json").exists() else sorted(p.parent for p in path.glob("*/case.json"))
-        if not found:
+        planned = _planned_runs(path)
+        if not found and not planned:
             raise ConfigError("DIR", str(path), "no run directory there (no case.json in it or its subfolders)",
                               "a directory made by run-case run, or a study folder")
-        runs += found
-    for run_dir in runs:
-        job = slurm.job_state(run_dir)  # a run submitted with --slurm: its job's state too
-        print(f"run-case: {run_dir}: {Run(run_dir).status()}" + (f"; {job}" if job else ""))
-    for path in args.paths:
+        folders.append((path, found, planned))
+    for path, found, planned in folders:
+        for run_dir in found:
+            job = slurm.job_state(run_dir)  # a run submitted with --slurm: its job's state too
+            print(f"run-case: {run_dir}: {Run(run_dir).status()}" + (f"; {job}" if job else ""))
+        if planned:  # a study folder: its planned runs not begun yet, and how far the plan is
+            names = {run_dir.name for run_dir in found}
+            for run in planned:
+                if run["name"] not in names:
+                    print(f"run-case: {path / run['name']}: not started ({run.get('label', run['name'])})")
+            done = sum(1 for run_dir in found if run_dir.name in {r["name"] for r in planned}
+                       and is_finished(run_dir, read_config(run_dir)))
+            print(f"run-case: {path}: {done} of {len(planned)} planned runs finished")
         report_job = slurm.report_job_state(path)
         if report_job:
             print(f"run-case: {path}: summary and report: {report_job}")

@@ -325,3 +325,18 @@ def test_status_of_finished_and_unstarted_runs_and_of_a_study_folder(tmp_path, c
     assert cli.main(["status", str(run_dir.parent), str(tmp_path / "none")]) == 2
     captured = capsys.readouterr()
     assert captured.out == "" and "no run directory there" in captured.err
+    # A study folder's study.json plans two runs: the one not begun is named,
+    # with how far the plan is; a study that has begun none is not refused
+    study = run_dir.parent
+    (study / "study.json").write_text(json.dumps({"study": "table2", "runs": [
+        {"name": "run", "label": "C_v 0.5 %"}, {"name": "row7", "label": "C_v 2.5 %, U_f 4.5 m/s, d 1 mm"}]}))
+    assert cli.main(["status", str(study)]) == 0
+    assert capsys.readouterr().out.splitlines()[1:] == [
+        f"run-case: {study / 'row7'}: not started (C_v 2.5 %, U_f 4.5 m/s, d 1 mm)",
+        f"run-case: {study}: 1 of 2 planned runs finished"]
+    fresh = tmp_path / "fresh"
+    fresh.mkdir()
+    (fresh / "study.json").write_text(json.dumps({"study": "table2", "runs": [{"name": "row1", "label": "C_v 1 %"}]}))
+    assert cli.main(["status", str(fresh)]) == 0
+    assert capsys.readouterr().out == (f"run-case: {fresh / 'row1'}: not started (C_v 1 %)\n"
+                                       f"run-case: {fresh}: 0 of 1 planned runs finished\n")
