@@ -6,6 +6,8 @@ from __future__ import annotations
 import csv
 from pathlib import Path
 
+import numpy as np
+
 from .. import plots
 from ..config import TABLE2, ConfigError, make_config
 from ..verdicts import (Quantity, area_mean_q, collision_onset, collision_q, greater, markdown_table, window_problems,
@@ -125,10 +127,26 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
             ]
         elif name == "uf":
             near_wall = [profile_q(p, "u_rms_m_s", -1) for _, p in data]
+            # the solids' peak: its ring's α_p, and its radius with the spread
+            # of the peak over the rings' errors (summary.csv)
+            peak_rings = [int(np.nanargmax(p["alpha_p"])) for _, p in data]
+            peak = [profile_q(p, "alpha_p", i) for (_, p), i in zip(data, peak_rings)]
+            peak_r = [quantity(lines[row].get("alpha_p_peak_r_over_R"), lines[row].get("alpha_p_peak_r_over_R_stderr"))
+                      for row in TABLE2_GROUPS[name][0]]
+            # "u_RMS rises steeply, most near the wall": its rise over the group
+            # in the wall ring against the centre ring's
+            rise = [profile_q(data[-1][1], "u_rms_m_s", i).minus(profile_q(data[0][1], "u_rms_m_s", i))
+                    for i in (-1, 0)]
             checks += [
                 (f"{what}: I rises", evidence(i_total), trend(i_total)),
                 (f"{what}: u_RMS near the wall rises", evidence(near_wall, " m/s"), trend(near_wall)),
+                (f"{what}: u_RMS rises most near the wall (wall ring's rise against the centre ring's)",
+                 f"wall ring {pm_of(rise[0], ' m/s')}, centre ring {pm_of(rise[1], ' m/s')}", greater(*rise)),
                 (f"{what}: solids fraction at the centre rises", evidence(centre), trend(centre)),
+                (f"{what}: the solids' peak grows (the peak ring's α_p)",
+                 " → ".join(f"{pm_of(q)} (r/R {p['r_over_R'][i]:.2f})" for q, (_, p), i in zip(peak, data, peak_rings)),
+                 trend(peak)),
+                (f"{what}: the solids' peak moves inward (its r/R)", evidence(peak_r), trend(peak_r, rising=False)),
                 (f"{what}: particle-particle collisions rise", evidence(pp, " /s"), trend(pp)),
             ]
         else:

@@ -504,6 +504,60 @@ def test_a_group_whose_particles_had_not_reached_the_plane_is_inconclusive(tmp_p
         assert f"| I changes {what} (range of I over each group) | a group has runs missing" in text
 
 
+def test_the_u_f_groups_peak_and_wall_turbulence_by_hand(tmp_path, fake):
+    """The paper's "the peak grows and moves inward" and "u_RMS rises most
+    near the wall" with U_f, on profiles written by hand into the fake's
+    U_f group (rows 4, 5 and 6 = row2; rings at r/R 0.3, 0.6, 0.9)."""
+    from pycase.studies.table2 import table2_checks
+    fake()
+    folder = tmp_path / "t2"
+    studies.table2("smoke", folder, log=lambda *_: None)
+    # alpha_p peaks at r/R 0.9, 0.6, 0.3 with 0.04, 0.05, 0.06 (grows, moves
+    # inward); u_RMS rises 0.18 m/s in the wall ring, 0.05 in the centre ring
+    hand = {"row4": ([0.01, 0.02, 0.04], [0.10, 0.11, 0.12], 0.9),
+            "row5": ([0.02, 0.05, 0.03], [0.12, 0.15, 0.20], 0.6),
+            "row2": ([0.06, 0.04, 0.02], [0.15, 0.20, 0.30], 0.3)}
+
+    def write_profiles(run, alpha, u_rms):
+        with open(folder / run / "results" / "profiles.csv", "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["r_over_R", "alpha_p", "alpha_p_stderr", "Uz_fluid_m_s", "Uz_fluid_m_s_stderr",
+                        "u_rms_m_s", "u_rms_m_s_stderr", "Uz_particle_m_s", "Uz_particle_m_s_stderr"])
+            for r, a, u in zip((0.3, 0.6, 0.9), alpha, u_rms):
+                w.writerow([r, a, 0.001, 1.0, 0.001, u, 0.001, 0.9, 0.001])
+
+    for run, (alpha, u_rms, _) in hand.items():
+        write_profiles(run, alpha, u_rms)
+    with open(folder / "summary.csv") as f:
+        lines = list(csv.DictReader(f))
+    for line in lines:
+        if line["run"] in hand:
+            line.update(alpha_p_peak_r_over_R=str(hand[line["run"]][2]), alpha_p_peak_r_over_R_stderr="0.01")
+    studies.write_csv(folder / "summary.csv", list(lines[0]), lines)
+    checks = {c[0].removeprefix("U_f 1.5 → 3 → 4.5 m/s: "): c[1:] for c in table2_checks(folder)}
+    assert checks["the solids' peak grows (the peak ring's α_p)"] == (
+        "0.0400 ± 0.0010 (r/R 0.90) → 0.0500 ± 0.0010 (r/R 0.60) → 0.0600 ± 0.0010 (r/R 0.30)", "shown")
+    assert checks["the solids' peak moves inward (its r/R)"] == (
+        "0.900 ± 0.010 → 0.600 ± 0.010 → 0.300 ± 0.010", "shown")
+    # 0.18 +- 0.0014 against 0.05 +- 0.0014 (each the hypot of two 0.001)
+    assert checks["u_RMS rises most near the wall (wall ring's rise against the centre ring's)"] == (
+        "wall ring 0.1800 ± 0.0014 m/s, centre ring 0.0500 ± 0.0014 m/s", "shown")
+    # and the other way: the peak shrinking outward (row 4's and row 2's
+    # exchanged), the centre's turbulence rising most (+0.20 m/s, the wall's +0.03)
+    hand = {"row4": ([0.06, 0.04, 0.02], [0.10, 0.11, 0.12], 0.3),
+            "row2": ([0.01, 0.02, 0.04], [0.30, 0.20, 0.15], 0.9)}
+    for run, (alpha, u_rms, _) in hand.items():
+        write_profiles(run, alpha, u_rms)
+    for line in lines:
+        if line["run"] in hand:
+            line.update(alpha_p_peak_r_over_R=str(hand[line["run"]][2]))
+    studies.write_csv(folder / "summary.csv", list(lines[0]), lines)
+    checks = {c[0].removeprefix("U_f 1.5 → 3 → 4.5 m/s: "): c[2] for c in table2_checks(folder)}
+    assert checks["the solids' peak grows (the peak ring's α_p)"] == "contradicted"
+    assert checks["the solids' peak moves inward (its r/R)"] == "contradicted"
+    assert checks["u_RMS rises most near the wall (wall ring's rise against the centre ring's)"] == "contradicted"
+
+
 def test_plane_filling_hand_numbers():
     """The window's halves of the profile plane's bead count, each mean with
     the larger of its scatter's error and a Poisson count's (hand numbers)."""
