@@ -112,9 +112,25 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
         core_water = [profile_q(p, "Uz_fluid_m_s", 0) for _, p in data]
         core_beads = [profile_q(p, "Uz_particle_m_s", 0) for _, p in data]
         if name == "cv":
+            # "the solid fraction rises everywhere, most at the centre": each
+            # ring's rise from the lowest C_v to the highest, and the centre
+            # ring's against the section's mean
+            first, last = data[0][1], data[-1][1]
+            ring_rises = [profile_q(last, "alpha_p", i).minus(profile_q(first, "alpha_p", i))
+                          for i in range(len(first["r_over_R"]))]
+            ring_verdicts = [greater(q, Quantity(0.0, 0.0)) for q in ring_rises]
+            weakest = min(range(len(ring_rises)), key=lambda i: ring_rises[i].value / (ring_rises[i].error or 1.0))
+            everywhere = "shown" if all(v == "shown" for v in ring_verdicts) else \
+                "contradicted" if "contradicted" in ring_verdicts else "inconclusive"
+            mean_rise = area_mean_q(last, "alpha_p").minus(area_mean_q(first, "alpha_p"))
             checks += [
                 (f"{what}: I rises", evidence(i_total), trend(i_total)),
                 (f"{what}: solids fraction at the centre rises", evidence(centre), trend(centre)),
+                (f"{what}: solids fraction rises everywhere (each ring, lowest C_v to highest)",
+                 f"{sum(v == 'shown' for v in ring_verdicts)} of {len(ring_rises)} rings rise; the least clear "
+                 f"{pm_of(ring_rises[weakest])} at r/R {first['r_over_R'][weakest]:.2f}", everywhere),
+                (f"{what}: solids fraction rises most at the centre (centre ring's rise against the section mean's)",
+                 f"centre ring {pm_of(ring_rises[0])}, section mean {pm_of(mean_rise)}", greater(ring_rises[0], mean_rise)),
                 (f"{what}: u_RMS falls (area mean)", evidence([area_mean_q(p, "u_rms_m_s") for _, p in data], " m/s"),
                  trend([area_mean_q(p, "u_rms_m_s") for _, p in data], rising=False)),
                 (f"{what}: particle-particle collisions rise", evidence(pp, " /s"), trend(pp)),

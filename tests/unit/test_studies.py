@@ -435,6 +435,13 @@ def test_report_of_matrix_and_run(tmp_path, fake):
     assert "| C_v 1 → 2.5 → 5 %: water axial velocity in the core falls (centre ring) | 0.0091 ± 0.0010 m/s → " \
            "0.0228 ± 0.0010 m/s → 0.0455 ± 0.0010 m/s | contradicted |" in text
     assert "| C_v 1 → 2.5 → 5 %: particle axial velocity in the core falls (centre ring) |" in text
+    # alpha_p rises by 0.04 (1 - r^2) +- 0.0014 in each ring from 1 to 5 %: 0.0364 at r/R 0.3,
+    # 0.0076 at 0.9 (the least clear); the mean of the three rings by 0.04 x 1.74/3 = 0.0232
+    # +- 0.00082 (sqrt(3) 0.001/3 for each run), less than the centre's
+    assert "| C_v 1 → 2.5 → 5 %: solids fraction rises everywhere (each ring, lowest C_v to highest) | 3 of 3 " \
+           "rings rise; the least clear 0.0076 ± 0.0014 at r/R 0.90 | shown |" in text
+    assert "| C_v 1 → 2.5 → 5 %: solids fraction rises most at the centre (centre ring's rise against the section " \
+           "mean's) | centre ring 0.0364 ± 0.0014, section mean 0.02320 ± 0.00082 | shown |" in text
     # The paper's "wall ≪ particle-particle" in its two readings: pw 50 +- 3
     # below pp 100 +- 5 (shown), but pw/pp 0.5 +- 0.039 (0.5 hypot(3/50, 5/100))
     # is not under a tenth (contradicted); at 0.05 +- 0.01 it is (shown)
@@ -507,7 +514,8 @@ def test_a_group_whose_particles_had_not_reached_the_plane_is_inconclusive(tmp_p
 def test_the_u_f_groups_peak_and_wall_turbulence_by_hand(tmp_path, fake):
     """The paper's "the peak grows and moves inward" and "u_RMS rises most
     near the wall" with U_f, on profiles written by hand into the fake's
-    U_f group (rows 4, 5 and 6 = row2; rings at r/R 0.3, 0.6, 0.9)."""
+    U_f group (rows 4, 5 and 6 = row2; rings at r/R 0.3, 0.6, 0.9), and a
+    ring whose solids fraction falls with C_v."""
     from pycase.studies.table2 import table2_checks
     fake()
     folder = tmp_path / "t2"
@@ -552,7 +560,13 @@ def test_the_u_f_groups_peak_and_wall_turbulence_by_hand(tmp_path, fake):
         if line["run"] in hand:
             line.update(alpha_p_peak_r_over_R=str(hand[line["run"]][2]))
     studies.write_csv(folder / "summary.csv", list(lines[0]), lines)
+    # the C_v group's rows 1 and 3 (row 2 is the U_f group's 4.5 m/s run too):
+    # the wall ring's alpha_p falls from 0.01 to 0.005, so not everywhere
+    write_profiles("row1", [0.01, 0.01, 0.01], [0.1, 0.1, 0.1])
+    write_profiles("row3", [0.05, 0.05, 0.005], [0.1, 0.1, 0.1])
     checks = {c[0].removeprefix("U_f 1.5 → 3 → 4.5 m/s: "): c[2] for c in table2_checks(folder)}
+    assert checks["C_v 1 → 2.5 → 5 %: solids fraction rises everywhere (each ring, lowest C_v to highest)"] == \
+        "contradicted"
     assert checks["the solids' peak grows (the peak ring's α_p)"] == "contradicted"
     assert checks["the solids' peak moves inward (its r/R)"] == "contradicted"
     assert checks["u_RMS rises most near the wall (wall ring's rise against the centre ring's)"] == "contradicted"
