@@ -182,26 +182,38 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
             (f"{what}: wall collisions far below particle-particle, pw/pp under {FAR_BELOW:g} (largest case)",
              f"pw/pp {pm_of(ratio)}", greater(Quantity(FAR_BELOW, 0.0), ratio)),
         ]
-    ranges = {}
-    for name, data in judged.items():
-        values = [pressure_q(s, "I_total") for s, _ in data]
-        high = max(values, key=lambda q: q.value)
-        low = min(values, key=lambda q: q.value)
-        ranges[name] = high.minus(low)
-    # The paper's "I rises sharply (more than with C_v)" and "I changes
-    # least" with d: each judged once the groups it compares are
+    # Across the groups: the range (highest less lowest) of a quantity over
+    # each group, for the paper's "I rises sharply (more than with C_v)",
+    # "I changes least" with d, and "the water's velocity and u_RMS change
+    # little" with d, read as less than over the C_v group, where the paper
+    # has them change (its conclusion 2); each judged once the groups it
+    # compares have verdicts
+    quantities = {"I": lambda s, p: pressure_q(s, "I_total"),
+                  "water U_z, centre ring": lambda s, p: profile_q(p, "Uz_fluid_m_s", 0),
+                  "u_RMS, area mean": lambda s, p: area_mean_q(p, "u_rms_m_s")}
+
+    def value_range(quantity_name, group):
+        values = [quantities[quantity_name](s, p) for s, p in judged[group]]
+        return max(values, key=lambda q: q.value).minus(min(values, key=lambda q: q.value))
+
     missing = ("a group has runs missing, failed, without particles at the profile plane or still filling "
                "there")
-    for what, groups in (("I changes more with U_f than with C_v (range of I over each group)", ("cv", "uf")),
-                         ("I changes least with d (range of I over each group)", ("dp", "cv", "uf"))):
-        if not all(g in ranges for g in groups):
+    for what, quantity_name, groups in (
+            ("I changes more with U_f than with C_v (range of I over each group)", "I", ("cv", "uf")),
+            ("I changes least with d (range of I over each group)", "I", ("dp", "cv", "uf")),
+            ("the water's velocity changes little with d, less than with C_v (range of the centre ring's over "
+             "each group)", "water U_z, centre ring", ("dp", "cv")),
+            ("u_RMS changes little with d, less than with C_v (range of its area mean over each group)",
+             "u_RMS, area mean", ("dp", "cv"))):
+        if not all(g in judged for g in groups):
             checks.append((what, missing, "inconclusive"))
             continue
-        low, *others = (ranges[g] for g in groups)
+        low, *others = (value_range(quantity_name, g) for g in groups)
         verdicts = [greater(other, low) for other in others]
         verdict = "shown" if all(v == "shown" for v in verdicts) else \
             "contradicted" if "contradicted" in verdicts else "inconclusive"
-        checks.append((what, ", ".join(f"{g}: {pm_of(ranges[g])}" for g in groups), verdict))
+        unit = "" if quantity_name == "I" else " m/s"
+        checks.append((what, ", ".join(f"{g}: {pm_of(value_range(quantity_name, g), unit)}" for g in groups), verdict))
     return checks
 
 

@@ -462,6 +462,13 @@ def test_report_of_matrix_and_run(tmp_path, fake):
     text = (folder / "report.md").read_text()
     assert "| I changes more with U_f than with C_v (range of I over each group) | cv: 0.400 ± 0.014, " \
            "uf: 0.180 ± 0.014 | contradicted |" in text
+    # The fake's profiles do not depend on d: the centre ring's water velocity
+    # and the mean u_RMS range over 0 +- 0.0014 with d, over 0.0364 (0.04 x
+    # 0.91) and 0.0232 (0.04 x 1.74/3) with C_v: "change little" shown
+    assert "| the water's velocity changes little with d, less than with C_v (range of the centre ring's over each " \
+           "group) | dp: 0.0000 ± 0.0014 m/s, cv: 0.0364 ± 0.0014 m/s | shown |" in text
+    assert "| u_RMS changes little with d, less than with C_v (range of its area mean over each group) | " \
+           "dp: 0.00000 ± 0.00082 m/s, cv: 0.02320 ± 0.00082 m/s | shown |" in text
     # its range over d is nil (no d in the fake's I): least, shown
     assert "| I changes least with d (range of I over each group) | dp: 0.000 ± 0.014, cv: 0.400 ± 0.014, " \
            "uf: 0.180 ± 0.014 | shown |" in text
