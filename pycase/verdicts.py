@@ -17,7 +17,7 @@ import numpy as np
 
 from .casegen import read_config
 from .post.readers import read_columns
-from .post.results import IMPACT_BANDS_M_S, MID_RADIUS, area_mean, impact_bands, ring_nearest
+from .post.results import IMPACT_BANDS_M_S, MID_RADIUS, alpha_p_nonuniformity, area_mean, impact_bands, ring_nearest
 from .validation import colebrook_gradient
 
 SIGMAS = 2.0  # a difference counts when it exceeds this many combined standard errors
@@ -103,6 +103,11 @@ def profile_q(prof, name, i) -> Quantity:
 
 def area_mean_q(prof, name) -> Quantity:
     return Quantity(*area_mean(prof[name], prof[f"{name}_stderr"]))
+
+
+def nonuniformity_q(prof) -> Quantity:
+    """The rings' alpha_p coefficient of variation (post.results.alpha_p_nonuniformity)."""
+    return Quantity(*alpha_p_nonuniformity(prof["alpha_p"], prof["alpha_p_stderr"]))
 
 
 def pressure_q(summary, key) -> Quantity:

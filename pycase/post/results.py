@@ -537,6 +537,23 @@ def alpha_p_shape(r_over_r, alpha, alpha_stderr) -> dict:
     return dict(out, peak_r_over_R=float(r[int(np.nanargmax(a))]), peak_r_over_R_stderr=spread)
 
 
+def alpha_p_nonuniformity(alpha, alpha_stderr) -> tuple[float, float]:
+    """How unevenly the solids spread over the section: the coefficient of
+    variation of alpha_p over the equal-area rings (their standard deviation
+    over their mean; 0 for solids spread evenly), with its error the spread
+    over PEAK_DRAWS profiles drawn within the rings' standard errors (normal,
+    fixed seed).  Empty (NaN) rings are left out; NaN without solids."""
+    a = np.asarray(alpha, dtype=float)
+    e = np.nan_to_num(np.asarray(alpha_stderr, dtype=float))
+    ok = np.isfinite(a)
+    if ok.sum() < 2 or a[ok].mean() <= 0:
+        return math.nan, math.nan
+    a, e = a[ok], e[ok]
+    draws = np.random.default_rng(0).normal(a, e, size=(PEAK_DRAWS, a.size))
+    spreads = draws.std(axis=1) / draws.mean(axis=1)
+    return float(a.std() / a.mean()), float(spreads.std())
+
+
 def _clean(obj):
     """JSON has no NaN: write null for a quantity that could not be computed."""
     if isinstance(obj, dict):

@@ -377,3 +377,18 @@ def test_fluid_cost_reads_the_last_steps_pressure_solves_split_and_cpu(tmp_path)
     with pytest.raises(ValueError, match="no pressure solve"):
         (tmp_path / "empty.log").write_text("Create time\nTime = 0.1\n")
         fluid_cost(tmp_path / "empty.log")
+
+
+def test_nonuniformity_of_the_solids_by_hand():
+    """The rings' alpha_p coefficient of variation: 0 for an even spread;
+    0.01, 0.03 is std 0.01 over mean 0.02 = 0.5 (exact profiles, no error);
+    errors spread it, NaN rings are left out, no solids is NaN."""
+    from pycase.post.results import alpha_p_nonuniformity
+    assert alpha_p_nonuniformity([0.02] * 4, [0.0] * 4) == (0.0, 0.0)
+    assert alpha_p_nonuniformity([0.01, 0.03, float("nan")], [0.0, 0.0, 0.0]) == (pytest.approx(0.5), 0.0)
+    # each ring +- 0.001 on 0.01 and 0.03: first order, d(cv) = 0.001 x
+    # sqrt((dcv/da1)^2 + (dcv/da2)^2) with cv = (a2 - a1)/(a1 + a2): 0.001 x
+    # sqrt(0.06^2 + 0.02^2)/0.04^2 = 0.0395; the draws give it within 10 %
+    value, error = alpha_p_nonuniformity([0.01, 0.03], [0.001, 0.001])
+    assert value == pytest.approx(0.5) and error == pytest.approx(0.0395, rel=0.1)
+    assert all(math.isnan(x) for x in alpha_p_nonuniformity([0.0, 0.0], [0.0, 0.0]))

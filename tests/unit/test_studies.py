@@ -577,6 +577,19 @@ def test_the_u_f_groups_peak_and_wall_turbulence_by_hand(tmp_path, fake):
     assert checks["the solids' peak grows (the peak ring's α_p)"] == "contradicted"
     assert checks["the solids' peak moves inward (its r/R)"] == "contradicted"
     assert checks["u_RMS rises most near the wall (wall ring's rise against the centre ring's)"] == "contradicted"
+    # The d group (rows 7, 8 and 9 = row2): the rings' alpha_p coefficient of
+    # variation 0 (even), 0.408 (0.01, 0.02, 0.03: std 0.00816 over 0.02) and
+    # 0.535 (row 2's 0.01, 0.02, 0.04: 0.01247 over 0.02333), each +- about 0.03
+    # from the rings' 0.001: less uniform with d, shown; the other way round, contradicted
+    for rows, verdict in ((("row7", "row8"), "shown"), (("row8", "row7"), "contradicted")):
+        write_profiles(rows[0], [0.02, 0.02, 0.02], [0.1, 0.1, 0.1])
+        write_profiles(rows[1], [0.01, 0.02, 0.03], [0.1, 0.1, 0.1])
+        if verdict == "contradicted":
+            write_profiles("row2", [0.019, 0.02, 0.021], [0.1, 0.1, 0.1])  # 0.041: more even than row 8's
+        found = {c[0]: c[1:] for c in table2_checks(folder)}
+        evidence, result = found["d 1 → 1.5 → 2 mm: a less uniform distribution (the rings' α_p coefficient of "
+                                 "variation rises)"]
+        assert result == verdict, evidence
 
 
 def test_plane_filling_hand_numbers():
