@@ -105,6 +105,20 @@ def area_mean_q(prof, name) -> Quantity:
     return Quantity(*area_mean(prof[name], prof[f"{name}_stderr"]))
 
 
+def wall_gradient_q(prof, name) -> tuple[Quantity, float]:
+    """The profile's radial gradient next to the wall, -d(name)/d(r/R),
+    between its two outermost rings with values (the particles' wall ring may
+    hold none), and the r/R between them; positive when it falls towards the
+    wall."""
+    ok = [i for i in range(len(prof["r_over_R"])) if math.isfinite(prof[name][i])]
+    if len(ok) < 2:
+        return Quantity(math.nan, 0.0), math.nan
+    i, j = ok[-2], ok[-1]
+    dr = prof["r_over_R"][j] - prof["r_over_R"][i]
+    step = profile_q(prof, name, i).minus(profile_q(prof, name, j))
+    return Quantity(step.value / dr, step.error / dr), (prof["r_over_R"][i] + prof["r_over_R"][j]) / 2
+
+
 def nonuniformity_q(prof) -> Quantity:
     """The rings' alpha_p coefficient of variation (post.results.alpha_p_nonuniformity)."""
     return Quantity(*alpha_p_nonuniformity(prof["alpha_p"], prof["alpha_p_stderr"]))

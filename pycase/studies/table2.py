@@ -12,7 +12,7 @@ from .. import plots
 from ..config import TABLE2, ConfigError, make_config
 from ..verdicts import (Quantity, area_mean_q, collision_onset, collision_q, greater, markdown_table, window_problems,
                         nonuniformity_q, pm, pm_of, pressure_q, profile_q,
-                        profiles_of, quantity, slurry_estimate, summary_of, trend,
+                        profiles_of, quantity, slurry_estimate, summary_of, trend, wall_gradient_q,
                         without_results)
 from .base import PAPER_CONCLUSIONS, PlannedRun, RunResult, Study, Verdicts, as_found, finished, rows_of, run_plan, \
     timing_options, write_study_record, write_summary
@@ -164,6 +164,18 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
                  " → ".join(f"{pm_of(q)} (r/R {p['r_over_R'][i]:.2f})" for q, (_, p), i in zip(peak, data, peak_rings)),
                  trend(peak)),
                 (f"{what}: the solids' peak moves inward (its r/R)", evidence(peak_r), trend(peak_r, rising=False)),
+            ]
+            # "both axial velocities and their wall gradients rise"
+            for label, column in (("water", "Uz_fluid_m_s"), ("particle", "Uz_particle_m_s")):
+                mean = [area_mean_q(p, column) for _, p in data]
+                gradient = [wall_gradient_q(p, column)[0] for _, p in data]
+                at = wall_gradient_q(data[-1][1], column)[1]
+                checks += [
+                    (f"{what}: {label} axial velocity rises (area mean)", evidence(mean, " m/s"), trend(mean)),
+                    (f"{what}: {label} axial velocity's wall gradient rises (−dU_z/d(r/R) at r/R {at:.2f})",
+                     evidence(gradient, " m/s"), trend(gradient)),
+                ]
+            checks += [
                 (f"{what}: particle-particle collisions rise", evidence(pp, " /s"), trend(pp)),
             ]
         else:

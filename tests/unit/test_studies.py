@@ -442,6 +442,8 @@ def test_report_of_matrix_and_run(tmp_path, fake):
            "rings rise; the least clear 0.0076 ± 0.0014 at r/R 0.90 | shown |" in text
     assert "| C_v 1 → 2.5 → 5 %: solids fraction rises most at the centre (centre ring's rise against the section " \
            "mean's) | centre ring 0.0364 ± 0.0014, section mean 0.02320 ± 0.00082 | shown |" in text
+    # conclusion 3's wall gradients, judged on the rings' outermost pair (r/R 0.75 here)
+    assert "| U_f 1.5 → 3 → 4.5 m/s: water axial velocity's wall gradient rises (−dU_z/d(r/R) at r/R 0.75) |" in text
     # The paper's "wall ≪ particle-particle" in its two readings: pw 50 +- 3
     # below pp 100 +- 5 (shown), but pw/pp 0.5 +- 0.039 (0.5 hypot(3/50, 5/100))
     # is not under a tenth (contradicted); at 0.05 +- 0.01 it is (shown)
@@ -590,6 +592,24 @@ def test_the_u_f_groups_peak_and_wall_turbulence_by_hand(tmp_path, fake):
         evidence, result = found["d 1 → 1.5 → 2 mm: a less uniform distribution (the rings' α_p coefficient of "
                                  "variation rises)"]
         assert result == verdict, evidence
+
+
+def test_wall_gradient_by_hand():
+    """-dU/d(r/R) between the two outermost rings with values: 0.8 -> 0.5 m/s
+    from r/R 0.6 to 0.9 is 1.0 +- hypot(0.01, 0.01)/0.3 = 0.047 m/s at r/R
+    0.75; an empty wall ring (the particles') moves it to the rings within."""
+    import numpy as np
+    from pycase.verdicts import wall_gradient_q
+    prof = {"r_over_R": np.array([0.3, 0.6, 0.9]), "Uz_fluid_m_s": np.array([1.0, 0.8, 0.5]),
+            "Uz_fluid_m_s_stderr": np.full(3, 0.01), "Uz_particle_m_s": np.array([1.0, 0.7, np.nan]),
+            "Uz_particle_m_s_stderr": np.array([0.01, 0.01, np.nan])}
+    q, at = wall_gradient_q(prof, "Uz_fluid_m_s")
+    assert (q.value, q.error, at) == (pytest.approx(1.0), pytest.approx(0.0471, rel=1e-3), pytest.approx(0.75))
+    q, at = wall_gradient_q(prof, "Uz_particle_m_s")
+    assert (q.value, at) == (pytest.approx(1.0), pytest.approx(0.45))
+    # falling towards the centre instead: negative
+    prof["Uz_fluid_m_s"] = np.array([0.5, 0.8, 1.0])
+    assert wall_gradient_q(prof, "Uz_fluid_m_s")[0].value == pytest.approx(-2 / 3)
 
 
 def test_plane_filling_hand_numbers():
