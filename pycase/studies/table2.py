@@ -177,6 +177,7 @@ def table2_checks(folder: Path) -> list[tuple[str, str, str]]:
                 ]
             checks += [
                 (f"{what}: particle-particle collisions rise", evidence(pp, " /s"), trend(pp)),
+                (f"{what}: particle-wall collisions rise", evidence(pw, " /s"), trend(pw)),
             ]
         else:
             up = [area_mean_q(p, "Uz_particle_m_s") for _, p in data]

@@ -442,6 +442,9 @@ def test_report_of_matrix_and_run(tmp_path, fake):
            "rings rise; the least clear 0.0076 ± 0.0014 at r/R 0.90 | shown |" in text
     assert "| C_v 1 → 2.5 → 5 %: solids fraction rises most at the centre (centre ring's rise against the section " \
            "mean's) | centre ring 0.0364 ± 0.0014, section mean 0.02320 ± 0.00082 | shown |" in text
+    # conclusion 3's "collisions rise": both kinds (the fake's are the same at every U_f)
+    assert "| U_f 1.5 → 3 → 4.5 m/s: particle-wall collisions rise | 50.0 ± 3.0 /s → 50.0 ± 3.0 /s → 50.0 ± 3.0 /s " \
+           "| inconclusive |" in text
     # conclusion 3's wall gradients, judged on the rings' outermost pair (r/R 0.75 here)
     assert "| U_f 1.5 → 3 → 4.5 m/s: water axial velocity's wall gradient rises (−dU_z/d(r/R) at r/R 0.75) |" in text
     # The paper's "wall ≪ particle-particle" in its two readings: pw 50 +- 3
