@@ -38,6 +38,7 @@ nav:
       - "smoothing, quick, none: the run": results/smoothing-row2/quick-smooth0dp/results/report.md
       - "smoothing, quick, 2 d_p: the run": results/smoothing-row2/quick-smooth2dp/results/report.md
       - "smoothing, paper mesh, 2 d_p: the run": results/smoothing-row2/paper-smooth2dp/results/report.md
+      - Lift map in the paper runs' water: results/lift-map-paper-laden/README.md
       - Lift map, quick water run: results/lift-map-quick-water/README.md
       - Coupling interval, quick row 1: results/coupling-study-quick-1/README.md
       - Coupling interval, quick row 1, the report: results/coupling-study-quick-1/report.md

@@ -208,6 +208,9 @@ def _parser() -> argparse.ArgumentParser:
     lm.add_argument("--dp", type=float, metavar="MM", help="bead diameter in mm (default: the run's)")
     lm.add_argument("--rho-p", type=float, metavar="KG_M3", help="bead density in kg/m^3 (default: the run's)")
     lm.add_argument("--out", type=Path, help="output folder (default WATER_RUN/lift-map)")
+    lm.add_argument("--laden", action="store_true",
+                    help="WATER_RUN may have particles: the map is then in the water profile its beads moved "
+                         "in, with its frictional gradient")
     return p
 
 
@@ -488,7 +491,7 @@ def cmd_publish(args) -> int:
 
 def cmd_models(args) -> int:
     if args.models_command == "lift-map":
-        profile = liftmap.water_profile(args.water_run)
+        profile = liftmap.water_profile(args.water_run, laden=args.laden)
         cfg = read_config(args.water_run)
         d = cfg.dp if args.dp is None else args.dp / 1000.0
         rho_p = cfg.material.rho_p if args.rho_p is None else args.rho_p

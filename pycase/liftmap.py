@@ -57,6 +57,7 @@ class WaterProfile:
     mu_f: float  # Pa s
     gravity: float  # m/s^2, |g| of the run
     source: str
+    cv: float = 0.0  # the run's inlet solids fraction (> 0: a laden run's water)
 
 
 def column(lift: str, spin: str, slip: str) -> str:
@@ -64,8 +65,9 @@ def column(lift: str, spin: str, slip: str) -> str:
     return f"{lift}_{spin}_{slip}" if lift == "loth" else f"{lift}_{slip}"
 
 
-def water_profile(run_dir: Path, radii=RADII) -> WaterProfile:
-    """The profile plane of a finished water run (C_v = 0), its faces pooled
+def water_profile(run_dir: Path, radii=RADII, laden: bool = False) -> WaterProfile:
+    """The profile plane of a finished water run (C_v = 0; with `laden`, a
+    run with particles: the water profile its beads moved in), its faces pooled
     over the averaging window, binned over r/R and fitted by a smoothing
     spline (generalised cross-validation) even in r, so dU/dr = 0 on the
     axis.  Meant for a developed flow: on the quick preset's water run the
@@ -77,9 +79,10 @@ def water_profile(run_dir: Path, radii=RADII) -> WaterProfile:
         raise ConfigError("water run", str(run_dir), "not a run directory (no case.json)",
                           "a directory made by run-case run --cv 0")
     cfg = casegen.read_config(run_dir)
-    if cfg.cv > 0:
+    if cfg.cv > 0 and not laden:
         raise ConfigError("water run", str(run_dir), f"has particles (C_v {cfg.cv * 100:g} %)",
-                          "a single-phase run (run-case run --cv 0)")
+                          "a single-phase run (run-case run --cv 0), or --laden for the water profile of "
+                          "a run with particles")
     summary_path = run_dir / "results" / "summary.json"
     if not summary_path.exists():
         raise ConfigError("water run", str(run_dir), "not post-processed (no results/summary.json)",
@@ -112,7 +115,7 @@ def water_profile(run_dir: Path, radii=RADII) -> WaterProfile:
                         frictional_gradient=float(balance.get("frictional_gradient_Pa_m", 0.0)),
                         rho_f=cfg.rho_f, mu_f=cfg.mu_f,
                         gravity=float(np.linalg.norm(FoamFile(run_dir / "constant" / "g")["value"])),
-                        source=str(run_dir))
+                        source=str(run_dir), cv=cfg.cv)
 
 
 def force_case(case_dir: Path, lift: str, **options) -> Path:
@@ -185,7 +188,7 @@ def lift_map(profile: WaterProfile, work_dir: Path, d: float, rho_p: float, log=
                 net[i] += w * (-fx) / weight  # the bead sits on +x: centre-ward is -x
             out[name] = net
     re_mean = profile.rho_f * slip * d / profile.mu_f
-    out["meta"] = {"water_run": profile.source, "d_m": d, "rho_p_kg_m3": rho_p, "slip_m_s": slip,
+    out["meta"] = {"water_run": profile.source, "water_run_cv": profile.cv, "d_m": d, "rho_p_kg_m3": rho_p, "slip_m_s": slip,
                    "Re_p_mean_slip": re_mean, "buoyant_weight_N": weight,
                    "frictional_gradient_Pa_m": profile.frictional_gradient,
                    "hermite_points_per_component": HERMITE_POINTS}
@@ -219,7 +222,9 @@ def write(result: dict, out_dir: Path) -> list[Path]:
     meta = result["meta"]
     ax.set(xlabel="r/R (–)", ylabel="net radial lift / buoyant weight (–), > 0 towards the centre",
            title=f"Lift across the pipe: d = {meta['d_m'] * 1e3:g} mm, slip {meta['slip_m_s']:.3f} m/s "
-                 f"(Re_p {meta['Re_p_mean_slip']:.0f} with the mean slip)")
+                 f"(Re_p {meta['Re_p_mean_slip']:.0f} with the mean slip)"
+                 + (f"\nin the water of a run with C_v {meta['water_run_cv'] * 100:g} %"
+                    if meta.get("water_run_cv") else ""))
     ax.legend(fontsize=7, handlelength=3.5)
     fig.tight_layout()
     png_path = out_dir / "lift_map.png"

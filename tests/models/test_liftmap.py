@@ -106,3 +106,21 @@ def test_bad_water_runs_are_refused_before_anything_runs(tmp_path):
     with pytest.raises(ConfigError, match="no case.json"):
         liftmap.water_profile(tmp_path / "nothing")
     assert cli.main(["models", "lift-map", str(tmp_path / "nothing")]) == 2
+
+
+def test_a_laden_run_needs_laden(tmp_path):
+    """A run with particles is refused as a water run, naming --laden; with
+    it, the same run is read as far as its results (here: none yet)."""
+    import json
+
+    from pycase import casegen, cli
+    from pycase.config import ConfigError, make_config
+
+    run = tmp_path / "laden"
+    run.mkdir()
+    (run / "case.json").write_text(json.dumps(casegen.case_record(make_config("smoke", cv=0.025))))
+    with pytest.raises(ConfigError, match=r"has particles \(C_v 2.5 %\).*--laden"):
+        liftmap.water_profile(run)
+    with pytest.raises(ConfigError, match="not post-processed"):
+        liftmap.water_profile(run, laden=True)
+    assert cli.main(["models", "lift-map", str(run), "--laden"]) == 2
