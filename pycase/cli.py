@@ -17,6 +17,7 @@ from .config import LIFT_MODELS, LOTH_SPIN_READINGS, PRESETS, SLIP_READINGS, DEM
 from .models import MODELS
 from .run import Run
 from .timedirs import is_finished
+from .verdicts import study_record
 from .studies.base import timing_options
 
 
@@ -425,9 +426,7 @@ def cmd_bench(args) -> int:
 def _planned_runs(folder: Path) -> list[dict]:
     """The runs a study folder's study.json plans (name and label), none for a
     run directory or a folder without one."""
-    path = folder / "study.json"
-    return json.loads(path.read_text()).get("runs", []) if path.exists() and not (folder / "case.json").exists() \
-        else []
+    return [] if (folder / "case.json").exists() else study_record(folder).get("runs", [])
 
 
 def cmd_status(args) -> int:
