@@ -36,6 +36,7 @@ from scipy.interpolate import make_smoothing_spline
 from . import casegen, forces, foamenv
 from .config import ConfigError, make_config
 from .post.readers import plane_samples, read_columns
+from .post.results import ring_slip
 
 # (lift set, Loth spin reading, column label); the bead spins at omega_f/2
 LIFT_READINGS = (
@@ -129,7 +130,7 @@ def measured_slip(run_dir: Path, radii=RADII) -> np.ndarray:
     it, NaN outside the outermost ring with beads (none reach there)."""
     prof = read_columns(Path(run_dir) / "results" / "profiles.csv")
     r = np.asarray(prof["r_over_R"], dtype=float)
-    slip = np.asarray(prof["Uz_fluid_m_s"], dtype=float) - np.asarray(prof["Uz_particle_m_s"], dtype=float)
+    slip = ring_slip(prof)
     ok = np.isfinite(slip)
     if not ok.any():
         raise ConfigError("water run", str(run_dir), "has no particle velocities in its profiles",
@@ -186,19 +187,20 @@ def lift_map(profile: WaterProfile, work_dir: Path, d: float, rho_p: float, log=
     grid = [(a, b, c, wa * wb * wc) for a, wa in zip(nodes, weights) for b, wb in zip(nodes, weights)
             for c, wc in zip(nodes, weights)]
     out = {"r_over_R": profile.r_over_R, "Uz_m_s": profile.uz, "dUz_dr_1_s": profile.duz_dr, "k_m2_s2": profile.k}
-    slip = None  # the equilibrium slip, from the first force case
-    slips = None if slip_profile is None else np.asarray(slip_profile, dtype=float)
+    def case_for(lift, spin, reading):
+        case = work_dir / column(lift, spin, reading)
+        if not (case / "constant" / "polyMesh" / "owner").exists():
+            force_case(case, lift, lift_slip=reading, loth_spin=spin)
+        return case
+
+    first_lift, first_spin, _ = LIFT_READINGS[0]
+    slip = equilibrium_slip(case_for(first_lift, first_spin, SLIPS[0]), d, rho_p, profile)
+    slips = np.full(len(profile.r_over_R), slip) if slip_profile is None else np.asarray(slip_profile, dtype=float)
+    out["slip_m_s"] = slips
     for lift, spin, _ in LIFT_READINGS:
         for reading in SLIPS:
             name = column(lift, spin, reading)
-            case = work_dir / name
-            if not (case / "constant" / "polyMesh" / "owner").exists():
-                force_case(case, lift, lift_slip=reading, loth_spin=spin)
-            if slip is None:
-                slip = equilibrium_slip(case, d, rho_p, profile)
-                if slips is None:
-                    slips = np.full(len(profile.r_over_R), slip)
-                out["slip_m_s"] = slips
+            case = case_for(lift, spin, reading)
             states, index = [], []
             for i, (uz, shear, k) in enumerate(zip(profile.uz, profile.duz_dr, profile.k)):
                 if not math.isfinite(slips[i]):
@@ -218,8 +220,8 @@ def lift_map(profile: WaterProfile, work_dir: Path, d: float, rho_p: float, log=
             out[name] = net
     re_mean = profile.rho_f * slip * d / profile.mu_f
     out["meta"] = {"water_run": profile.source, "water_run_cv": profile.cv, "d_m": d, "rho_p_kg_m3": rho_p,
-                   "slip": "equilibrium" if slip_profile is None else "measured", "slip_m_s": slip,
-                   "Re_p_mean_slip": re_mean, "buoyant_weight_N": weight,
+                   "slip": "equilibrium" if slip_profile is None else "measured",
+                   "equilibrium_slip_m_s": slip, "Re_p_equilibrium_slip": re_mean, "buoyant_weight_N": weight,
                    "frictional_gradient_Pa_m": profile.frictional_gradient,
                    "hermite_points_per_component": HERMITE_POINTS}
     return out
@@ -252,7 +254,7 @@ def write(result: dict, out_dir: Path) -> list[Path]:
     meta = result["meta"]
     ax.set(xlabel="r/R (–)", ylabel="net radial lift / buoyant weight (–), > 0 towards the centre",
            title=f"Lift across the pipe: d = {meta['d_m'] * 1e3:g} mm, "
-                 + (f"slip {meta['slip_m_s']:.3f} m/s (Re_p {meta['Re_p_mean_slip']:.0f} with the mean slip)"
+                 + (f"slip {meta['equilibrium_slip_m_s']:.3f} m/s (Re_p {meta['Re_p_equilibrium_slip']:.0f} with the mean slip)"
                     if meta.get("slip", "equilibrium") == "equilibrium" else "the run's measured slip")
                  + (f"\nin the water of a run with C_v {meta['water_run_cv'] * 100:g} %"
                     if meta.get("water_run_cv") else ""))

@@ -490,13 +490,19 @@ def area_mean(values, stderr=None) -> tuple[float, float]:
     return float(values[ok].mean()), float(np.sqrt(np.sum(se[ok] ** 2)) / ok.sum())
 
 
+def ring_slip(prof) -> np.ndarray:
+    """Each ring's slip U_f - U_p of the beads (m/s; NaN in a ring without
+    beads), from a radial profile's columns."""
+    return np.asarray(prof["Uz_fluid_m_s"], dtype=float) - np.asarray(prof["Uz_particle_m_s"], dtype=float)
+
+
 def solids_mean_slip(prof) -> float:
     """The beads' mean slip, U_f - U_p, over the section: each ring's slip
     weighted by its solids fraction, so the mean over the beads rather than
     over the area (a ring next to the wall holding a few fast beads would
     otherwise count as much as a full one); rings without beads are left out."""
     alpha = np.asarray(prof["alpha_p"], dtype=float)
-    slip = np.asarray(prof["Uz_fluid_m_s"], dtype=float) - np.asarray(prof["Uz_particle_m_s"], dtype=float)
+    slip = ring_slip(prof)
     ok = np.isfinite(alpha) & np.isfinite(slip) & (alpha > 0)
     if not ok.any():
         return math.nan

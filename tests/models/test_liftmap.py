@@ -70,13 +70,13 @@ def hand_loth(slip_velocity, shear, k, instantaneous):
 
 
 def test_equilibrium_slip(lift_map):
-    assert lift_map["meta"]["slip_m_s"] == pytest.approx(hand_slip(), rel=0.01)  # the map interpolates a table
+    assert lift_map["meta"]["equilibrium_slip_m_s"] == pytest.approx(hand_slip(), rel=0.01)  # the map interpolates a table
     assert lift_map["meta"]["buoyant_weight_N"] == pytest.approx(WEIGHT, rel=1e-12)
 
 
 @pytest.mark.parametrize("instantaneous", [False, True])
 def test_loth_lift_against_the_hand_calculation(lift_map, instantaneous):
-    slip_velocity = lift_map["meta"]["slip_m_s"]
+    slip_velocity = lift_map["meta"]["equilibrium_slip_m_s"]
     name = liftmap.column("loth", "absolute", "instantaneous" if instantaneous else "mean")
     for i in range(2):
         hand = hand_loth(slip_velocity, PROFILE.duz_dr[i], PROFILE.k[i], instantaneous)
@@ -137,7 +137,7 @@ def test_a_leading_bead_feels_the_lift_reversed(lift_map, tmp_path):
     term is odd in the slip (u_r x omega, u_r x Omega) and the u' nodes are
     symmetric, so the lift there is the equilibrium map's with its sign
     turned, in every model and reading; a NaN slip (no beads) gives no lift."""
-    s = lift_map["meta"]["slip_m_s"]
+    s = lift_map["meta"]["equilibrium_slip_m_s"]
     measured = liftmap.lift_map(PROFILE, tmp_path, D, RHO_P, log=lambda *_: None, slip_profile=np.array([s, -s]))
     assert measured["meta"]["slip"] == "measured" and list(measured["slip_m_s"]) == [s, -s]
     for lift, spin, _ in liftmap.LIFT_READINGS:
