@@ -142,7 +142,9 @@ def assert_same_statistics(run: tuple[dict, dict], reference: tuple[dict, dict])
     assert p["balance_error"] == 0
     assert p["injected"] == q["injected"]
     assert abs(p["escaped"] - q["escaped"]) <= 3 * math.sqrt(p["escaped"] + q["escaped"])
-    assert summary["pressure"]["Uz_fluid_mean_plane_m_s"] == pytest.approx(4.5, rel=0.01)
+    # the water's interstitial mean, U_f within the in-situ alpha_p's departure
+    # from C_v (tests/cases/test_smoke_run.py, test_mean_fluid_velocity_...)
+    assert summary["pressure"]["Uz_fluid_mean_plane_m_s"] == pytest.approx(4.5, rel=2.5e-3)
     for name, floor in (("alpha_p", 0.0), ("Uz_fluid_m_s", 0.09), ("u_rms_m_s", 0.01)):
         err = np.hypot(prof[f"{name}_stderr"], other_prof[f"{name}_stderr"])
         assert np.all(np.abs(prof[name] - other_prof[name]) <= 4 * err + floor), name

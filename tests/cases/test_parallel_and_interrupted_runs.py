@@ -71,6 +71,7 @@ def test_interrupted_run_resumes_to_the_same_result(tmp_path, built):
     # that the SIGKILL leaves a regular write as the latest time
     t_term = rng.uniform(0.03, 0.07)
     t_kill = rng.uniform(0.11, 0.15)
+    print(f"stop times: SIGTERM at {t_term!r} s, SIGKILL at {t_kill!r} s")  # shown with a failure, to repeat it
 
     proc = _start(["run", "--preset", "smoke", "--dem-loop", "flat", "--quiet", "--out", str(out)], log, t_term)
     # A second run on the directory is refused while the first holds it

@@ -165,9 +165,11 @@ def test_particles_are_conserved_exactly(particles):
 
 
 def test_injection_rate_is_exact(particles):
-    # pipeInletInjection keeps floor(N t) inserted by time t (N = C_v U_f A / V_p).
+    # pipeInletInjection keeps floor(N t) inserted by time t, N = C_v U_f A / V_p:
+    # by hand 0.005 x 4.5 m/s x pi (15.2 mm)^2 / (pi (2 mm)^3 / 6) = 3,898.8 /s
     _, summary, _ = particles
     p = summary["particles"]
+    assert p["injection_rate_per_s"] == pytest.approx(3898.8, rel=1e-5)
     assert p["injected"] == math.floor(p["injection_rate_per_s"] * summary["simulated_time_s"] + 1e-9)
 
 
@@ -189,9 +191,17 @@ def test_collisions_output(particles):
 
 
 def test_mean_fluid_velocity_equals_inlet_velocity(particles, water):
-    for _, summary, _ in (particles, water):
+    """The area mean of the water's (interstitial) U_z over the upper pressure
+    plane.  Water alone: incompressible, it carries U_f A through every
+    plane; the cells' mean differs from the faces' flux by interpolation only
+    (4e-8 measured), so 1e-5.  With C_v 0.5 %: the inlet lets in U_f (1 - C_v)
+    of water, so the mean is U_f (1 - C_v)/(1 - alpha_p) ~ U_f (1 + alpha_p - C_v)
+    with alpha_p the plane's solids fraction (+1.1e-4 measured); 2.5e-3 holds
+    alpha_p within half of C_v of it and tells it from the superficial
+    U_f (1 - C_v), 0.5 % low."""
+    for (_, summary, _), rel in ((particles, 2.5e-3), (water, 1e-5)):
         u = summary["pressure"]["Uz_fluid_mean_plane_m_s"]
-        assert u == pytest.approx(summary["inputs"]["uf_m_s"], rel=0.01)
+        assert u == pytest.approx(summary["inputs"]["uf_m_s"], rel=rel)
 
 
 def test_pressure_drop_exceeds_water_column(particles, water):

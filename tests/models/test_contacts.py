@@ -122,10 +122,12 @@ def test_elastic_wall_impact_conserves_energy(tmp_path, built):
     v = 1.0
     case, cfg, w, states = fire_at_wall(tmp_path, v, e=1.0)
     after = states[-1][1][0]
-    assert 0.5 * MASS * after[VEL] @ after[VEL] == pytest.approx(0.5 * MASS * v**2, rel=0.01)
-    # Undamped: the contact time is Hertz's own, within 1 % (1 step in 100)
+    # Undamped: the energy is kept to the integrator's error (2e-7 measured);
+    # 1e-4 would catch a restitution of 0.99995
+    assert 0.5 * MASS * after[VEL] @ after[VEL] == pytest.approx(0.5 * MASS * v**2, rel=1e-4)
+    # and the contact lasts Hertz's time: 117 steps, within one (0.85 %)
     duration = np.count_nonzero(wall_overlaps(states, cfg, w) > 0) * FINE
-    assert duration == pytest.approx(hertz_time(MASS, R, v), rel=0.02)
+    assert duration == pytest.approx(hertz_time(MASS, R, v), rel=0.01)
 
 
 def pair_states(tmp, v_rel, e=0.85, dt_cfd=FINE, dt_dem=FINE, n_procs=1, along=(1.0, 0.0, 0.0), gap=0.05e-3):
@@ -161,7 +163,7 @@ def test_elastic_pair_impact_conserves_energy(tmp_path, built):
     case, n, states = pair_states(tmp_path, 1.0, e=1.0)
     after = states[-1][1]
     energy = 0.5 * MASS * sum(after[i, VEL] @ after[i, VEL] for i in range(2))
-    assert energy == pytest.approx(2 * 0.5 * MASS * 0.5**2, rel=0.01)
+    assert energy == pytest.approx(2 * 0.5 * MASS * 0.5**2, rel=1e-4)  # kept to 1.1e-6 measured; as the wall's
 
 
 def test_paper_dem_step_still_resolves_the_contact(tmp_path, built):
@@ -194,20 +196,26 @@ def test_oblique_sliding_wall_impact(tmp_path, built):
 
 
 def test_oblique_sticking_wall_impact(tmp_path, built):
-    """v_t = 0.2 m/s < 3.5 mu (1 + e) v_n: the contact point stops slipping and
-    rigid-body theory ends in rolling, v_t' = (5/7) v_t, omega' R = v_t'.  The
-    Mindlin spring is compliant (Maw, Barber & Fawcett 1976): the tangential
-    rebound differs from the rigid limit, so only the direction and the
-    no-slip bound are tested: 0 < v_t' <= v_t and |omega'| R within 40 % of v_t'."""
+    """v_t = 0.2 m/s < 3.5 mu (1 + e) v_n: rigid-body theory would end in
+    rolling, v_t' = (5/7) v_t, omega' R = v_t'; the Mindlin spring is
+    compliant (Maw, Barber & Fawcett 1976), its tangential oscillation faster
+    than the normal one, so where the contact point ends is not the rigid
+    limit (here it leaves still slipping forward at about half v_t).  What
+    holds for any tangential law at a flat facet: the wall's tangential force
+    acts at the contact point, so the angular momentum about it is kept,
+    m R v_t' + I omega' = m R v_t with I = (2/5) m R^2, i.e.
+    v_t' + (2/5) omega' R = v_t (to round-off: the torque is R x F_t of the
+    same force); the bead slows and spins forwards, and the friction only
+    ever lowers the contact point's slip, 0 <= v_t' - omega' R < v_t."""
     v_n, v_t = 1.0, 0.2
     case, cfg, w, states = fire_at_wall(tmp_path, v_n, v_t=v_t)
     after = states[-1][1][0]
     spin_axis = -np.cross(w, [0.0, 0.0, 1.0])
-    rigid = 5.0 / 7.0 * v_t
-    assert 0 < after[VEL][2] < v_t
-    assert after[SPIN] @ spin_axis > 0
-    print(f"sticking impact: v_t' = {after[VEL][2]:.4f} m/s (rigid {rigid:.4f}), "
-          f"omega' R = {(after[SPIN] @ spin_axis) * R:.4f} m/s")
+    spin_r = (after[SPIN] @ spin_axis) * R
+    assert 0 < after[VEL][2] < v_t and spin_r > 0
+    assert after[VEL][2] + 0.4 * spin_r == pytest.approx(v_t, rel=1e-9)
+    assert 0 <= after[VEL][2] - spin_r < v_t
+    print(f"sticking impact: v_t' = {after[VEL][2]:.4f} m/s (rigid {5 / 7 * v_t:.4f}), omega' R = {spin_r:.4f} m/s")
 
 
 def test_wall_collisions_are_counted_once_each(tmp_path, built):
@@ -305,6 +313,9 @@ def test_injection_exact_rate_without_overlaps(tmp_path, built, cv, uf):
     forces every particle keeps U0, so the spacing seen later is the spacing
     at insertion."""
     case, cfg = dem_case(tmp_path, dt_cfd=PAPER_CFD, dt_dem=PAPER_DEM, cv=cv, uf=uf, injection=True)
+    # N = C_v U_f (pi D^2/4) / (pi d^3/6), by hand: 0.05 x 4.5 x 7.2583e-4 m^2
+    # / 4.18879e-9 m^3 = 38,988 /s at 4.5 m/s, 12,996 /s at 1.5 m/s
+    assert cfg.injection_rate == pytest.approx({4.5: 38988.0, 1.5: 12996.0}[uf], rel=1e-5)
     states = contacts.evolve(case, [], steps=50, every=5)
     from scipy.spatial import cKDTree
     for t, rows, *_ in states[1:]:
@@ -499,16 +510,17 @@ def facet_vertex(k=0):
 # Beads fired at the facets with the paper's steps (10 sub-steps a CFD step):
 # (direction from the axis, velocity (into the wall, sideways, along the
 # pipe), spin, start height from Z0).  Their centres start 14 mm from the
-# axis: 0.13 mm from a facet (inscribed radius 15.127 mm), 0.19 mm from the
-# two facets of a corner.  Z0 = 0.3 m is the edge between two rows of wall
+# axis: 0.18 mm from a facet (inscribed radius 15.1755 mm), 0.24 mm from the
+# two facets of a corner (15.1755 - 14 cos(pi/32) - 1 mm).  Z0 = 0.3 m is the edge between two rows of wall
 # faces (the smoke mesh's 10 mm cells).
 _R_START = 0.0140
 MESH_WALL_SHOTS = {
     # head on at a facet's middle, on the edge between two rows of faces:
     # both faces see the same nearest point, one contact
     "facet": (facet_normal(0), (1.0, 0.0, 0.0), (0, 0, 0), 0.0),
-    # sliding along the pipe: in contact from 0.3 mm below the rows' edge to
-    # 0.4 mm above it
+    # sliding along the pipe: in contact from 0.17 mm below the rows' edge
+    # (0.18 mm at 1 m/s, rising 3 m/s) for Hertz's 0.23 ms, to about 0.5 mm
+    # above it
     "across-rows": (facet_normal(3), (1.0, 0.0, 3.0), (0, 0, 0), -0.7e-3),
     # into the corner between two facets, spinning: two contacts at once
     "corner": (facet_vertex(5), (1.0, 0.4, 0.5), (0, 300.0, 0), -0.2e-3),

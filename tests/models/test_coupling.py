@@ -442,32 +442,40 @@ def test_uniform_crowe_sources_raise_k_and_epsilon_by_the_implicit_step(modulati
         assert cell["epsilon"] == pytest.approx(eps_on, rel=1e-9)
         assert off[cell["cell"]]["k"] == pytest.approx(k_off, rel=1e-9)
         assert off[cell["cell"]]["epsilon"] == pytest.approx(eps_off, rel=1e-9)
-        # direction and size of the effect: dk = (S_k dt/alpha)/(1 + dt eps1/k0) less
-        # the extra dissipation of the raised epsilon
-        assert cell["k"] > off[cell["cell"]]["k"] and cell["epsilon"] > off[cell["cell"]]["epsilon"]
-    assert k_on - k_off == pytest.approx(STEP * s_k / alpha / (1 + STEP * eps_on / K0)
-                                         - k_off * STEP * (eps_on - eps_off) / K0 / (1 + STEP * eps_on / K0),
-                                         rel=1e-9)
-    assert (eps_on - eps_off) / EPS0 == pytest.approx(0.1 / alpha / (1 + STEP * C_EPS2 * EPS0 / K0), rel=1e-12)
+        # direction and size of the effect, by hand: epsilon's sink factor
+        # 1 + dt C2 eps0/k0 = 1.0384, so the sources add (dt S_eps/alpha)/1.0384
+        # = 0.1/alpha/1.0384 to epsilon; k gains (dt S_k/alpha)/(1 + dt eps1/k0)
+        # less the extra dissipation of the raised epsilon (k_on 0.0107718,
+        # k_off 0.0098110 at alpha 1; 0.0110114 at 0.8)
+        dk, deps = HAND_EFFECT[alpha]
+        assert cell["k"] - off[cell["cell"]]["k"] == pytest.approx(dk, rel=1e-5)  # 6 figures written
+        assert cell["epsilon"] - off[cell["cell"]]["epsilon"] == pytest.approx(deps, rel=1e-5)
+
+
+# The Crowe sources' effect over one step (k, epsilon), m^2/s^2 and m^2/s^3,
+# worked by hand above for S_k = 5, S_eps = 500, k0 = 0.01, eps0 = 1, dt 2e-4
+HAND_EFFECT = {1.0: (9.60749e-4, 0.0963020), 0.8: (1.200370e-3, 0.120378)}
 
 
 def test_one_particles_crowe_sources_act_in_its_cell_only(modulation_case):
     """One bead of 2 mm inside one core cell with the k power and epsilon
-    rate of a bead lagging by about 0.3 m/s (Re 600, f_p 12.4: 3 pi mu d f_p
-    u^2 = 2.1e-5 W; C'eps3 = 1.92 0.085 600^1.416, rho C'eps3 nu^2 f_p u^2/d =
-    8.9e-3 1/s, docs/models.md, Turbulence modulation), the modulation on:
+    rate of a bead lagging by 0.3 m/s in water (Re 599, f_p = 1 + 0.15
+    599^0.687 = 13.14: 3 pi mu d f_p u^2 = 2.23e-5 W; C'eps3 = 1.92 0.085
+    599^1.416 = 1398, rho C'eps3 nu^2 f_p u^2/d = 8.28e-4 kg m^2/s^4,
+    docs/models.md, Turbulence modulation), the modulation on:
     the cell's k and epsilon take the hand step with S = power/(rho V_cell)
     to 1 % of the change they make (the step's diffusion to the 6
     neighbours, dt (nu + nu_t)/dx^2 ~ 3e-4 each, takes a few 1e-3 of it);
     a core cell 0.1 m away decays as if there were no particle (1e-9)."""
     rho = 998.2
-    power, rate = 2.1e-5, 8.9e-3
+    power, rate = 2.23e-5, 8.28e-4
     cells = run_modulation(modulation_case, modulation=True, kPower=power, epsilonRate=rate)
     held = [c for c in cells.values() if c["weight"] > 0]
     assert len(held) == 1 and held[0]["weight"] == pytest.approx(1.0, rel=1e-12)
     cell = held[0]
     s_k, s_eps = power / (rho * cell["volume"]), rate / (rho * cell["volume"])
-    assert cell["S_k"] == pytest.approx(s_k, rel=1e-12) and cell["S_epsilon"] == pytest.approx(s_eps, rel=1e-12)
+    # to the 12 figures modulationEval prints
+    assert cell["S_k"] == pytest.approx(s_k, rel=1e-10) and cell["S_epsilon"] == pytest.approx(s_eps, rel=1e-10)
     k_on, eps_on = implicit_step(K0, EPS0, s_k, s_eps, 1.0)
     k_off, eps_off = implicit_step(K0, EPS0, 0.0, 0.0, 1.0)
     assert cell["k"] - k_off == pytest.approx(k_on - k_off, rel=0.01)

@@ -78,7 +78,7 @@ def test_di_felice_drag(loth):
     assert drag["Sp"] * ur == pytest.approx(math.pi / 8 * cd0 * RHO * D**2 * np.linalg.norm(ur) * ur, rel=REL)
     # Hand value: u_r = 0.5 m/s, Re = 998.2, C_d0 = (0.63 + 4.8/31.594)^2 = 0.611415,
     # F = 0.392699 * 0.611415 * 998.2 * 4e-6 * 0.25 = 2.3967e-4 N, upwards (drag on a lagging bead).
-    assert drag["Sp"] * ur[2] == pytest.approx(2.3967e-4, rel=2e-3)
+    assert drag["Sp"] * ur[2] == pytest.approx(2.3967e-4, rel=5e-5)  # the 5 figures' rounding, 2e-5
 
 
 def test_di_felice_voidage_term(loth):
@@ -97,10 +97,10 @@ def test_di_felice_voidage_term(loth):
     ur = slip(out, up)
     assert out["Re"] == pytest.approx(RHO * np.linalg.norm(ur) * D / MU, rel=REL)  # reported without voidage
     drag = out["forces"]["DiFeliceDrag"]
-    assert drag["Sp"] * ur[2] == pytest.approx(3.4712e-4, rel=2e-4)
+    assert drag["Sp"] * ur[2] == pytest.approx(3.4712e-4, rel=5e-5)  # the 5 figures' rounding, 1.5e-5
     assert drag["Sp"] * ur[2] > 0
     dilute = forces.evaluate(loth, up=up, uc0=4.5)["forces"]["DiFeliceDrag"]["Sp"] * ur[2]
-    assert drag["Sp"] * ur[2] / dilute == pytest.approx(3.4712 / 2.3967, rel=3e-3)
+    assert drag["Sp"] * ur[2] / dilute == pytest.approx(3.4712 / 2.3967, rel=1e-4)  # both roundings
 
 
 @pytest.mark.parametrize("form, pressure_force", [("full", "fullPressureGradient"),
@@ -192,7 +192,9 @@ def test_loth_shear_lift_direction_and_sign_change(loth):
         ur, omega = slip(out, up), np.array(out["omega_cell"])
         assert omega[1] == pytest.approx(100, rel=1e-3)
         magur, magw = np.linalg.norm(ur), np.linalg.norm(omega)
-        cl = coeff("loth", re=out["Re"], omega_star=magw * D / magur)["C_L_shear"]
+        re = RHO * magur * D / MU  # Re_p of the slip, written here (the code's must agree)
+        assert out["Re"] == pytest.approx(re, rel=1e-9)
+        cl = coeff("loth", re=re, omega_star=magw * D / magur)["C_L_shear"]
         expected = math.pi / 8 * RHO * D**2 * magur * cl * np.cross(ur, omega) / magw
         lift = np.array(out["forces"]["LothLift"]["Su"])
         assert lift == pytest.approx(expected, rel=1e-4, abs=1e-12)
@@ -206,7 +208,8 @@ def test_spin_lift_direction(loth, saffman_magnus):
     out = forces.evaluate(loth, up=up, spin=spin)
     ur, w = slip(out, up), np.array(spin)
     magur = np.linalg.norm(ur)
-    cl = coeff("loth", re=out["Re"], spin_star=np.linalg.norm(w) * D / magur)["C_L_spin"]
+    assert magur == pytest.approx(0.1, rel=1e-9) and out["Re"] == pytest.approx(RHO * 0.1 * D / MU, rel=1e-9)
+    cl = coeff("loth", re=RHO * 0.1 * D / MU, spin_star=np.linalg.norm(w) * D / magur)["C_L_spin"]
     expected = math.pi / 8 * RHO * D**2 * magur * cl * np.cross(ur, w) / np.linalg.norm(w)
     lift = np.array(out["forces"]["LothLift"]["Su"])
     assert lift == pytest.approx(expected, rel=REL, abs=1e-15)
@@ -216,8 +219,10 @@ def test_spin_lift_direction(loth, saffman_magnus):
     out = forces.evaluate(saffman_magnus, up=up, spin=spin)
     w_rel = -w
     re_r = RHO * np.linalg.norm(w_rel) * D**2 / MU
-    c_lm = coeff("magnus", re=out["Re"], re_r=re_r)["C_lm"]
-    expected = math.pi / 8 * RHO * D**3 * out["Re"] / re_r * c_lm * np.cross(w_rel, ur)
+    re = RHO * 0.1 * D / MU
+    assert out["Re"] == pytest.approx(re, rel=1e-9)
+    c_lm = coeff("magnus", re=re, re_r=re_r)["C_lm"]
+    expected = math.pi / 8 * RHO * D**3 * re / re_r * c_lm * np.cross(w_rel, ur)
     magnus = np.array(out["forces"]["MagnusLift"]["Su"])
     assert magnus == pytest.approx(expected, rel=REL, abs=1e-15)
     assert magnus[1] > 0
@@ -254,7 +259,8 @@ def test_loth_spin_readings(loth, loth_relative_spin, loth_equilibrium_spin):
 
     def run(case, spin):
         out = forces.evaluate(case, position=position, up=up, spin=tuple(spin), uc0=4.5, shear=-100)
-        out["Re_lift"] = out["Re"]
+        out["Re_lift"] = RHO * np.linalg.norm(slip(out, up)) * D / MU  # written here, the code's must agree
+        assert out["Re"] == pytest.approx(out["Re_lift"], rel=1e-9)
         assert out["omega_cell"][1] == pytest.approx(100, rel=1e-3)
         return out, slip(out, up), np.array(out["forces"]["LothLift"]["Su"])
 
@@ -330,8 +336,11 @@ def test_saffman_mei_pushes_lagging_particle_to_faster_fluid(saffman_magnus):
     up = (0.0, 0.0, probe["Uc"][2] - 0.05)
     out = forces.evaluate(saffman_magnus, position=position, up=up, uc0=4.5, shear=-100)
     ur, omega = slip(out, up), np.array(out["omega_cell"])
+    assert omega[1] == pytest.approx(100, rel=1e-3)  # the carrier's vorticity, +100 e_y
     magur, magw = np.linalg.norm(ur), np.linalg.norm(omega)
-    c_ls = coeff("saffman-mei", re=out["Re"], beta=D * magw / (2 * magur))["C_ls"]
+    re = RHO * magur * D / MU
+    assert out["Re"] == pytest.approx(re, rel=1e-9)
+    c_ls = coeff("saffman-mei", re=re, beta=D * magw / (2 * magur))["C_ls"]
     expected = 1.615 * D**2 * math.sqrt(RHO * MU / magw) * c_ls * np.cross(ur, omega)
     lift = np.array(out["forces"]["SaffmanMeiLift"]["Su"])
     assert lift == pytest.approx(expected, rel=1e-4, abs=1e-12)

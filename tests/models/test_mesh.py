@@ -40,9 +40,13 @@ def test_mesh(preset, tmp_path, built):
     assert internal.n_cells == (m.n_core**2 + 4 * m.n_core * m.n_radial) * m.n_axial == ogrid(m).n_cells
     assert set(blocks["boundary"].keys()) == {"inlet", "outlet", "wall"}
 
-    # Cross-section: mesh volume / length within 0.5 % of pi D^2/4.
+    # Cross-section: the wall is 32 flat faces (4 n_core) through points at
+    # R / sqrt(f), f = (32 / 2 pi) sin(2 pi / 32) = 0.993587, the polygon's area
+    # over its circle's: so exactly pi D^2/4 (4e-8 measured); 1e-6 allows the
+    # points' written precision and would catch a correction a thousandth off.
+    assert 4 * m.n_core == 32 and m.diameter == pytest.approx(30.4e-3)
     volume = internal.compute_cell_sizes(length=False, area=False)["Volume"].sum()
-    assert volume / m.length == pytest.approx(math.pi * m.diameter**2 / 4, rel=5e-3)
+    assert volume / m.length == pytest.approx(math.pi * m.diameter**2 / 4, rel=1e-6)
 
     # First wall cell: twice the distance from each wall face centre to the
     # nearest cell centre.  Its mean round the pipe is within 2 % of the
@@ -53,6 +57,7 @@ def test_mesh(preset, tmp_path, built):
     thickness = 2 * dist
     assert thickness.mean() == pytest.approx(m.wall_cell, rel=0.02)
     assert thickness.min() > 0.75 * m.wall_cell and thickness.max() < 1.3 * m.wall_cell
-    # Wall points on (or, for the faceting correction, just outside) D/2.
+    # Wall points just outside D/2, all at the corrected radius, by hand
+    # 15.2 mm / sqrt(0.993587) = 15.24898 mm
     r_wall = np.hypot(wall.points[:, 0], wall.points[:, 1])
-    assert r_wall.min() >= m.diameter / 2 and r_wall.max() < m.diameter / 2 * 1.005
+    np.testing.assert_allclose(r_wall, 15.24898e-3, rtol=1e-6)

@@ -81,14 +81,17 @@ def test_dem_step_past_the_hard_limit_is_refused():
 
 
 def test_injection_clears_the_faceted_wall():
-    # The wall is a 32-sided polygon; the injected centres stay d/2 (1 + 1e-3)
-    # inside its inscribed circle: R_vertices cos(pi/32) - 1.001 mm.
+    # The wall is a 32-sided polygon with its vertices at 15.2 mm / sqrt(f),
+    # f = (32 / 2 pi) sin(2 pi / 32) = 0.993587 (the area correction): 15.24898
+    # mm; its inscribed circle 15.24898 cos(pi/32) = 15.17555 mm, inside D/2
+    # although the vertices are outside; the injected centres stay d/2 (1 +
+    # 1e-3) = 1.001 mm inside it: 14.17455 mm.
     cfg = make_config("smoke")
     from pycase.mesh import ogrid
     grid = ogrid(cfg.mesh)
-    assert grid.inscribed_radius == pytest.approx(grid.radius * math.cos(math.pi / 32))
-    assert grid.inscribed_radius < cfg.mesh.diameter / 2   # inside D/2 although the vertices are outside
-    assert insertion_radius(cfg) == pytest.approx(grid.inscribed_radius - 1.001e-3)
+    assert grid.radius == pytest.approx(15.24898e-3, rel=1e-6)
+    assert grid.inscribed_radius == pytest.approx(15.17555e-3, rel=1e-6)
+    assert insertion_radius(cfg) == pytest.approx(14.17455e-3, rel=1e-6)
     params = case_parameters(cfg)
     assert params["demTimeStep"] == 2e-5 and params["collisionZMin"] == cfg.sampling.z_pressure_low
 
