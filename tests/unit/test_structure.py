@@ -18,10 +18,10 @@ LAYERS = [
     {"watch", "progress"},
     {"runner"},
     {"post.readers"},
-    {"validation", "contacts", "render", "liftmap"},
+    {"validation", "contacts", "render"},
     {"plots"},
     {"post.results", "post"},
-    {"verdicts"},
+    {"verdicts", "liftmap"},  # liftmap takes the runs' ring slip from post.results
     {"run", "bench"},
     {"slurm"},  # asks whether a run is finished (run.Run)
     {"studies.base"},
