@@ -36,7 +36,7 @@ reference: build
 	@$(PY) tools/make_reference.py
 
 # Stock DPMFoam against denseParticleFoamLoth on the same pre-filled pipe:
-# bench/latest.json (issue 8; about 10 minutes)
+# bench/latest.json (issue 8; about 10-15 minutes)
 bench: build
 	@$(PY) -m pycase.bench
 
