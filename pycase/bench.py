@@ -257,7 +257,8 @@ def benchmark(out: Path, small: bool = False, log=print, command: str = "python 
     steps = WARMUP_STEPS + (5 if small else MEASURED_STEPS)
     preset = "smoke" if small else "paper"
     # name: (d_p, parcels, C_v in the paper pipe, whether stock DPMFoam runs it too: the 2 mm cases,
-    # where ours/stock is measured)
+    # where ours/stock is measured); the parcels are the full pipe's (CaseConfig.pipe_particles:
+    # 10,830, 21,660 and 86,640) rounded, and kept round so that the records compare
     cases = {"2mm": (2e-3, 300, 0.025, True)} if small else \
         {"2mm": (2e-3, 11_000, 0.025, True), "2mm_cv5": (2e-3, 22_000, 0.05, True), "1mm": (1e-3, 88_000, 0.025, False)}
     # the bench's own earlier record does not count as a change to the code

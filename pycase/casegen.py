@@ -129,7 +129,7 @@ def disk_estimate(cfg: CaseConfig) -> dict:
     writes = round(t.end_time / t.write_interval)
     kept = writes if t.keep_times == 0 else min(writes, t.keep_times)
     times = [t.write_interval * i for i in range(writes - kept + 1, writes + 1)]
-    parcels = [cfg.injection_rate * min(time, m.length / cfg.uf) for time in times]
+    parcels = [min(cfg.injection_rate * time, cfg.pipe_particles) for time in times]
     fields = sum(BYTES_PER_CELL * grid.n_cells + BYTES_PER_PARCEL * n for n in parcels)
     copies = 2 if cfg.n_procs > 1 else 1
     plane_faces = grid.n_cells / m.n_axial

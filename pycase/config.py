@@ -25,6 +25,7 @@ from typing import Literal
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from . import dem
+from .formulas import sphere_volume
 from .mesh import insertion_radius
 
 WATER_DENSITY = 998.2  # kg/m^3 (docs/models.md, The case)
@@ -322,7 +323,7 @@ class CaseConfig(_Schema):
 
     @property
     def particle_volume(self) -> float:
-        return math.pi * self.dp**3 / 6.0
+        return sphere_volume(self.dp)
 
     @property
     def injection_rate(self) -> float:
@@ -379,9 +380,6 @@ class CaseConfig(_Schema):
 
     def to_dict(self) -> dict:
         return self.model_dump()
-
-    def to_json(self) -> str:
-        return json.dumps(self.to_dict(), indent=2, sort_keys=True)
 
     @classmethod
     def from_dict(cls, data: dict) -> "CaseConfig":

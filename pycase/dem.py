@@ -17,6 +17,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from .formulas import sphere_volume
+
 RAYLEIGH_SOFT, RAYLEIGH_HARD = 0.40, 1.0  # DEM step / Rayleigh step
 STEPS_SOFT, STEPS_HARD = 6.0, 3.0  # DEM steps per contact
 
@@ -69,7 +71,7 @@ class TimeStepCheck:
 def check_time_step(dt_dem: float, dp: float, rho_p: float, youngs_modulus: float, poissons_ratio: float,
                     wall_youngs_modulus: float, wall_poissons_ratio: float, impact_speed: float) -> TimeStepCheck:
     radius = dp / 2.0
-    mass = rho_p * math.pi * dp**3 / 6.0
+    mass = rho_p * sphere_volume(dp)
     e_pp = effective_modulus(youngs_modulus, poissons_ratio, youngs_modulus, poissons_ratio)
     e_pw = effective_modulus(youngs_modulus, poissons_ratio, wall_youngs_modulus, wall_poissons_ratio)
     return TimeStepCheck(

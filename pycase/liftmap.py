@@ -35,7 +35,8 @@ from scipy.interpolate import make_smoothing_spline
 
 from . import casegen, forces, foamenv
 from .config import ConfigError, make_config
-from .post.readers import plane_samples, read_columns
+from .post.readers import in_window, plane_samples, read_columns
+from .formulas import sphere_volume, u_rms
 from .post.results import ring_slip
 
 # (lift set, Loth spin reading, column label); the bead spins at omega_f/2
@@ -95,7 +96,7 @@ def water_profile(run_dir: Path, radii=RADII, laden: bool = False) -> WaterProfi
                           "a finished run (run-case run, or run-case post)")
     balance = json.loads(summary_path.read_text()).get("momentum_balance") or {}
     t_lo, t_hi = cfg.timing.average_start, cfg.timing.average_end
-    samples = [s for t, s in plane_samples(run_dir).items() if t_lo - 1e-9 <= t <= t_hi + 1e-9]
+    samples = [s for t, s in plane_samples(run_dir).items() if in_window(t, t_lo, t_hi)]
     if not samples:
         raise ConfigError("water run", str(run_dir), f"no profile-plane samples in its window {t_lo:g}-{t_hi:g} s",
                           "a run post-processed by this version")
@@ -156,12 +157,17 @@ def force_case(case_dir: Path, lift: str, **options) -> Path:
     return case
 
 
+def buoyant_weight(d: float, rho_p: float, profile: WaterProfile) -> float:
+    """(rho_p - rho_f) V_p g of a bead in the run's water (N)."""
+    return (rho_p - profile.rho_f) * sphere_volume(d) * profile.gravity
+
+
 def equilibrium_slip(case: Path, d: float, rho_p: float, profile: WaterProfile) -> float:
     """The slip at which the drag (DiFeliceDrag of the case, from the
     compiled class) and the frictional pressure gradient on the bead,
     V_p G_fric, carry its buoyant weight (rho_p - rho_f) V_p g."""
-    volume = math.pi * d**3 / 6
-    load = (rho_p - profile.rho_f) * volume * profile.gravity - volume * profile.frictional_gradient
+    volume = sphere_volume(d)
+    load = buoyant_weight(d, rho_p, profile) - volume * profile.frictional_gradient
     if load <= 0:
         return 0.0
     slips = np.geomspace(1e-3, 2.0, 80)
@@ -181,7 +187,7 @@ def lift_map(profile: WaterProfile, work_dir: Path, d: float, rho_p: float, log=
     the equilibrium slip at every radius, or by `slip_profile` (m/s at each
     of the profile's r/R; NaN: no bead there, no lift)."""
     work_dir = Path(work_dir)
-    weight = (rho_p - profile.rho_f) * math.pi * d**3 / 6 * profile.gravity
+    weight = buoyant_weight(d, rho_p, profile)
     nodes, weights = np.polynomial.hermite_e.hermegauss(HERMITE_POINTS)
     weights = weights / weights.sum()
     grid = [(a, b, c, wa * wb * wc) for a, wa in zip(nodes, weights) for b, wb in zip(nodes, weights)
@@ -205,7 +211,7 @@ def lift_map(profile: WaterProfile, work_dir: Path, d: float, rho_p: float, log=
             for i, (uz, shear, k) in enumerate(zip(profile.uz, profile.duz_dr, profile.k)):
                 if not math.isfinite(slips[i]):
                     continue
-                sigma = math.sqrt(2 * k / 3)
+                sigma = float(u_rms(k))  # each component's spread
                 spin_half = (0.0, -shear / 2, 0.0)  # half the vorticity of (uz + shear (x - x_p)) e_z
                 for a, b, c, w in (grid if reading == "instantaneous" else [(0, 0, 0, 1.0)]):
                     states.append((uz, shear, (0.0, 0.0, uz - slips[i]), spin_half, (sigma * a, sigma * b, sigma * c)))

@@ -11,8 +11,8 @@ import numpy as np
 
 from .atomic import atomic_path
 from .casegen import read_config
-from .post.readers import read_columns
-from .validation import colebrook_friction_factor, log_law
+from .post.readers import PLANE_PARTICLES_FILE, in_window, read_columns
+from .validation import B_LOG, KAPPA, colebrook_friction_factor, log_law
 
 
 def _pyplot():
@@ -74,9 +74,8 @@ def pressure_figure(run_dir: Path, cfg, pressure_series: dict) -> Path:
     from scipy.ndimage import uniform_filter1d  # a second to import: only when a figure needs it
 
     ax.plot(t, uniform_filter1d(dp, steps) / 1e3, lw=1, color="k", label=f"running mean over {steps} steps")
-    window = (t >= cfg.timing.average_start) & (t <= cfg.timing.average_end)
-    if window.any():
-        ax.axhline(dp[window].mean() / 1e3, color="C3", label="mean over the averaging window")
+    if in_window(t, cfg.timing.average_start, cfg.timing.average_end).any():
+        ax.axhline(pressure_series["dp_Pa"] / 1e3, color="C3", label="mean over the averaging window")
         ax.axvspan(cfg.timing.average_start, cfg.timing.average_end, color="C3", alpha=0.08)
     ax.axhline(pressure_series["water_column_Pa"] / 1e3, color="C0", ls="--", label="water column ρ g ΔL")
     ax.set(xlabel="time t (s)", ylabel="static pressure drop Δp (kPa)",
@@ -211,10 +210,6 @@ def compare_runs(folder: Path, stem: str, title: str, runs: list[tuple[str, Path
     return paths
 
 
-# Written by post.results.write_plane_particles (the particles in the slab round the profile plane)
-PLANE_PARTICLES_FILE = "profile_plane_particles.csv"
-
-
 def cross_sections_figure(path: Path, title: str, runs: list[tuple[str, Path]]) -> Path:
     """The particles in the slab round the profile plane, one pipe section a
     run (paper Figs. 3, 7, 11 type), drawn to scale and coloured by their
@@ -274,7 +269,7 @@ def single_phase_figure(folder: Path, title: str, runs: list[tuple[str, dict, di
 
     fig, (wall, moody) = plt.subplots(1, 2, figsize=(12, 4.5))
     y = np.logspace(0, 4, 200)
-    wall.semilogx(y, log_law(y), "k--", lw=1, label="log law ln(y+)/0.41 + 5.2")
+    wall.semilogx(y, log_law(y), "k--", lw=1, label=f"log law ln(y+)/{KAPPA:g} + {B_LOG:g}")
     wall.semilogx(y[y < 11], y[y < 11], "k:", lw=1, label="u+ = y+")
     for i, (label, prof, fr) in enumerate(runs):
         wall.semilogx(prof["y_plus"], prof["u_plus"], "os^vD"[i % 5], ms=3, color=f"C{i}", alpha=0.6,

@@ -17,15 +17,16 @@ import json
 import shutil
 from pathlib import Path
 
-from . import plots, report, studies
+from . import report, studies
 from .atomic import atomic_write
 from .casegen import read_config
+from .post.readers import PLANE_PARTICLES_FILE
 from .run import same_case
 
 # What a run publishes: its record (case.json tells report it is a run) and
 # the results pycase wrote (docs/run-directory.md)
 RUN_FILES = ("case.json", "results/summary.json", "results/profiles.csv", "results/collisions.csv",
-             "results/impact_speeds.csv", f"results/{plots.PLANE_PARTICLES_FILE}")
+             "results/impact_speeds.csv", f"results/{PLANE_PARTICLES_FILE}")
 # What a study folder publishes beside its runs
 STUDY_FILES = ("summary.csv", "convergence.csv", "study.json", "README.md")
 # Anything above this is not a small file (the largest figure is about 0.3 MB)

@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from .casegen import read_config
-from .post.readers import read_columns
+from .post.readers import in_window, read_columns
 from .post.results import IMPACT_BANDS_M_S, MID_RADIUS, alpha_p_nonuniformity, area_mean, impact_bands, ring_nearest
 from .validation import colebrook_gradient
 
@@ -182,7 +182,7 @@ def collision_onset(run_dir: Path, reach: float = 0.8) -> tuple[float | None, fl
     rate = pp / (end - start)
     first = next((float(t) for t, n in zip(start, pp) if n > 0), None)
     window = summary_of(run_dir)["averaging_window_s"]
-    inside = (start >= window[0] - 1e-9) & (end <= window[1] + 1e-9)
+    inside = in_window(start, *window) & in_window(end, *window)
     if first is None or not inside.any() or rate[inside].mean() <= 0:
         return first, None
     risen = np.nonzero(rate >= reach * rate[inside].mean())[0]

@@ -1,5 +1,6 @@
-"""Readers of what OpenFOAM writes: function-object output, the solver log
-(through PyFoam's log analyser) and the particle cloud (through pyvista)."""
+"""Readers of what OpenFOAM writes: function-object output, the plane and
+slab samples and the particle cloud (through pyvista); the solver log is
+read in pycase.logs (through PyFoam)."""
 from __future__ import annotations
 
 import math
@@ -10,6 +11,24 @@ import numpy as np
 
 
 _VECTOR = re.compile(r"\(([^()]*)\)")
+
+# A run's results/ file of the particles in the slab round the profile plane
+# at the window's end (written by post.results.write_plane_particles)
+PLANE_PARTICLES_FILE = "profile_plane_particles.csv"
+
+# s: written times are the steps' decimal strings, a window's ends sums of them
+TIME_SLACK = 1e-9
+
+
+def in_window(t, t_lo: float, t_hi: float):
+    """Whether a written time (a number or an array) lies in [t_lo, t_hi]."""
+    return (t >= t_lo - TIME_SLACK) & (t <= t_hi + TIME_SLACK)
+
+
+def steps_in_window(t, t_lo: float, t_hi: float, dt: float):
+    """Whether the CFD step ending at t, covering (t - dt, t], lies in the
+    window (t_lo, t_hi]: half a step of slack for the written times' rounding."""
+    return (t > t_lo + dt / 2) & (t <= t_hi + dt / 2)
 
 
 def surface_field_value(run_dir: Path, name: str) -> dict[str, np.ndarray]:

@@ -17,11 +17,12 @@ from foamlib import FoamFile
 
 from .. import foamenv, plots, render
 from ..atomic import atomic_write
+from ..formulas import u_rms
 from ..casegen import case_parameters, read_config
 from ..logs import fluid_cost, solver_log
 from ..timedirs import latest_time
-from .readers import (cloud_at_times, collision_counts, momentum_balance, plane_samples, read_columns, slab_samples,
-                      surface_field_value)
+from .readers import (PLANE_PARTICLES_FILE, cloud_at_times, collision_counts, in_window, momentum_balance, plane_samples, read_columns,
+                      slab_samples, steps_in_window, surface_field_value)
 
 N_BATCHES = 5
 
@@ -88,7 +89,7 @@ def radial_profiles(run_dir: Path, cfg) -> tuple[list[str], list[list[float]]]:
     radius = cfg.mesh.diameter / 2.0
     edges = equal_area_edges(cfg.sampling.n_bins)
     centres = np.sqrt(0.5 * (edges[1:] ** 2 + edges[:-1] ** 2))  # area-median radius of each ring
-    samples = {t: s for t, s in plane_samples(run_dir).items() if t_lo - 1e-9 <= t <= t_hi + 1e-9}
+    samples = {t: s for t, s in plane_samples(run_dir).items() if in_window(t, t_lo, t_hi)}
     if not samples:
         folder = run_dir / "postProcessing" / "profilePlane"
         legacy = sorted(folder.glob("*/*.raw")) if folder.exists() else []
@@ -100,7 +101,7 @@ def radial_profiles(run_dir: Path, cfg) -> tuple[list[str], list[list[float]]]:
                                       "in the run directory" if legacy else ""))
     per_time = {"alpha_p": [], "Uz_fluid_m_s": [], "u_rms_m_s": [], "Uz_particle_m_s": []}
     for t, s in samples.items():
-        s.cell_data["u_rms"] = np.sqrt(2.0 * np.maximum(np.asarray(s.cell_data["k.water"]), 0) / 3.0)
+        s.cell_data["u_rms"] = u_rms(s.cell_data["k.water"])
         rings = section_ring_means(s, radius, edges)
         per_time["alpha_p"].append(1.0 - rings["alpha.water"])
         per_time["Uz_fluid_m_s"].append(rings["U.water"][:, 2])
@@ -108,7 +109,7 @@ def radial_profiles(run_dir: Path, cfg) -> tuple[list[str], list[list[float]]]:
     z_plane = case_parameters(cfg)["zProfile"]
     if cfg.cv > 0 and samples:
         # The slab sampler's output where the run has it, else the written clouds
-        slabs = {t: c for t, c in slab_samples(run_dir).items() if t_lo - 1e-9 <= t <= t_hi + 1e-9}
+        slabs = {t: c for t, c in slab_samples(run_dir).items() if in_window(t, t_lo, t_hi)}
         clouds = slabs or cloud_at_times(run_dir, list(samples))
         for c in clouds.values():
             sel = np.abs(c["points"][:, 2] - z_plane) <= cfg.sampling.slab_half_width
@@ -129,7 +130,7 @@ def pressure_drop(run_dir: Path, cfg) -> dict:
     low = surface_field_value(run_dir, "pressurePlaneLow")
     high = surface_field_value(run_dir, "pressurePlaneHigh")
     t = low["t"]
-    window = (t >= cfg.timing.average_start - 1e-9) & (t <= cfg.timing.average_end + 1e-9)
+    window = in_window(t, cfg.timing.average_start, cfg.timing.average_end)
     params = case_parameters(cfg)
     dz = params["zPressureHigh"] - params["zPressureLow"]
     # The solver's p is the kinematic dynamic pressure (p_static - rho_f g.x)/rho_f;
@@ -183,7 +184,7 @@ def momentum_balance_summary(run_dir: Path, cfg) -> dict | None:
     head = data["header"]
     t_lo, t_hi = cfg.timing.average_start, cfg.timing.average_end
     dt = cfg.timing.dt_cfd
-    sel = (data["t"] > t_lo + dt / 2) & (data["t"] <= t_hi + dt / 2)
+    sel = steps_in_window(data["t"], t_lo, t_hi, dt)
     length = head["zHigh_m"] - head["zLow_m"]
     area = 0.5 * (head["areaLow_m2"] + head["areaHigh_m2"])
     out = {"z_low_m": head["zLow_m"], "z_high_m": head["zHigh_m"], "length_m": length, "area_m2": area,
@@ -229,8 +230,7 @@ def collision_rates(steps: dict[str, np.ndarray], cfg) -> dict:
     gave only 2 on a 0.1 s window: an error from one degree of freedom)."""
     t_lo, t_hi = cfg.timing.average_start, cfg.timing.average_end
     dt = cfg.timing.dt_cfd
-    # the step ending at t covers (t - dt, t]; half a step of slack for the written times' rounding
-    sel = (steps["t"] > t_lo + dt / 2) & (steps["t"] <= t_hi + dt / 2)
+    sel = steps_in_window(steps["t"], t_lo, t_hi, dt)
     out = {"window_z_m": list(cfg.sampling.collision_window), "n_steps": int(sel.sum()),
            "n_batches": N_BATCHES}
     for name in COLLISION_COLUMNS:
@@ -259,7 +259,7 @@ def profile_plane_particles(run_dir: Path, cfg) -> dict | None:
         return None
     t_lo, t_hi = cfg.timing.average_start, cfg.timing.average_end
     counts = {t: int(len(c["d"])) for t, c in samples.items()}
-    window = {t: n for t, n in counts.items() if t_lo - 1e-9 <= t <= t_hi + 1e-9}
+    window = {t: n for t, n in counts.items() if in_window(t, t_lo, t_hi)}
     first = next((t for t, n in counts.items() if n > 0), None)
     return {"first_sample_with_particles_s": first, "window_sample_times_s": list(window),
             "window_counts": list(window.values()),
@@ -276,7 +276,7 @@ def bead_centre_profile(run_dir: Path, cfg) -> dict | None:
     (the spread, the smoothing); this does not.  None without slab samples
     in the window or without beads in them."""
     t_lo, t_hi = cfg.timing.average_start, cfg.timing.average_end
-    samples = {t: c for t, c in slab_samples(run_dir).items() if t_lo - 1e-9 <= t <= t_hi + 1e-9}
+    samples = {t: c for t, c in slab_samples(run_dir).items() if in_window(t, t_lo, t_hi)}
     edges = equal_area_edges(cfg.sampling.n_bins)
     radius = cfg.mesh.diameter / 2.0
     counts = np.array([np.histogram(np.hypot(c["points"][:, 0], c["points"][:, 1]) / radius, bins=edges)[0]
@@ -290,7 +290,6 @@ def bead_centre_profile(run_dir: Path, cfg) -> dict | None:
             "samples": len(samples), "beads_per_sample": float(counts.sum() / len(samples))}
 
 
-PLANE_PARTICLES_FILE = plots.PLANE_PARTICLES_FILE
 PLANE_PARTICLES_COLUMNS = ("t_s", "x_m", "y_m", "z_m", "Ux_m_s", "Uy_m_s", "Uz_m_s", "d_m")
 
 
@@ -301,7 +300,7 @@ def write_plane_particles(run_dir: Path, cfg, dest: Path) -> Path | None:
     hundreds of rows, so it is published with the run.  None when no sample
     lies in the window (or the run has no particles)."""
     t_lo, t_hi = cfg.timing.average_start, cfg.timing.average_end
-    samples = {t: c for t, c in slab_samples(run_dir).items() if t_lo - 1e-9 <= t <= t_hi + 1e-9}
+    samples = {t: c for t, c in slab_samples(run_dir).items() if in_window(t, t_lo, t_hi)}
     if not samples:
         return None
     t, cloud = max(samples.items())
@@ -420,7 +419,7 @@ def impact_bands(run_dir: Path, window: tuple[float, float], bands=IMPACT_BANDS_
     if not path.exists():
         return None
     table = read_columns(path)
-    inside = (table["t_start_s"] >= window[0] - 1e-9) & (table["t_end_s"] <= window[1] + 1e-9)
+    inside = in_window(table["t_start_s"], *window) & in_window(table["t_end_s"], *window)
     width = table["t_end_s"] - table["t_start_s"]
     out = {}
     for kind in ("pp", "pw"):

@@ -10,7 +10,8 @@ from pathlib import Path
 PACKAGE = Path(__file__).resolve().parents[2] / "pycase"
 
 LAYERS = [
-    {"atomic", "dem", "errors", "foamenv", "timedirs"},
+    {"formulas", "atomic", "errors", "foamenv", "timedirs"},
+    {"dem"},
     {"mesh", "locks"},
     {"config"},
     {"casegen", "models", "forces"},
@@ -121,5 +122,6 @@ def test_the_check_sees_backward_and_hidden_imports(tmp_path):
         f.write("\n\ndef late():\n    from . import dem\n    return dem\n")
     found = violations(copy)
     assert len(found) == 2, found
-    assert "config (layer 2) imports runner (layer 6)" in found[0]
+    assert f"config (layer {LAYER['config']}) imports runner (layer {LAYER['runner']})" in found[0]
+    assert LAYER["config"] < LAYER["runner"]
     assert found[1].startswith("mesh.py:") and "without a reason" in found[1]
