@@ -13,12 +13,12 @@ from pathlib import Path
 
 from . import bench, foamenv, liftmap, models, publish, report, runner, slurm, studies
 from .casegen import disk_estimate, git_commit, read_config
-from .config import LIFT_MODELS, LOTH_SPIN_READINGS, PRESETS, SLIP_READINGS, DEM_LOOPS, FLAT_WALLS, PRESSURE_GRADIENT_FORCES, TABLE2, VOLUME_SPREADS, WALL_FUNCTIONS, ConfigError, load_config_file, make_config, retimed
+from .config import LIFT_MODELS, LOTH_SPIN_READINGS, PRESETS, SLIP_READINGS, DEM_LOOPS, FLAT_WALLS, PRESSURE_GRADIENT_FORCES, VOLUME_SPREADS, WALL_FUNCTIONS, ConfigError, load_config_file, make_config, retimed
 from .models import MODELS
 from .run import Run
 from .timedirs import is_finished, published_only
 from .verdicts import study_record
-from .studies.base import timing_options
+from .studies.base import case_of, case_options, timing_options
 
 
 def _slurm_options(parser) -> None:
@@ -82,10 +82,7 @@ def _parser() -> argparse.ArgumentParser:
 
     run = sub.add_parser("run", help="generate, run and post-process one case")
     which = run.add_argument_group("the case (a Table 2 row, or C_v/U_f/d; unset values come from the preset)")
-    which.add_argument("--case", type=int, metavar="N", help=f"paper Table 2 row ({min(TABLE2)}-{max(TABLE2)})")
-    which.add_argument("--cv", type=float, metavar="PERCENT", help="inlet solids volume fraction in %% (0 = water alone)")
-    which.add_argument("--uf", type=float, metavar="M_S", help="inlet water velocity in m/s")
-    which.add_argument("--dp", type=float, metavar="MM", help="particle diameter in mm")
+    case_options(which)
     run.add_argument("--config", type=Path, metavar="FILE.toml",
                      help="the case from a TOML file with case.json's fields (SI units; unset ones from its preset)")
     run.add_argument("--resume", type=Path, metavar="DIR", help="continue an interrupted run directory to its end time, or a run to a "
@@ -275,14 +272,8 @@ def _config_from_args(args):
         return retimed(cfg, end_time=args.end_time, window=args.window)
     if args.config is not None:
         return load_config_file(args.config)
-    if args.case is not None and any(v is not None for v in (args.cv, args.uf, args.dp)):
-        raise ConfigError("case", args.case, "a Table 2 row sets C_v, U_f and d itself",
-                          "either --case N or --cv/--uf/--dp")
     return make_config(
-        args.preset or "quick", table2_row=args.case,
-        cv=None if args.cv is None else args.cv / 100.0,
-        uf=args.uf,
-        dp=None if args.dp is None else args.dp / 1000.0,
+        args.preset or "quick", **case_of(args),
         end_time=args.end_time, window=args.window, n_procs=args.n_procs, lift=args.lift, dt_dem=args.dt_dem, seed=args.seed,
         turbulence_modulation=None if args.turbulence_modulation is None else args.turbulence_modulation == "on",
         wall_function=args.wall_function, pressure_gradient=args.pressure_gradient,

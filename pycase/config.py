@@ -1,7 +1,7 @@
 """The single source of every input of a run: `CaseConfig`.
 
 Everything is SI inside (`case.json` too); the CLI takes the paper's Table 2
-units (C_v in %, U_f in m/s, d in mm) and converts once, here.  The schema is
+units (C_v in %, U_f in m/s, d in mm) and converts once, here (`case_in_si`).  The schema is
 pydantic's: every field declares its type, its range and, for the error
 message, why a value outside it is refused and what is allowed; unknown keys
 are refused; the rules that tie fields together (step multiples, the window,
@@ -520,6 +520,18 @@ def _merge(base: dict, over: dict) -> dict:
     for key, value in over.items():
         out[key] = _merge(out.get(key, {}), value) if isinstance(value, dict) else value
     return out
+
+
+def case_in_si(table2_row: int | None = None, cv_percent: float | None = None, uf: float | None = None,
+               dp_mm: float | None = None) -> dict:
+    """The case as the CLI takes it, a Table 2 row or C_v in %, U_f in m/s and
+    d in mm, as make_config's SI keywords; a row given with any of the three
+    is refused (the row sets them)."""
+    if table2_row is not None and any(v is not None for v in (cv_percent, uf, dp_mm)):
+        raise ConfigError("case", table2_row, "a Table 2 row sets C_v, U_f and d itself",
+                          "either --case N or --cv/--uf/--dp")
+    return dict(table2_row=table2_row, cv=None if cv_percent is None else cv_percent / 100.0, uf=uf,
+                dp=None if dp_mm is None else dp_mm / 1000.0)
 
 
 def make_config(preset: str = "quick", *, table2_row: int | None = None, cv: float | None = None,

@@ -22,7 +22,7 @@ from typing import Callable
 
 from .. import runner, slurm
 from ..atomic import atomic_write
-from ..config import CaseConfig, ConfigError, make_config
+from ..config import TABLE2, CaseConfig, ConfigError, case_in_si, make_config
 from ..post import results as post_results  # the module: tests replace its window_results
 from ..post.readers import read_columns, read_results
 from ..run import Run
@@ -328,21 +328,19 @@ def timing_options(parser: argparse.ArgumentParser, end_note: str = "") -> None:
                         help="length of the averaging window in s (default: the preset's)")
 
 
-def case_options(parser: argparse.ArgumentParser) -> None:
-    """The one case of a study: a Table 2 row or C_v/U_f/d in the CLI's units."""
-    parser.add_argument("--case", type=int, metavar="N", help="paper Table 2 row (default: the preset's case)")
-    parser.add_argument("--cv", type=float, metavar="PERCENT", help="inlet solids fraction in %%")
+def case_options(parser) -> None:
+    """The one case of a run or a study (a parser or an argument group): a
+    Table 2 row or C_v/U_f/d in the CLI's units (config.case_in_si)."""
+    parser.add_argument("--case", type=int, metavar="N",
+                        help=f"paper Table 2 row ({min(TABLE2)}-{max(TABLE2)}; default: the preset's case)")
+    parser.add_argument("--cv", type=float, metavar="PERCENT", help="inlet solids volume fraction in %% (0 = water alone)")
     parser.add_argument("--uf", type=float, metavar="M_S", help="inlet water velocity in m/s")
     parser.add_argument("--dp", type=float, metavar="MM", help="particle diameter in mm")
 
 
 def case_of(args) -> dict:
-    """A study's case from --case or --cv/--uf/--dp, in SI."""
-    if args.case is not None and any(v is not None for v in (args.cv, args.uf, args.dp)):
-        raise ConfigError("case", args.case, "a Table 2 row sets C_v, U_f and d itself",
-                          "either --case N or --cv/--uf/--dp")
-    return dict(table2_row=args.case, cv=None if args.cv is None else args.cv / 100.0, uf=args.uf,
-                dp=None if args.dp is None else args.dp / 1000.0)
+    """The case of --case or --cv/--uf/--dp, in SI (make_config's keywords)."""
+    return case_in_si(args.case, args.cv, args.uf, args.dp)
 
 
 def rows_of(text: str | None) -> list[int] | None:
