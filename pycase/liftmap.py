@@ -35,9 +35,9 @@ from scipy.interpolate import make_smoothing_spline
 
 from . import casegen, forces, foamenv
 from .config import ConfigError, make_config
-from .post.readers import in_window, plane_samples, read_columns
 from .formulas import sphere_volume, u_rms
-from .post.results import ring_slip
+from .post.readers import gravity, in_window, plane_samples, read_columns
+from .post.results import ring_means, ring_slip
 
 # (lift set, Loth spin reading, column label); the bead spins at omega_f/2
 LIFT_READINGS = (
@@ -108,20 +108,20 @@ def water_profile(run_dir: Path, radii=RADII, laden: bool = False) -> WaterProfi
         uz.append(np.asarray(s.cell_data["U.water"])[:, 2])
         k.append(np.asarray(s.cell_data["k.water"]))
     r, uz, k = np.concatenate(r), np.concatenate(uz), np.concatenate(k)
-    edges = np.linspace(0, r.max() + 1e-9, 31)
-    which = np.digitize(r, edges) - 1
-    used = [i for i in range(len(edges) - 1) if np.any(which == i)]
-    rb = np.array([r[which == i].mean() for i in used])
+    edges = np.linspace(0, r.max() + 1e-9, 31)  # 30 bins of r/R, the cells' plain means in each
+    rb = ring_means(r, r, edges)
+    used = np.isfinite(rb)
+    rb = rb[used]
     fits = {}
     for name, values in (("uz", uz), ("k", k)):
-        vb = np.array([values[which == i].mean() for i in used])
+        vb = ring_means(r, values, edges)[used]
         fits[name] = make_smoothing_spline(np.concatenate([-rb[::-1], rb]), np.concatenate([vb[::-1], vb]))
     radii = np.asarray(radii, dtype=float)
     return WaterProfile(r_over_R=radii, radius=radius, uz=fits["uz"](radii),
                         duz_dr=fits["uz"].derivative()(radii) / radius, k=np.maximum(fits["k"](radii), 0.0),
                         frictional_gradient=float(balance.get("frictional_gradient_Pa_m", 0.0)),
                         rho_f=cfg.rho_f, mu_f=cfg.mu_f,
-                        gravity=float(np.linalg.norm(FoamFile(run_dir / "constant" / "g")["value"])),
+                        gravity=float(np.linalg.norm(gravity(run_dir))),
                         source=str(run_dir), cv=cfg.cv)
 
 

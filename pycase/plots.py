@@ -11,7 +11,7 @@ import numpy as np
 
 from .atomic import atomic_path
 from .casegen import read_config
-from .post.readers import PLANE_PARTICLES_FILE, in_window, read_columns
+from .post.readers import PLANE_PARTICLES_FILE, in_window, read_columns, summary_of
 from .validation import B_LOG, KAPPA, colebrook_friction_factor, log_law
 
 
@@ -145,8 +145,6 @@ def compare_runs(folder: Path, stem: str, title: str, runs: list[tuple[str, Path
     13 type), collisions against time (Figs. 4, 8, 12) and, when a parameter
     varies, I against it (Figs. 6, 10, 14).  Each figure names its runs."""
     plt = _pyplot()
-    import json
-
     paths = []
     fig, axes = plt.subplots(1, 4, figsize=(17, 4.2))
     panels = [("alpha_p", "solids volume fraction α_p (–)"), ("Uz_fluid_m_s", "water axial velocity (m/s)"),
@@ -188,7 +186,7 @@ def compare_runs(folder: Path, stem: str, title: str, runs: list[tuple[str, Path
 
     if parameter is not None:
         xlabel, values = parameter
-        summaries = [json.loads((Path(d) / "results" / "summary.json").read_text())["pressure"] for _, d in runs]
+        summaries = [summary_of(d)["pressure"] for _, d in runs]
         fig, ax = plt.subplots(figsize=(6.5, 4.2))
         for key, text, colour in (("I_total", "I_total = Δp/(ρ g ΔL)", "C3"),
                                   ("I_excess", "I_excess (water column removed)", "C0")):

@@ -9,14 +9,13 @@ and the studies go through `Run`; nothing else starts or resumes a run.
 """
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 from . import casegen, foamenv, runner
 from .config import CaseConfig, ConfigError, retimed
 from .locks import run_lock
 from .post.results import post_process
-from .post.readers import read_results
+from .post.readers import read_results, summary_of
 from .progress import run_status
 from .timedirs import is_finished, latest_time
 
@@ -193,4 +192,4 @@ class Run:
 
     @property
     def summary(self) -> dict:
-        return json.loads((self.path / "results" / "summary.json").read_text())
+        return summary_of(self.path)

@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from .casegen import read_config
-from .post.readers import in_window, read_columns
+from .post.readers import in_window, profiles_of, read_columns, summary_of
 from .post.results import IMPACT_BANDS_M_S, MID_RADIUS, alpha_p_nonuniformity, area_mean, impact_bands, ring_nearest
 from .validation import colebrook_gradient
 
@@ -95,14 +95,6 @@ def change(a: Quantity, b: Quantity) -> str:
     d = a.minus(b)
     text = pm(d.value / b.value * 100, d.error / abs(b.value) * 100, " %")
     return text if text.startswith("-") else "+" + text
-
-
-def profiles_of(run_dir: Path) -> dict[str, np.ndarray]:
-    return read_columns(run_dir / "results" / "profiles.csv")
-
-
-def summary_of(run_dir: Path) -> dict:
-    return json.loads((run_dir / "results" / "summary.json").read_text())
 
 
 def profile_q(prof, name, i) -> Quantity:

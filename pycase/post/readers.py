@@ -8,6 +8,7 @@ import re
 from pathlib import Path
 
 import numpy as np
+from foamlib import FoamFile
 
 
 _VECTOR = re.compile(r"\(([^()]*)\)")
@@ -18,6 +19,11 @@ PLANE_PARTICLES_FILE = "profile_plane_particles.csv"
 
 # s: written times are the steps' decimal strings, a window's ends sums of them
 TIME_SLACK = 1e-9
+
+
+def gravity(run_dir: Path) -> np.ndarray:
+    """The case's own gravity vector (m/s^2, constant/g)."""
+    return np.asarray(FoamFile(Path(run_dir) / "constant" / "g")["value"], dtype=float)
 
 
 def in_window(t, t_lo: float, t_hi: float):
@@ -200,9 +206,18 @@ def read_columns(path: Path) -> dict[str, np.ndarray]:
     return {k: np.array([float(r[k]) if r[k] not in ("", "nan") else np.nan for r in rows]) for k in rows[0]}
 
 
-def read_results(run_dir: Path) -> tuple[dict, dict[str, np.ndarray]]:
-    """A post-processed run's results/summary.json and results/profiles.csv."""
+def summary_of(run_dir: Path) -> dict:
+    """A post-processed run's results/summary.json."""
     import json
 
-    results = Path(run_dir) / "results"
-    return json.loads((results / "summary.json").read_text()), read_columns(results / "profiles.csv")
+    return json.loads((Path(run_dir) / "results" / "summary.json").read_text())
+
+
+def profiles_of(run_dir: Path) -> dict[str, np.ndarray]:
+    """A post-processed run's results/profiles.csv, as columns."""
+    return read_columns(Path(run_dir) / "results" / "profiles.csv")
+
+
+def read_results(run_dir: Path) -> tuple[dict, dict[str, np.ndarray]]:
+    """A post-processed run's results/summary.json and results/profiles.csv."""
+    return summary_of(run_dir), profiles_of(run_dir)

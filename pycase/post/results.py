@@ -13,7 +13,6 @@ import math
 from pathlib import Path
 
 import numpy as np
-from foamlib import FoamFile
 
 from .. import foamenv, plots, render
 from ..atomic import atomic_write
@@ -21,7 +20,7 @@ from ..formulas import u_rms
 from ..casegen import case_parameters, read_config
 from ..logs import fluid_cost, solver_log
 from ..timedirs import latest_time
-from .readers import (PLANE_PARTICLES_FILE, cloud_at_times, collision_counts, in_window, momentum_balance, plane_samples, read_columns,
+from .readers import (PLANE_PARTICLES_FILE, cloud_at_times, collision_counts, gravity, in_window, momentum_balance, plane_samples, read_columns,
                       slab_samples, steps_in_window, surface_field_value)
 
 N_BATCHES = 5
@@ -43,6 +42,11 @@ def batch_mean(samples: np.ndarray, n_batches: int = N_BATCHES) -> tuple[float, 
 def equal_area_edges(n_bins: int) -> np.ndarray:
     """r/R bin edges of n rings of equal area."""
     return np.sqrt(np.arange(n_bins + 1) / n_bins)
+
+
+def ring_centres(edges: np.ndarray) -> np.ndarray:
+    """r/R of each ring's area-median circle, sqrt((r_i^2 + r_(i+1)^2)/2)."""
+    return np.sqrt(0.5 * (edges[1:] ** 2 + edges[:-1] ** 2))
 
 
 def ring_means(r_over_r: np.ndarray, values: np.ndarray, edges: np.ndarray,
@@ -88,7 +92,7 @@ def radial_profiles(run_dir: Path, cfg) -> tuple[list[str], list[list[float]]]:
     t_lo, t_hi = cfg.timing.average_start, cfg.timing.average_end
     radius = cfg.mesh.diameter / 2.0
     edges = equal_area_edges(cfg.sampling.n_bins)
-    centres = np.sqrt(0.5 * (edges[1:] ** 2 + edges[:-1] ** 2))  # area-median radius of each ring
+    centres = ring_centres(edges)
     samples = {t: s for t, s in plane_samples(run_dir).items() if in_window(t, t_lo, t_hi)}
     if not samples:
         folder = run_dir / "postProcessing" / "profilePlane"
@@ -135,7 +139,7 @@ def pressure_drop(run_dir: Path, cfg) -> dict:
     dz = params["zPressureHigh"] - params["zPressureLow"]
     # The solver's p is the kinematic dynamic pressure (p_static - rho_f g.x)/rho_f;
     # the static drop adds the water column back: rho_f g.(x_low - x_high).
-    g = np.asarray(FoamFile(run_dir / "constant" / "g")["value"], dtype=float)  # the case's own gravity
+    g = gravity(run_dir)
     column = cfg.rho_f * float(np.dot(g, [0.0, 0.0, -dz]))
     dp = (low["areaAverage(p)"] - high["areaAverage(p)"]) * cfg.rho_f + column
     dp_mean, dp_err = batch_mean(dp[window])
@@ -285,7 +289,7 @@ def bead_centre_profile(run_dir: Path, cfg) -> dict | None:
         return None
     relative = counts / (counts.sum() / (len(samples) * counts.shape[1]))
     stats = [batch_mean(relative[:, i]) for i in range(counts.shape[1])]
-    return {"r_over_R": np.sqrt(0.5 * (edges[1:] ** 2 + edges[:-1] ** 2)).tolist(),
+    return {"r_over_R": ring_centres(edges).tolist(),
             "relative_density": [m for m, _ in stats], "relative_density_stderr": [e for _, e in stats],
             "samples": len(samples), "beads_per_sample": float(counts.sum() / len(samples))}
 
