@@ -47,11 +47,19 @@ def nikuradse(re: float) -> tuple[float, float]:
             float(np.interp(math.log(re), x, NIKURADSE["bulk_over_centre"])))
 
 
+def pipe_flow(cfg) -> tuple[float, float]:
+    """The case's pipe Reynolds number U_f D / nu_f and the scale that turns
+    a Darcy friction factor into a frictional gradient, rho_f U_f^2 / (2 D)
+    (Pa/m per unit f)."""
+    d = cfg.mesh.diameter
+    return cfg.uf * d / cfg.nu_f, 0.5 * cfg.rho_f * cfg.uf**2 / d
+
+
 def colebrook_gradient(cfg) -> float:
     """Water alone's frictional pressure gradient at the case's U_f in a
     smooth pipe (Colebrook), Pa/m: f rho_f U_f^2 / (2 D)."""
-    return colebrook_friction_factor(cfg.uf * cfg.mesh.diameter / cfg.nu_f) * 0.5 * cfg.rho_f * cfg.uf**2 \
-        / cfg.mesh.diameter
+    re, scale = pipe_flow(cfg)
+    return colebrook_friction_factor(re) * scale
 
 
 def friction(summary: dict, cfg) -> dict:
@@ -61,12 +69,11 @@ def friction(summary: dict, cfg) -> dict:
     p = summary["pressure"]
     dz = p["z_high_m"] - p["z_low_m"]
     u = cfg.uf
-    re = u * cfg.mesh.diameter / cfg.nu_f
+    re, scale = pipe_flow(cfg)
     gradient = (p["dp_Pa"] - p["water_column_Pa"]) / dz
     gradient_err = p["dp_Pa_stderr"] / dz
-    scale = 0.5 * cfg.rho_f * u * u / cfg.mesh.diameter
-    colebrook = colebrook_gradient(cfg)
-    f_colebrook = colebrook / scale
+    f_colebrook = colebrook_friction_factor(re)
+    colebrook = f_colebrook * scale
     tau_w = gradient * cfg.mesh.diameter / 4
     u_tau = math.sqrt(tau_w / cfg.rho_f) if tau_w > 0 else math.nan
     return {"uf_m_s": u, "Re": re, "frictional_gradient_Pa_m": gradient,
