@@ -282,8 +282,9 @@ def report(path: Path) -> Path:
             (k for prefix, k in CONVERGENCE_RUN_PREFIXES if first.startswith(prefix)), "time")
         heading, reference = CONVERGENCE_KINDS[kind]
         lines += [f"# {heading} study: {path.name}", "",
-                  f"Each run against the last ({reference}): the largest difference over "
-                  "the rings of each profile relative to the reference profile's largest value, of the "
+                  f"Each run against the last ({reference}), signed, the run's less the reference's: the "
+                  "difference largest in size over the rings of each profile relative to the reference "
+                  "profile's largest value, of the "
                   "area-mean alpha_p (d_alpha_p_mean), of I and of the collision rates in the pressure window "
                   "(pp, pw) relative to the reference's, with the combined standard error on the same scale. "
                   "The paper reports differences below 3 % for the profiles and I (the paper's < 3 %). "

@@ -29,13 +29,14 @@ COLLISION_RATES = ("pp_window_per_s", "pw_window_per_s")
 
 
 def relative_differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -> dict:
-    """How far a run's results lie from the reference run's: the largest
-    difference over the rings of each profile relative to the reference
-    profile's largest magnitude (with the combined standard error at that
-    ring on the same scale: a difference below it is noise, not the mesh),
-    of the area-mean alpha_p relative to the reference's, and of I_total and
-    I_excess, and of the collision rates, relative to the reference's, with
-    theirs.  For each profile
+    """How far a run's results lie from the reference run's, signed (the
+    run's less the reference's, so a fall is negative): the difference at the
+    ring where it is largest in size, of each profile, relative to the
+    reference profile's largest magnitude (with the combined standard error
+    at that ring on the same scale: a difference below it is noise, not the
+    mesh), of the area-mean alpha_p relative to the reference's, and of
+    I_total and I_excess, and of the collision rates, relative to the
+    reference's, with theirs.  For each profile
     also p_<name>: the chance that noise alone gives differences over its
     rings as large (chi-square of the rings' differences in their combined
     standard errors, the rings independent; NaN without errors)."""
@@ -53,13 +54,13 @@ def relative_differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -
         out[f"d_{name}"] = out[f"d_{name}_stderr"] = math.nan
         if both.any() and scale > 0:
             i = np.flatnonzero(both)[np.argmax(np.abs(a[both] - b[both]))]  # the ring of the largest difference
-            out[f"d_{name}"], out[f"d_{name}_stderr"] = float(abs(a[i] - b[i]) / scale), float(errors[i] / scale)
+            out[f"d_{name}"], out[f"d_{name}_stderr"] = float((a[i] - b[i]) / scale), float(errors[i] / scale)
         judged = both & (errors > 0)
         out[f"p_{name}"] = (float(chi2.sf(np.sum(((a - b)[judged] / errors[judged]) ** 2), judged.sum()))
                             if judged.any() else math.nan)
     # The area-mean solids fraction at the plane
     (m, m_err), (m_ref, m_ref_err) = (area_mean(p["alpha_p"], p.get("alpha_p_stderr")) for p in (prof, ref_prof))
-    out["d_alpha_p_mean"] = abs(m - m_ref) / m_ref if m_ref > 0 else math.nan
+    out["d_alpha_p_mean"] = (m - m_ref) / m_ref if m_ref > 0 else math.nan
     out["d_alpha_p_mean_stderr"] = math.hypot(m_err, m_ref_err) / m_ref if m_ref > 0 else math.nan
     # The scalars: I (summary pressure) and the collision rates (summary
     # collisions), each relative to the reference's, errors combined
@@ -67,7 +68,7 @@ def relative_differences(run: tuple[dict, dict], reference: tuple[dict, dict]) -
         p, q = summary.get(group, {}), ref.get(group, {})
         for key in keys:
             known = p.get(key) is not None and bool(q.get(key))
-            out[f"d_{key}"] = abs(p[key] - q[key]) / abs(q[key]) if known else math.nan
+            out[f"d_{key}"] = (p[key] - q[key]) / abs(q[key]) if known else math.nan
             out[f"d_{key}_stderr"] = (math.hypot(p.get(f"{key}_stderr") or 0.0, q.get(f"{key}_stderr") or 0.0)
                                       / abs(q[key]) if known else math.nan)
     return out
@@ -106,13 +107,13 @@ def convergence_verdict(diff: dict) -> str:
     p_<name> is below P_SIGMAS (the chance of its differences over all rings,
     not of the largest one alone); a quantity without p against SIGMAS."""
     above = [(k, diff[f"d_{k}"], diff[f"d_{k}_stderr"]) for k in CONVERGENCE_JUDGED
-             if math.isfinite(diff.get(f"d_{k}", math.nan)) and diff[f"d_{k}"] >= PAPER_DIFFERENCE]
+             if math.isfinite(diff.get(f"d_{k}", math.nan)) and abs(diff[f"d_{k}"]) >= PAPER_DIFFERENCE]
     if not above:
         return "below 3 %"
 
     def beyond_noise(k, d, e):
         p = diff.get(f"p_{k}", math.nan)
-        return p < P_SIGMAS if math.isfinite(p) else d > SIGMAS * e
+        return p < P_SIGMAS if math.isfinite(p) else abs(d) > SIGMAS * e
 
     def text(k, d, e):
         p = diff.get(f"p_{k}", math.nan)
@@ -152,7 +153,7 @@ def convergence_lines(entries: list[tuple[str, str, str, dict]], reference: tupl
         elif results and reference is not None:
             diff = relative_differences((s, results["profiles"]), reference)
             line.update(diff)
-            worst = [diff[f"d_{k}"] for k in PAPER_JUDGED if math.isfinite(diff[f"d_{k}"])]
+            worst = [abs(diff[f"d_{k}"]) for k in PAPER_JUDGED if math.isfinite(diff[f"d_{k}"])]
             line["within_paper_3_percent"] = "yes" if worst and max(worst) < PAPER_DIFFERENCE else "no"
             line["verdict"] = convergence_verdict(diff)
         lines.append(line)

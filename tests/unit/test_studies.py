@@ -698,7 +698,8 @@ def test_relative_differences_hand_numbers():
             "Uz_particle_m_s": np.array([2.0, 3.3]), "u_rms_m_s": np.array([0.2, 0.4])})
     ref[1]["alpha_p_stderr"], run[1]["alpha_p_stderr"] = np.array([0.001, 0.003]), np.array([0.001, 0.004])
     d = studies.relative_differences(run, ref)
-    assert d["d_alpha_p"] == pytest.approx(0.002 / 0.04)       # largest ring difference / largest value
+    # signed, the run's less the reference's: the second ring fell by 0.002, the largest in size
+    assert d["d_alpha_p"] == pytest.approx(-0.002 / 0.04)      # largest ring difference / largest value
     assert d["d_alpha_p_stderr"] == pytest.approx(0.005 / 0.04)  # hypot(0.003, 0.004) at that ring
     # Over both rings: (0.001 / hypot(0.001, 0.001))^2 + (0.002 / 0.005)^2 = 0.5 + 0.16;
     # chi-square with 2 degrees of freedom: p = exp(-0.66 / 2)
@@ -706,7 +707,7 @@ def test_relative_differences_hand_numbers():
     assert math.isnan(d["p_Uz_fluid_m_s"])  # no errors given: not judged this way
     # Area means (equal-area rings): 0.0295 against 0.03; errors sqrt(1e-6 + 16e-6)/2 and
     # sqrt(1e-6 + 9e-6)/2, combined 0.0025981
-    assert d["d_alpha_p_mean"] == pytest.approx(0.0005 / 0.03)
+    assert d["d_alpha_p_mean"] == pytest.approx(-0.0005 / 0.03)
     assert d["d_alpha_p_mean_stderr"] == pytest.approx(0.0025981 / 0.03, rel=1e-4)
     assert d["d_Uz_fluid_m_s"] == pytest.approx(0.1 / 5.0)
     assert d["d_Uz_particle_m_s"] == pytest.approx(0.3 / 3.0)  # only rings with both values
@@ -716,14 +717,14 @@ def test_relative_differences_hand_numbers():
     # No collision rates in either summary: not compared
     assert math.isnan(d["d_pp_window_per_s"]) and math.isnan(d["d_pw_window_per_s_stderr"])
     # Collision rates: pp 1100 +- 40 against 1000 +- 30 (10 % +- 5 %), pw 490 +- 15
-    # against 500 +- 20 (a fall: 2 % +- 5 %, the magnitude as for the others)
+    # against 500 +- 20 (a fall: -2 % +- 5 %)
     ref[0]["collisions"] = {"pp_window_per_s": 1000.0, "pp_window_per_s_stderr": 30.0,
                             "pw_window_per_s": 500.0, "pw_window_per_s_stderr": 20.0}
     run[0]["collisions"] = {"pp_window_per_s": 1100.0, "pp_window_per_s_stderr": 40.0,
                             "pw_window_per_s": 490.0, "pw_window_per_s_stderr": 15.0}
     d = studies.relative_differences(run, ref)
     assert d["d_pp_window_per_s"] == pytest.approx(0.1) and d["d_pp_window_per_s_stderr"] == pytest.approx(0.05)
-    assert d["d_pw_window_per_s"] == pytest.approx(0.02) and d["d_pw_window_per_s_stderr"] == pytest.approx(0.05)
+    assert d["d_pw_window_per_s"] == pytest.approx(-0.02) and d["d_pw_window_per_s_stderr"] == pytest.approx(0.05)
 
 
 def test_convergence_verdict_splits_resolved_differences_from_noise():
@@ -745,6 +746,12 @@ def test_convergence_verdict_splits_resolved_differences_from_noise():
     diff.update(d_pw_window_per_s=0.106, d_pw_window_per_s_stderr=0.029)
     assert studies.convergence_verdict(diff) == ("differs: I_total 7.0% ± 3.0%, pw_window_per_s 10.6% ± 2.9%; "
                                                  "within noise: alpha_p_mean 5.0% ± 4.0%")
+    # A fall is judged as a rise of the same size, and shown with its sign
+    diff.update(d_pw_window_per_s=-0.106, d_I_total=-0.07)
+    assert studies.convergence_verdict(diff) == ("differs: I_total -7.0% ± 3.0%, pw_window_per_s -10.6% ± 2.9%; "
+                                                 "within noise: alpha_p_mean 5.0% ± 4.0%")
+    diff.update(d_alpha_p=-0.029, d_I_total=-0.0299, d_alpha_p_mean=0.0, d_pw_window_per_s=-0.02)
+    assert studies.convergence_verdict(diff) == "below 3 %"
 
 
 def test_convergence_verdict_judges_a_profile_over_all_its_rings():
@@ -832,7 +839,10 @@ def test_time_study_windows_of_one_run(tmp_path, fake, monkeypatch):
     assert solver.calls == ["run"]
     assert windows == [pytest.approx((0.1, 0.2)), pytest.approx((0.15, 0.25)), pytest.approx((0.2, 0.3))]
     assert [line["run"] for line in lines] == ["window-0.2s", "window-0.25s", "window-0.3s"]
-    assert float(lines[0]["d_I_total"]) > 0 and lines[-1]["d_I_total"] == "" and lines[-1]["verdict"] == "reference"
+    # the first window's I is 0.1 below the reference window's: a negative difference, 0.1 / I_ref
+    i_ref = float(lines[-1]["I_total"])
+    assert float(lines[0]["d_I_total"]) == pytest.approx(-0.1 / i_ref, rel=1e-4)
+    assert lines[-1]["d_I_total"] == "" and lines[-1]["verdict"] == "reference"
     assert (tmp_path / "time" / "figures" / "time-study-I.png").exists()
 
     # Another end time and window from the command line: windows of that length
