@@ -20,8 +20,8 @@ from ..formulas import u_rms
 from ..casegen import case_parameters, read_config
 from ..logs import fluid_cost, solver_log
 from ..timedirs import latest_time
-from .readers import (PLANE_PARTICLES_FILE, cloud_at_times, collision_counts, gravity, in_window, momentum_balance, plane_samples, read_columns,
-                      slab_samples, steps_in_window, surface_field_value)
+from .readers import (PLANE_PARTICLES_FILE, cloud_at_times, collision_counts, gravity, in_window, momentum_balance,
+                      plane_samples, read_columns, slab_samples, steps_in_window, surface_field_value)
 
 N_BATCHES = 5
 
